@@ -1,0 +1,47 @@
+# floatdyn: coupled time-domain simulator of floating offshore wind turbines.
+cmake_minimum_required(VERSION 3.20)
+project(floatdyn VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLOATDYN_WERROR "Treat warnings as errors" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FLOATDYN_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS ida cvode sunlinsolklu sunmatrixsparse nvecserial)
+# Debian installs both serial and OpenMPI HDF5; insist on the serial C library.
+set(HDF5_PREFER_PARALLEL FALSE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "floatdyn needs the serial HDF5 library (found a parallel one: ${HDF5_C_LIBRARIES})")
+endif()
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+
+# Version string stored in every result file: project version plus the git commit when known.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FLOATDYN_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(FLOATDYN_GIT_DESCRIBE)
+  set(FLOATDYN_VERSION_STRING "${PROJECT_VERSION}+${FLOATDYN_GIT_DESCRIBE}")
+else()
+  set(FLOATDYN_VERSION_STRING "${PROJECT_VERSION}")
+endif()
+
+add_subdirectory(integrators)
+add_subdirectory(models)
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,85 @@
+// The one interface between physics and numerics.
+//
+// The whole coupled system is one second-order residual in generalised coordinates q (q' = v, v' = a):
+//
+//     R(t, q, v, a) = M(q, v) a - f(t, q, v) = 0          (n rows; some rows may be algebraic)
+//
+// An integrator needs from it only the residual, the iteration matrix
+//
+//     J = c_q dR/dq + c_v dR/dv + c_a dR/da
+//
+// on a sparsity pattern fixed for the whole run, which rows are algebraic, and optionally event
+// functions. The coefficients each integrator passes are tabulated in docs/architecture.md.
+// Nothing here knows what the coordinates mean; names are for messages only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "integrators/sparse_pattern.hpp"
+
+namespace floatdyn {
+
+// The outcome of a residual or Jacobian evaluation. Never an exception across a C callback.
+enum class Status {
+  ok,           // evaluated
+  recoverable,  // not evaluable here (e.g. a state outside the model's domain): retry with a smaller step
+  fatal,        // stop the integration
+};
+
+// What an event handler asks the integrator to do after it changed the state or the constraint set.
+enum class EventAction {
+  continue_integration,  // nothing changed that the integrator must know about
+  reinitialise,          // the state or the algebraic rows changed: restart from (t, q, v)
+  stop,                  // end the run here
+};
+
+class SecondOrderProblem {
+ public:
+  virtual ~SecondOrderProblem() = default;
+
+  // Number of generalised coordinates n.
+  virtual int size() const = 0;
+
+  // Sparsity of the n x n iteration matrix J; fixed for the run, includes the diagonal and every entry
+  // that any coupling or contact state may ever fill.
+  virtual const SparsePattern& pattern() const = 0;
+
+  // r = R(t, q, v, a).
+  virtual Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                          const Eigen::VectorXd& a, Eigen::VectorXd& r) = 0;
+
+  // J = c_q dR/dq + c_v dR/dv + c_a dR/da. J arrives with the pattern's structure and its values
+  // zeroed; the problem writes values only (SparseMatrix::coeffRef on existing entries, or
+  // the helper add_to_pattern).
+  virtual Status jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                          const Eigen::VectorXd& a, double c_q, double c_v, double c_a,
+                          SparseMatrix& J) = 0;
+
+  // Rows that are algebraic constraints (no a-dependence). Empty means none.
+  virtual std::vector<bool> algebraic_rows() const { return {}; }
+
+  // Event functions g_k(t, q, v, a); an event is a sign change of one of them.
+  virtual int num_events() const { return 0; }
+  virtual Status events(double /*t*/, const Eigen::VectorXd& /*q*/, const Eigen::VectorXd& /*v*/,
+                        const Eigen::VectorXd& /*a*/, Eigen::VectorXd& /*g*/) {
+    return Status::ok;
+  }
+  // Called at a located event with the indices that fired and the direction of each crossing
+  // (+1 rising, -1 falling). The handler may modify q and v.
+  virtual EventAction handle_events(double /*t*/, const std::vector<int>& /*which*/,
+                                    const std::vector<int>& /*direction*/, Eigen::VectorXd& /*q*/,
+                                    Eigen::VectorXd& /*v*/) {
+    return EventAction::continue_integration;
+  }
+
+  // A name for coordinate i, used in error messages ("platform.heave", "line1.node3.z").
+  virtual std::string coordinate_name(int i) const { return "q[" + std::to_string(i) + "]"; }
+
+  // Why the last evaluation returned recoverable or fatal (empty if unknown).
+  virtual std::string last_error() const { return {}; }
+};
+
+}  // namespace floatdyn

@@ -1,0 +1,15 @@
+# The application: assembles models into one problem, reads inputs, writes results, the CLI.
+file(GLOB_RECURSE FLOATDYN_APP_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/system/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(FILTER FLOATDYN_APP_SOURCES EXCLUDE REGEX ".*/cli/main\\.cpp$")
+add_library(floatdyn_app ${FLOATDYN_APP_SOURCES})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/floatdyn_version.hpp @ONLY)
+target_include_directories(floatdyn_app PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(floatdyn_app SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(floatdyn_app PUBLIC floatdyn_models floatdyn_integrators ${HDF5_C_LIBRARIES} yaml-cpp)
+target_compile_definitions(floatdyn_app PUBLIC ${HDF5_C_DEFINITIONS})
+
+add_executable(floatdyn cli/main.cpp)
+target_link_libraries(floatdyn PRIVATE floatdyn_app)
+set_target_properties(floatdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
