@@ -12,6 +12,10 @@ endif()
 
 option(FLOATDYN_WERROR "Treat warnings as errors" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O2 (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(FLOATDYN_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,0 +1,73 @@
+// Circular members in the style of RAFT's design files: a straight axis from end A to end B (body frame),
+// stations along it with a diameter and hydrodynamic coefficients at each, so a column with a heave plate is
+// one member (stations 0, 6, 6, 34 with diameters 24, 24, 12, 12). Two equal station positions make a step.
+//
+// A member is cut into strips no longer than max_strip_length; the area changes at the two ends and at
+// every step are faces, where the axial end coefficients CaEnd, CdEnd act.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/common/vec.hpp"
+
+namespace floatdyn {
+
+struct Member {
+  std::string name;
+  Vector3 end_a = Vector3::Zero();      // m, body frame
+  Vector3 end_b = Vector3::Zero();      // m, body frame
+  // Station positions, any increasing scale: mapped linearly so the first is end A and the last end B.
+  std::vector<double> stations;
+  std::vector<double> diameters;        // m, at each station
+  std::vector<double> added_mass;       // Ca, transverse, at each station
+  std::vector<double> drag;             // Cd, transverse, at each station
+  std::vector<double> end_added_mass;   // CaEnd, axial, at each station (used where the area changes)
+  std::vector<double> end_drag;         // CdEnd, axial, at each station (used where the area changes)
+  double max_strip_length = 1.0;        // m
+  // Dynamic pressure along the axis (the axial Froude-Krylov load, "DynPre" of the paper) on this member.
+  bool axial_froude_krylov = true;
+};
+
+// One strip: a short cylinder (or frustum) between body points a and b.
+struct Strip {
+  Vector3 end_a;          // m, body frame
+  Vector3 end_b;          // m, body frame
+  Vector3 axis;           // unit vector a -> b, body frame
+  double length;          // m
+  double diameter;        // m, mean diameter (drag width)
+  double volume;          // m^3, frustum volume pi L (d_a^2 + d_a d_b + d_b^2) / 12
+  double added_mass;      // Ca
+  double drag;            // Cd
+  bool axial_froude_krylov;
+  int member;             // index of the member it belongs to
+};
+
+// A face where the cross-section changes (member end or step): an annulus normal to the axis.
+struct Face {
+  Vector3 centre;         // m, body frame
+  Vector3 axis;           // unit member axis (A -> B), body frame
+  double area;            // m^2, pi/4 |d_before^2 - d_after^2|
+  // Axial added mass volume (m^3): CaEnd pi/12 |d_before^3 - d_after^3|, CaEnd times the difference of the
+  // hemisphere volumes on the two diameters (a thin disk's potential-flow added mass, rho D^3 / 3, is
+  // CaEnd = 4/pi on a free end).
+  double added_mass_volume;
+  double drag_area;       // m^2, CdEnd times area
+  int member;
+};
+
+struct MemberDiscretisation {
+  std::vector<Strip> strips;
+  std::vector<Face> faces;
+};
+
+// Checks a member's data; returns an empty string when valid, else what is wrong ("d[2] must be > 0").
+std::string validate(const Member& member);
+
+// Strips and faces of a member (assumed valid).
+MemberDiscretisation discretise(const Member& member, int member_index);
+
+// The member rotated about the body z axis by `heading` (rad): how a column is repeated around the platform.
+Member rotated_about_z(const Member& member, double heading);
+
+}  // namespace floatdyn

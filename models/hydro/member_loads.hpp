@@ -1,0 +1,156 @@
+// Hydrodynamic and hydrostatic loads on the platform's members, strip by strip (MODEL §2.1-2.5).
+//
+// Pressure accounting (MODEL §2.4), "closed element": every strip is a closed body cut at the
+// instantaneous incident-wave surface eta(x, y, t). With V_w its volume below eta, e its axis, u, u' the
+// undisturbed flow at the centre of the wetted part, r', r'' the strip's velocity and acceleration there,
+// and subscript n the part normal to e:
+//
+//   buoyancy        F_B  = rho g V_w e_z                                   at the wetted centroid
+//   Froude-Krylov   F_FK = rho V_w u'_n  +  rho V_w (u'.e) e               (second term: axial, "DynPre")
+//   added mass      F_A  = rho Ca V_w (u'_n - r''_n)
+//   drag            F_D  = 1/2 rho Cd D L_w |u_n - r'_n| (u_n - r'_n)
+//
+// Internal faces between strips cancel, so the axial Froude-Krylov sum over a member equals the dynamic
+// pressure on its end faces and steps (the p_b, p_t terms of the paper's Eq. 3 for a heave plate), and the
+// buoyancy plus the vertical Froude-Krylov load of a vertical column of draft d equals A [rho g d + p_d(-d)].
+// Faces (member ends and steps) add the axial added mass and drag of the end coefficients:
+//
+//   F_E = [rho CaEnd V_E ((u' - r'').e) + 1/2 rho CdEnd A_E |(u - r').e| (u - r').e] e,
+//
+// only while the face centre is below the surface. A strip crossing the surface contributes its waterplane's
+// own second moment: the centroid of a cylinder cut obliquely by a plane moves towards the low side, which is
+// the moment rho g (pi D^4 / 64) (e_up x e_z) about the wetted centre (e_up: the axis oriented upwards).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "models/hydro/member.hpp"
+#include "models/structure/body_load.hpp"
+#include "models/waves/sea_state.hpp"
+
+namespace floatdyn {
+
+// The parts of one strip's load, world frame (N): for reports and for the paper's force-component figures.
+template <class T>
+struct StripLoad {
+  Vec3<T> point;          // where the forces act: centre of the wetted part
+  T wetted_volume;        // m^3
+  Vec3<T> buoyancy;
+  Vec3<T> froude_krylov;  // normal and axial parts together
+  Vec3<T> added_mass;
+  Vec3<T> drag;
+  Vec3<T> waterplane_moment;  // N m, about `point`
+  Vec3<T> force() const { return buoyancy + froude_krylov + added_mass + drag; }
+};
+
+class MemberLoads : public BodyLoadFor<MemberLoads> {
+ public:
+  MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member> members);
+  std::string name() const override { return "hydrodynamics"; }
+
+  const std::vector<Member>& members() const { return members_; }
+  const std::vector<Strip>& strips() const { return strips_; }
+  const std::vector<Face>& faces() const { return faces_; }
+
+  template <class T>
+  Vec6<T> evaluate(double t, const BodyMotion<T>& m) const {
+    Vec6<T> Q = Vec6<T>::Zero();
+    for (const Strip& s : strips_) {
+      const auto load = strip_load(s, t, m);
+      if (!(value_of(load.wetted_volume) > 0.0)) continue;
+      Q += m.generalized_force(load.point, load.force());
+      Q += m.generalized_wrench(Vec3<T>::Zero(), load.waterplane_moment);
+    }
+    for (const Face& f : faces_) {
+      const PointMotion<T> p = m.point(f.centre);
+      if (!(value_of(p.position.z()) < value_of(sea_->elevation(p.position.x(), p.position.y(), t)))) continue;
+      Q += m.generalized_force(p.position, face_force(f, p, m.direction(f.axis), t));
+    }
+    return Q;
+  }
+
+  // The load on one strip at time t for the body motion m (zero volume when the strip is dry).
+  template <class T>
+  StripLoad<T> strip_load(const Strip& s, double t, const BodyMotion<T>& m) const {
+    using std::abs;
+    StripLoad<T> out;
+    out.wetted_volume = T(0.0);
+    const Vec3<T> a = m.point_position(s.end_a);
+    const Vec3<T> b = m.point_position(s.end_b);
+    const Vec3<T> mid = (a + b) / 2.0;
+    const T eta = sea_->elevation(mid.x(), mid.y(), t);
+    const T ha = a.z() - eta;  // height of each end above the surface
+    const T hb = b.z() - eta;
+    if (value_of(ha) >= 0.0 && value_of(hb) >= 0.0) return out;
+    T fraction(1.0);
+    Vec3<T> low = a, high = b;
+    if (value_of(ha) > value_of(hb)) std::swap(low, high);
+    const T h_low = value_of(ha) > value_of(hb) ? hb : ha;
+    const T h_high = value_of(ha) > value_of(hb) ? ha : hb;
+    const bool crosses = value_of(h_high) > 0.0;
+    if (crosses) {
+      fraction = -h_low / (h_high - h_low);
+      high = low + (high - low) * fraction;  // where the axis meets the surface
+    }
+    out.point = (low + high) / 2.0;
+    out.wetted_volume = s.volume * fraction;
+    const Vec3<T> e = m.direction(s.axis);
+    const T rho = T(sea_->rho());
+    const T V = out.wetted_volume;
+
+    const Vec3<T> rho_vec = out.point - m.position;
+    const Vec3<T> velocity = m.velocity + m.omega.cross(rho_vec);
+    const Vec3<T> acceleration = m.acceleration + m.alpha.cross(rho_vec) + m.omega.cross(m.omega.cross(rho_vec));
+    const FlowAt<T> flow = sea_->flow(out.point, t);
+    const auto normal = [&e](const Vec3<T>& w) -> Vec3<T> { return w - e * e.dot(w); };
+
+    const Vec3<T> du_n = normal(flow.acceleration);
+    out.buoyancy = Vec3<T>(T(0.0), T(0.0), rho * sea_->g() * V);
+    out.froude_krylov = rho * V * du_n;
+    if (s.axial_froude_krylov) out.froude_krylov += rho * V * e * e.dot(flow.acceleration);
+    out.added_mass = rho * s.added_mass * V * (du_n - normal(acceleration));
+    out.drag = 0.5 * rho * s.drag * s.diameter * s.length * fraction *
+               signed_square(normal(flow.velocity - velocity));
+    out.waterplane_moment = Vec3<T>::Zero();
+    if (crosses) {
+      const Vec3<T> e_up = value_of(e.z()) >= 0.0 ? e : Vec3<T>(-e);
+      const double second_moment = std::numbers::pi * std::pow(s.diameter, 4) / 64.0;
+      out.waterplane_moment = rho * (sea_->g() * second_moment) * e_up.cross(Vec3<T>(T(0.0), T(0.0), T(1.0)));
+    }
+    return out;
+  }
+
+  // Axial added mass and drag on a wetted face (N, world frame).
+  template <class T>
+  Vec3<T> face_force(const Face& f, const PointMotion<T>& p, const Vec3<T>& e, double t) const {
+    using std::abs;
+    const FlowAt<T> flow = sea_->flow(p.position, t);
+    const T rho = T(sea_->rho());
+    const T relative_velocity = e.dot(flow.velocity - p.velocity);
+    const T relative_acceleration = e.dot(flow.acceleration - p.acceleration);
+    const T axial = rho * f.added_mass_volume * relative_acceleration +
+                    0.5 * rho * f.drag_area * abs(relative_velocity) * relative_velocity;
+    return e * axial;
+  }
+
+  // Displaced volume below the surface at time t (m^3).
+  double submerged_volume(double t, const BodyMotion<double>& m) const;
+
+ private:
+  // |w| w, with the derivative's limit 0 at w = 0 (sqrt would give 0/0 there).
+  template <class T>
+  static Vec3<T> signed_square(const Vec3<T>& w) {
+    using std::sqrt;
+    const T n2 = w.squaredNorm();
+    if (!(value_of(n2) > 0.0)) return Vec3<T>::Zero();
+    return sqrt(n2) * w;
+  }
+
+  std::shared_ptr<const SeaState> sea_;
+  std::vector<Member> members_;
+  std::vector<Strip> strips_;
+  std::vector<Face> faces_;
+};
+
+}  // namespace floatdyn
