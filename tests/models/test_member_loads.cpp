@@ -1,0 +1,201 @@
+// Morison strip loads against closed forms (MODEL §7), the pressure accounting against the closed-form
+// pressure integral (MODEL §2.4), and the dual-number Jacobian against central differences.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "models/hydro/member_loads.hpp"
+#include "models/waves/dispersion.hpp"
+#include "tests/support/finite_difference.hpp"
+
+namespace floatdyn {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double g = 9.80665;
+
+Member cylinder(const std::string& name, Vector3 a, Vector3 b, double d, double ca, double cd, double dl) {
+  Member m;
+  m.name = name;
+  m.end_a = a;
+  m.end_b = b;
+  m.stations = {0.0, 1.0};
+  m.diameters = {d, d};
+  m.added_mass = {ca, ca};
+  m.drag = {cd, cd};
+  m.end_added_mass = {0.0, 0.0};
+  m.end_drag = {0.0, 0.0};
+  m.max_strip_length = dl;
+  return m;
+}
+
+std::shared_ptr<SeaState> sea(double depth, double rho, double height, double period, bool stretching) {
+  WaveSettings s;
+  s.depth = depth;
+  s.rho = rho;
+  s.g = g;
+  s.wheeler_stretching = stretching;
+  auto out = std::make_shared<SeaState>();
+  out->waves = WaveField::regular(s, height, period);
+  return out;
+}
+
+BodyMotion<double> at_rest() {
+  const Vector6 zero = Vector6::Zero();
+  return BodyMotion<double>::from_coordinates(zero, zero, zero);
+}
+
+// MODEL §7: fixed vertical cylinder from the seabed to the SWL, D 1, h 10, H 2, T 8, C_M 2, C_D 1, rho 1025.
+TEST(MemberLoads, FixedCylinderInertiaAndDragAmplitudes) {
+  const double D = 1.0, h = 10.0, H = 2.0, T = 8.0, rho = 1025.0;
+  const double w = 2 * pi / T, k = wave_number(w, h, g);
+  EXPECT_NEAR(k, 0.088641, 5e-7);
+  const MemberLoads loads(sea(h, rho, H, T, false), {cylinder("pile", {0, 0, -h}, {0, 0, 0}, D, 1.0, 1.0, 0.02)});
+  const double F_I = rho * 2.0 * pi * D * D / 4 * g * H / 2 * std::tanh(k * h);
+  const double F_D = 0.5 * rho * 1.0 * D * std::pow(w * H / 2, 2) * (2 * k * h + std::sinh(2 * k * h)) /
+                     (4 * k * std::pow(std::sinh(k * h), 2));
+  EXPECT_NEAR(F_I, 11204.4, 0.1);
+  EXPECT_NEAR(F_D, 4071.3, 0.1);
+  // eta = a cos(w t) at x = 0: the crest (t = 0) has the largest velocity and no acceleration; three
+  // quarters of a period later the acceleration du/dt = w^2 a sin(-w t) ... is largest and the velocity zero.
+  const double drag_peak = loads.generalized_force(0.0, at_rest())[0];
+  const double inertia_peak = loads.generalized_force(3 * T / 4, at_rest())[0];
+  EXPECT_NEAR(drag_peak / F_D, 1.0, 2e-4);
+  EXPECT_NEAR(inertia_peak / F_I, 1.0, 2e-4);
+}
+
+// Airy dynamic pressure at depth z (Pa) for eta = a cos(w t) at x = 0.
+double airy_pressure(double rho, double a, double k, double h, double z, double w, double t) {
+  return rho * g * a * std::cosh(k * (z + h)) / std::cosh(k * h) * std::cos(w * t);
+}
+
+struct ColumnCase {
+  const char* name;
+  bool heave_plate;
+  double height;  // wave height, m
+  bool stretching;
+  double tolerance;  // relative to the compared quantity
+  bool dynamic_only;
+};
+
+class PressureConsistency : public ::testing::TestWithParam<ColumnCase> {};
+
+// A fixed vertical column, draft 20 m, in Airy waves: buoyancy plus axial Froude-Krylov equals the
+// closed-form pressure integral over the wetted faces: A [rho g d + p_d(-d)] for a plain column, and
+// A_h [rho g d + p_d(-d)] - (A_h - A_c) [rho g d_p + p_d(-d_p)] with a heave plate of top depth d_p.
+TEST_P(PressureConsistency, VerticalForceEqualsThePressureIntegral) {
+  const ColumnCase c = GetParam();
+  const double rho = 1025.0, h = 200.0, T = 10.0, d = 20.0, dp = 14.0, Dc = 12.0, Dh = 24.0;
+  const double w = 2 * pi / T, k = wave_number(w, h, g), a = c.height / 2;
+  Member m = cylinder("column", {0, 0, -d}, {0, 0, 10}, Dc, 1.0, 0.6, 0.5);
+  if (c.heave_plate) {
+    m.stations = {0.0, d - dp, d - dp, d + 10};
+    m.diameters = {Dh, Dh, Dc, Dc};
+    m.added_mass.assign(4, 1.0);
+    m.drag.assign(4, 0.6);
+    m.end_added_mass.assign(4, 0.0);
+    m.end_drag.assign(4, 0.0);
+  }
+  const MemberLoads loads(sea(h, rho, c.height, T, c.stretching), {m});
+  const double Ac = pi * Dc * Dc / 4, Ah = pi * Dh * Dh / 4;
+  double largest = 0.0, worst = 0.0;
+  for (int i = 0; i < 16; ++i) {
+    const double t = T * i / 16.0;
+    double expected = 0.0, face_terms = 0.0;
+    if (c.heave_plate) {
+      const double bottom = Ah * (rho * g * d + airy_pressure(rho, a, k, h, -d, w, t));
+      const double annulus = (Ah - Ac) * (rho * g * dp + airy_pressure(rho, a, k, h, -dp, w, t));
+      expected = bottom - annulus;
+      face_terms = c.dynamic_only ? Ah * std::abs(airy_pressure(rho, a, k, h, -d, w, t)) +
+                                        (Ah - Ac) * std::abs(airy_pressure(rho, a, k, h, -dp, w, t))
+                                  : std::abs(expected);
+    } else {
+      expected = Ac * (rho * g * d + airy_pressure(rho, a, k, h, -d, w, t));
+      face_terms = c.dynamic_only ? Ac * std::abs(airy_pressure(rho, a, k, h, -d, w, t)) : std::abs(expected);
+    }
+    const double ours = loads.generalized_force(t, at_rest())[2];
+    largest = std::max(largest, face_terms);
+    worst = std::max(worst, std::abs(ours - expected));
+  }
+  EXPECT_LT(worst / largest, c.tolerance) << c.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Columns, PressureConsistency,
+    ::testing::Values(
+        // The total force, in the wave height of the OC4 case, to 0.5 %.
+        ColumnCase{"plain, H 3 m, total", false, 3.0, true, 5e-3, false},
+        ColumnCase{"heave plate, H 3 m, total", true, 3.0, true, 5e-3, false},
+        // The wave-induced part alone, to 0.5 % of the amplitude of the dynamic face pressures, in waves small
+        // enough for the second-order terms (ka ~ 0.004 with stretching; the constant extrapolation above
+        // the SWL without it adds rho A eta w'(0), so a smaller wave there) to stay below that. A double-counted
+        // or missing pressure term would be off by ~100 %.
+        ColumnCase{"plain, H 0.2 m, dynamic part", false, 0.2, true, 5e-3, true},
+        ColumnCase{"heave plate, H 0.2 m, dynamic part", true, 0.2, true, 5e-3, true},
+        ColumnCase{"heave plate, H 0.05 m, dynamic part, no stretching", true, 0.05, false, 5e-3, true}),
+    [](const auto& info) { return "case" + std::to_string(info.index); });
+
+TEST(MemberLoads, ColumnInStillWaterDisplacesItsVolume) {
+  auto still = std::make_shared<SeaState>();
+  WaveSettings s;
+  s.depth = 200.0;
+  still->waves = WaveField(s, {});
+  Member m = cylinder("column", {0, 0, -20}, {0, 0, 10}, 12.0, 1.0, 0.6, 0.7);
+  const MemberLoads loads(still, {m});
+  EXPECT_NEAR(loads.submerged_volume(0.0, at_rest()), pi * 36.0 * 20.0, 1e-9);
+  // Tilted by 10 deg about y: the volume below the SWL of the obliquely cut cylinder is A times the axial
+  // length to where the axis meets the waterline, and the pitch moment about that point is the buoyancy's
+  // arm plus the waterplane's own -rho g (pi D^4 / 64) sin(theta).
+  Vector6 q = Vector6::Zero();
+  q[4] = 10.0 * pi / 180.0;
+  const BodyMotion<double> tilted = BodyMotion<double>::from_coordinates(q, Vector6::Zero(), Vector6::Zero());
+  const double axial = 20.0;  // the axis meets the SWL at the origin, the pivot
+  EXPECT_NEAR(loads.submerged_volume(0.0, tilted), pi * 36.0 * axial, 1e-6);
+  const Vector6 Q = loads.generalized_force(0.0, tilted);
+  const double V = pi * 36.0 * axial, rho = 1025.0;
+  // Centroid of the wetted volume about the origin: along the axis at -axial/2, shifted towards the low side
+  // by I tan(theta) / V; the buoyancy moment about y is -rho g V x_centroid.
+  const double x_axis = -axial / 2 * std::sin(q[4]);
+  const double I = pi * std::pow(12.0, 4) / 64;
+  const double x_shift = I * std::tan(q[4]) / V * std::cos(q[4]);
+  const double expected_moment = -rho * g * V * (x_axis + x_shift);
+  EXPECT_NEAR(Q[4] / expected_moment, 1.0, 1e-3);
+}
+
+// The exact Jacobian of all strip and face terms, moving body in waves, against central differences.
+TEST(MemberLoads, DualJacobianMatchesFiniteDifferences) {
+  Member plate = cylinder("column", {10, 0, -20}, {10, 0, 12}, 12.0, 1.0, 0.6, 1.3);
+  plate.stations = {0, 6, 6, 32};
+  plate.diameters = {24, 24, 12, 12};
+  plate.added_mass = {1.0, 1.0, 0.9, 0.8};
+  plate.drag = {0.7, 0.7, 0.6, 0.6};
+  plate.end_added_mass = {1.27, 0.3, 0.0, 0.0};
+  plate.end_drag = {9.6, 2.0, 0.0, 0.0};
+  const Member brace = cylinder("brace", {3, 1, -16.2}, {22, 4, 9.1}, 1.6, 1.0, 0.63, 0.9);
+  const Member pontoon = cylinder("pontoon", {-14, -13, -17}, {-14, 13, -17}, 1.6, 1.0, 0.63, 0.8);
+  auto s = sea(200.0, 1025.0, 3.0, 9.0, true);
+  s->current = Current::uniform(0.4, 0.3);
+  const MemberLoads loads(s, {plate, brace, pontoon});
+  Vector6 q, v, a;
+  q << 1.3, -0.4, 0.35, 0.03, -0.05, 0.1;
+  v << 0.4, 0.2, -0.3, 0.01, -0.02, 0.03;
+  a << -0.2, 0.1, 0.15, -0.004, 0.006, 0.002;
+  const double t = 13.7;
+  for (int which = 0; which < 3; ++which) {
+    Vec6<BodyDual> qd = q.cast<BodyDual>(), vd = v.cast<BodyDual>(), ad = a.cast<BodyDual>();
+    for (int j = 0; j < 6; ++j) (which == 0 ? qd : which == 1 ? vd : ad)[j].d[j] = 1.0;
+    const Vec6<BodyDual> Qd = loads.generalized_force(t, BodyMotion<BodyDual>::from_coordinates(qd, vd, ad));
+    Eigen::MatrixXd J(6, 6);
+    for (int i = 0; i < 6; ++i) J.row(i) = Qd[i].d.transpose();
+    const auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      Vector6 qq = q, vv = v, aa = a;
+      (which == 0 ? qq : which == 1 ? vv : aa) = x;
+      return loads.generalized_force(t, BodyMotion<double>::from_coordinates(qq, vv, aa));
+    };
+    const Vector6 x = which == 0 ? q : which == 1 ? v : a;
+    EXPECT_LT(testing::relative_difference(J, testing::central_difference(f, x, 1e-7)), 1e-6) << "block " << which;
+  }
+}
+
+}  // namespace
+}  // namespace floatdyn
