@@ -1,0 +1,276 @@
+#include "integrators/newmark.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace floatdyn {
+
+namespace {
+
+// Adds the wall time of a scope to a counter, also when the scope is left by an exception.
+class WallClock {
+ public:
+  explicit WallClock(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~WallClock() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  WallClock(const WallClock&) = delete;
+  WallClock& operator=(const WallClock&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::string seconds(double t) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.10g s", t);
+  return text;
+}
+
+void require(bool condition, const char* setting, const char* rule, double value) {
+  if (condition) return;
+  char text[200];
+  std::snprintf(text, sizeof text, "NewmarkSettings: %s %s (got %.10g)", setting, rule, value);
+  throw std::invalid_argument(text);
+}
+
+NewtonSettings newton_settings(const NewmarkSettings& s) {
+  return {s.newton_tolerance, s.max_newton_iterations, s.jacobian_update_interval};
+}
+
+// Advice on what a user can change, for the failures of a time step that a setting may cure.
+std::string hint(const NewtonReport& report) {
+  switch (report.outcome) {
+    case NewtonOutcome::not_converged:
+    case NewtonOutcome::non_finite_correction:
+      return "; try a smaller simulation.dt or a looser newton_tolerance";
+    case NewtonOutcome::recoverable:
+      return "; the step was halved as often as max_step_halvings allows";
+    default:
+      return {};
+  }
+}
+
+}  // namespace
+
+NewmarkSettings NewmarkSettings::hht(double alpha, double step) {
+  NewmarkSettings s;
+  s.step = step;
+  s.alpha = alpha;
+  s.gamma = 0.5 - alpha;
+  s.beta = 0.25 * (1.0 - alpha) * (1.0 - alpha);
+  return s;
+}
+
+void NewmarkSettings::validate() const {
+  require(alpha >= -1.0 / 3.0 - 1e-12 && alpha <= 0.0, "alpha", "must be in [-1/3, 0]", alpha);
+  require(step > 0.0 && std::isfinite(step), "step", "must be positive and finite", step);
+  require(beta > 0.0 && std::isfinite(beta), "beta", "must be positive and finite", beta);
+  require(gamma >= 0.5 && std::isfinite(gamma), "gamma", "must be at least 1/2", gamma);
+  require(newton_tolerance > 0.0 && std::isfinite(newton_tolerance), "newton_tolerance",
+          "must be positive and finite", newton_tolerance);
+  require(max_newton_iterations >= 1, "max_newton_iterations", "must be at least 1", max_newton_iterations);
+  require(jacobian_update_interval >= 1, "jacobian_update_interval", "must be at least 1",
+          jacobian_update_interval);
+  require(max_step_halvings >= 0, "max_step_halvings", "must not be negative", max_step_halvings);
+}
+
+// The residual of one step as a function of q1, with v1 and a1 tied to q1 by the Newmark relations
+// (d a1 / d q1 = 1 / (beta h^2), d v1 / d q1 = gamma / (beta h)), evaluated at the HHT instant.
+class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
+ public:
+  StepSystem(SecondOrderProblem& problem, const NewmarkSettings& settings, const Eigen::VectorXd& q0,
+             const Eigen::VectorXd& v0, const Eigen::VectorXd& a0, Eigen::VectorXd& q1, Eigen::VectorXd& v1,
+             Eigen::VectorXd& a1)
+      : problem_(problem),
+        beta_(settings.beta),
+        gamma_(settings.gamma),
+        alpha_(settings.alpha),
+        q0_(q0),
+        v0_(v0),
+        a0_(a0),
+        q1_(q1),
+        v1_(v1),
+        a1_(a1),
+        q_alpha_(q0.size()),
+        v_alpha_(q0.size()) {}
+
+  // Constant-acceleration predictor a1 = a0: q1 = q0 + h v0 + h^2 a0 / 2, v1 = v0 + h a0.
+  void predict(double t_start, double h) {
+    t_start_ = t_start;
+    h_ = h;
+    a1_ = a0_;
+    v1_ = v0_ + h * a0_;
+    q1_ = q0_ + h * v0_ + (0.5 * h * h) * a0_;
+  }
+
+  // R(t0 + (1 + alpha) h, (1 + alpha) q1 - alpha q0, (1 + alpha) v1 - alpha v0, a1).
+  Status residual(Eigen::VectorXd& r) override {
+    update_alpha_state();
+    return problem_.residual(t_alpha(), q_alpha_, v_alpha_, a1_, r);
+  }
+
+  // dR/dq1 = (1 + alpha) dR/dq + (1 + alpha) gamma / (beta h) dR/dv + 1 / (beta h^2) dR/da.
+  Status jacobian(SparseMatrix& J) override {
+    update_alpha_state();
+    const double c_q = 1.0 + alpha_;
+    const double c_v = (1.0 + alpha_) * gamma_ / (beta_ * h_);
+    const double c_a = 1.0 / (beta_ * h_ * h_);
+    return problem_.jacobian(t_alpha(), q_alpha_, v_alpha_, a1_, c_q, c_v, c_a, J);
+  }
+
+  void correct(const Eigen::VectorXd& dq) override {
+    q1_ += dq;
+    v1_ += (gamma_ / (beta_ * h_)) * dq;
+    a1_ += (1.0 / (beta_ * h_ * h_)) * dq;
+  }
+
+  const Eigen::VectorXd& unknowns() const override { return q1_; }
+  std::string coordinate_name(Index i) const override { return problem_.coordinate_name(static_cast<int>(i)); }
+  std::string last_error() const override { return problem_.last_error(); }
+
+ private:
+  double t_alpha() const { return t_start_ + (1.0 + alpha_) * h_; }
+  void update_alpha_state() {
+    q_alpha_ = (1.0 + alpha_) * q1_ - alpha_ * q0_;
+    v_alpha_ = (1.0 + alpha_) * v1_ - alpha_ * v0_;
+  }
+
+  SecondOrderProblem& problem_;
+  double beta_, gamma_, alpha_;
+  double t_start_ = 0.0, h_ = 0.0;
+  const Eigen::VectorXd &q0_, &v0_, &a0_;
+  Eigen::VectorXd &q1_, &v1_, &a1_;
+  Eigen::VectorXd q_alpha_, v_alpha_;
+};
+
+// R(t0, q0, v0, a) = 0 for a: Newton with c_q = c_v = 0, c_a = 1 (one linear solve if R is linear in a).
+class NewmarkIntegrator::InitialAccelerationSystem final : public NonlinearSystem {
+ public:
+  InitialAccelerationSystem(SecondOrderProblem& problem, double t, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& v, Eigen::VectorXd& a)
+      : problem_(problem), t_(t), q_(q), v_(v), a_(a) {}
+
+  Status residual(Eigen::VectorXd& r) override { return problem_.residual(t_, q_, v_, a_, r); }
+  Status jacobian(SparseMatrix& J) override { return problem_.jacobian(t_, q_, v_, a_, 0.0, 0.0, 1.0, J); }
+  void correct(const Eigen::VectorXd& da) override { a_ += da; }
+  const Eigen::VectorXd& unknowns() const override { return a_; }
+  std::string coordinate_name(Index i) const override { return problem_.coordinate_name(static_cast<int>(i)); }
+  std::string last_error() const override { return problem_.last_error(); }
+
+ private:
+  SecondOrderProblem& problem_;
+  double t_;
+  const Eigen::VectorXd &q_, &v_;
+  Eigen::VectorXd& a_;
+};
+
+NewmarkIntegrator::NewmarkIntegrator(SecondOrderProblem& problem, const NewmarkSettings& settings)
+    : problem_(problem), settings_(settings) {
+  settings_.validate();
+}
+
+NewmarkIntegrator::~NewmarkIntegrator() = default;
+
+std::string NewmarkIntegrator::name() const { return settings_.alpha == 0.0 ? "Newmark" : "HHT-alpha"; }
+
+void NewmarkIntegrator::initialise(double t0, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
+  WallClock clock(statistics_.wall_time);
+  const Index n = problem_.size();
+  if (q0.size() != n || v0.size() != n || problem_.pattern().size() != n)
+    throw std::invalid_argument(name() + ": q0, v0 and the pattern must have the problem's size " +
+                                std::to_string(n));
+  if (!std::isfinite(t0)) throw std::invalid_argument(name() + ": t0 must be finite");
+  initialised_ = false;
+  if (!newton_ || q_.size() != n) {
+    newton_ = std::make_unique<NewtonSolver>(problem_.pattern(), newton_settings(settings_));
+    q1_.setZero(n);
+    v1_.setZero(n);
+    a1_.setZero(n);
+    q_.resize(n);
+    v_.resize(n);
+    a_.resize(n);
+    step_system_ = std::make_unique<StepSystem>(problem_, settings_, q_, v_, a_, q1_, v1_, a1_);
+  }
+  q_ = q0;
+  v_ = v0;
+  a_.setZero();
+  t0_ = t0;
+  t_ = t0;
+  step_count_ = 0;
+
+  newton_->invalidate_jacobian();
+  InitialAccelerationSystem system(problem_, t0, q_, v_, a_);
+  const NewtonReport report = newton_->solve(system, statistics_);
+  newton_->invalidate_jacobian();
+  jacobian_h_ = 0.0;
+  if (!report.converged())
+    throw IntegrationError(name() + ": initial acceleration from equilibrium: " +
+                               describe_failure(report, system, "at t = " + seconds(t0)),
+                           t0);
+  initialised_ = true;
+}
+
+void NewmarkIntegrator::advance_to(double t_out) {
+  if (!initialised_) throw std::logic_error(name() + ": advance_to before a successful initialise");
+  WallClock clock(statistics_.wall_time);
+  const double h = settings_.step;
+  const double steps = (t_out - t0_) / h;
+  const double target = std::round(steps);
+  if (!std::isfinite(steps) || std::abs(steps - target) > 1e-9) {
+    char text[240];
+    std::snprintf(text, sizeof text, "%s: t_out = %.17g s is not a multiple of the step h = %.10g s from t0 = %.10g s",
+                  name().c_str(), t_out, h, t0_);
+    throw std::invalid_argument(text);
+  }
+  if (target < static_cast<double>(step_count_))
+    throw std::invalid_argument(name() + ": t_out = " + seconds(t_out) + " is before the current time " +
+                                seconds(t_));
+  const long last = static_cast<long>(target);
+  while (step_count_ < last) {
+    take_step(t_, h, 0);
+    ++step_count_;
+    t_ = t0_ + static_cast<double>(step_count_) * h;
+  }
+}
+
+void NewmarkIntegrator::take_step(double t_start, double h, int depth) {
+  const NewtonReport report = try_step(t_start, h);
+  if (report.converged()) {
+    accept_step();
+    t_ = t_start + h;
+    return;
+  }
+  if (report.outcome == NewtonOutcome::recoverable && depth < settings_.max_step_halvings) {
+    take_step(t_start, 0.5 * h, depth + 1);
+    take_step(t_start + 0.5 * h, 0.5 * h, depth + 1);
+    return;
+  }
+  const double t_end = t_start + h;
+  throw IntegrationError(
+      name() + ": " + describe_failure(report, *step_system_, "at t = " + seconds(t_end)) + hint(report), t_end);
+}
+
+NewtonReport NewmarkIntegrator::try_step(double t_start, double h) {
+  if (h != jacobian_h_) {
+    newton_->invalidate_jacobian();
+    jacobian_h_ = h;
+  }
+  step_system_->predict(t_start, h);
+  NewtonReport report = newton_->solve(*step_system_, statistics_);
+  if (!report.converged() && report.jacobian_reused && report.outcome != NewtonOutcome::fatal) {
+    step_system_->predict(t_start, h);  // again, with a fresh Jacobian (the failed solve dropped the old one)
+    report = newton_->solve(*step_system_, statistics_);
+  }
+  return report;
+}
+
+void NewmarkIntegrator::accept_step() {
+  q_.swap(q1_);
+  v_.swap(v1_);
+  a_.swap(a1_);
+  ++statistics_.steps;
+}
+
+}  // namespace floatdyn

@@ -1,0 +1,200 @@
+#include "integrators/newton_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace floatdyn {
+
+namespace {
+
+std::string format_number(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+// ", worst platform.heave (R = 3.1e+05)"
+std::string worst_entry(const NewtonReport& report, const NonlinearSystem& system,
+                        const char* lead = ", worst ") {
+  if (report.worst < 0) return {};
+  return lead + system.coordinate_name(report.worst) + " (R = " + format_number("%.3g", report.worst_residual) +
+         ")";
+}
+
+// Numeric factorisations KLU has made so far (fresh, refactored, and fresh after a rejected refactor).
+long numeric_factorizations(const KluSolver& klu) {
+  return klu.fresh_factorizations() + klu.refactorizations() + klu.refactor_fallbacks();
+}
+
+}  // namespace
+
+void validate(const NewtonSettings& settings) {
+  if (!(settings.tolerance > 0.0) || !std::isfinite(settings.tolerance))
+    throw std::invalid_argument("NewtonSettings: tolerance must be positive and finite");
+  if (settings.max_iterations < 1) throw std::invalid_argument("NewtonSettings: max_iterations must be at least 1");
+  if (settings.jacobian_update_interval < 1)
+    throw std::invalid_argument("NewtonSettings: jacobian_update_interval must be at least 1");
+}
+
+NewtonSolver::NewtonSolver(const SparsePattern& pattern, const NewtonSettings& settings)
+    : settings_(settings),
+      J_(pattern.make_matrix()),
+      klu_(pattern),
+      r_(Eigen::VectorXd::Zero(pattern.size())),
+      dx_(Eigen::VectorXd::Zero(pattern.size())) {
+  validate(settings_);
+}
+
+bool NewtonSolver::jacobian_due() const {
+  return !jacobian_current_ || iterations_since_jacobian_ >= settings_.jacobian_update_interval;
+}
+
+bool NewtonSolver::evaluate_residual(NonlinearSystem& system, SolverStatistics& statistics,
+                                     NewtonReport& report) {
+  const Status status = system.residual(r_);
+  ++statistics.residual_evaluations;
+  if (status != Status::ok) {
+    report.outcome = status == Status::recoverable ? NewtonOutcome::recoverable : NewtonOutcome::fatal;
+    report.detail = system.last_error();
+    return false;
+  }
+  report.residual_norm = 0.0;
+  for (Index i = 0; i < r_.size(); ++i) {
+    if (!std::isfinite(r_[i])) {
+      report.outcome = NewtonOutcome::non_finite_residual;
+      report.residual_norm = std::abs(r_[i]);
+      report.worst = i;
+      report.worst_residual = r_[i];
+      return false;
+    }
+    if (std::abs(r_[i]) > report.residual_norm || report.worst < 0) {
+      report.residual_norm = std::abs(r_[i]);
+      report.worst = i;
+      report.worst_residual = r_[i];
+    }
+  }
+  return true;
+}
+
+bool NewtonSolver::refresh_jacobian(NonlinearSystem& system, SolverStatistics& statistics,
+                                    NewtonReport& report) {
+  std::fill(J_.valuePtr(), J_.valuePtr() + J_.nonZeros(), 0.0);
+  const Status status = system.jacobian(J_);
+  ++statistics.jacobian_evaluations;
+  if (status != Status::ok) {
+    report.outcome = status == Status::recoverable ? NewtonOutcome::recoverable : NewtonOutcome::fatal;
+    report.detail = system.last_error();
+    return false;
+  }
+  for (Index column = 0; column < J_.outerSize(); ++column)
+    for (SparseMatrix::InnerIterator it(J_, column); it; ++it)
+      if (!std::isfinite(it.value())) {
+        report.outcome = NewtonOutcome::non_finite_jacobian;
+        report.worst = column;
+        report.detail = "dR(" + system.coordinate_name(it.row()) + ")/d(" + system.coordinate_name(column) +
+                        ") = " + format_number("%g", it.value());
+        return false;
+      }
+  const long before = numeric_factorizations(klu_);
+  try {
+    klu_.factor(J_);
+  } catch (const SingularMatrixError& e) {
+    statistics.factorizations += numeric_factorizations(klu_) - before + 1;  // + the failed attempt
+    report.outcome = NewtonOutcome::singular_matrix;
+    report.detail = e.what();
+    if (e.column() >= 0) report.detail += ", which is " + system.coordinate_name(e.column());
+    return false;
+  }
+  statistics.factorizations += numeric_factorizations(klu_) - before;
+  jacobian_current_ = true;
+  iterations_since_jacobian_ = 0;
+  return true;
+}
+
+bool NewtonSolver::correction_small(const Eigen::VectorXd& x) const {
+  for (Index i = 0; i < dx_.size(); ++i)
+    if (!(std::abs(dx_[i]) <= settings_.tolerance * (1.0 + std::abs(x[i])))) return false;
+  return true;
+}
+
+bool NewtonSolver::iterate(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report) {
+  ++statistics.newton_iterations;
+  if (!evaluate_residual(system, statistics, report)) return false;
+  if (jacobian_due() && !refresh_jacobian(system, statistics, report)) return false;
+  dx_ = -r_;
+  klu_.solve(dx_);
+  ++statistics.linear_solves;
+  ++iterations_since_jacobian_;
+  if (!dx_.allFinite()) {
+    report.outcome = NewtonOutcome::non_finite_correction;
+    return false;
+  }
+  system.correct(dx_);
+  return true;
+}
+
+NewtonReport NewtonSolver::solve(NonlinearSystem& system, SolverStatistics& statistics) {
+  NewtonReport report;
+  report.jacobian_reused = !jacobian_due();
+  report.outcome = NewtonOutcome::not_converged;
+  for (int k = 1; k <= settings_.max_iterations; ++k) {
+    report.iterations = k;
+    if (!iterate(system, statistics, report)) break;
+    if (correction_small(system.unknowns())) {
+      report.outcome = NewtonOutcome::converged;
+      return report;
+    }
+  }
+  ++statistics.newton_failures;
+  jacobian_current_ = false;
+  return report;
+}
+
+NewtonReport solve_newton(NonlinearSystem& system, const SparsePattern& pattern, const NewtonSettings& settings,
+                          SolverStatistics* statistics) {
+  SolverStatistics local;
+  NewtonSolver solver(pattern, settings);
+  return solver.solve(system, statistics ? *statistics : local);
+}
+
+std::string describe_failure(const NewtonReport& report, const NonlinearSystem& system,
+                             const std::string& where) {
+  const std::string norm = "|R| = " + format_number("%.3g", report.residual_norm);
+  const std::string iteration = std::to_string(report.iterations);
+  std::string text;
+  switch (report.outcome) {
+    case NewtonOutcome::converged:
+      text = "Newton converged " + where + " after " + iteration + " iterations";
+      break;
+    case NewtonOutcome::not_converged:
+      text = "Newton did not converge " + where + " after " + iteration + " iterations: " + norm +
+             worst_entry(report, system);
+      break;
+    case NewtonOutcome::non_finite_residual:
+      text = "the residual is not finite " + where + " (Newton iteration " + iteration + ")" +
+             worst_entry(report, system, " in ");
+      break;
+    case NewtonOutcome::non_finite_jacobian:
+      text = "the Jacobian is not finite " + where;
+      break;
+    case NewtonOutcome::non_finite_correction:
+      text = "the Newton correction is not finite " + where + " (iteration " + iteration + "): " + norm +
+             worst_entry(report, system);
+      break;
+    case NewtonOutcome::singular_matrix:
+      text = "the iteration matrix is singular " + where;
+      break;
+    case NewtonOutcome::recoverable:
+      text = "the problem could not be evaluated " + where + " (recoverable failure)";
+      break;
+    case NewtonOutcome::fatal:
+      text = "the problem failed " + where;
+      break;
+  }
+  if (!report.detail.empty()) text += ": " + report.detail;
+  return text;
+}
+
+}  // namespace floatdyn

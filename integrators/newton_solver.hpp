@@ -1,0 +1,105 @@
+// Newton-Raphson on a sparse nonlinear system F(x) = 0 with the iteration matrix factorised by KLU.
+//
+// Each iteration solves J dx = -F(x) and corrects x <- x + dx; it has converged when the correction is
+// small in the weighted max-norm |dx_i| <= tol (1 + |x_i|) and the residual it came from was finite.
+// J is evaluated afresh every jacobian_update_interval iterations (1 = full Newton); a J may be kept
+// from one solve to the next (modified Newton) until invalidate_jacobian() says it no longer applies.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "integrators/klu_solver.hpp"
+#include "integrators/problem.hpp"
+#include "integrators/sparse_pattern.hpp"
+#include "integrators/time_integrator.hpp"
+
+namespace floatdyn {
+
+// F(x) = 0 as Newton sees it. The system owns its iterate x (and whatever depends on it).
+class NonlinearSystem {
+ public:
+  virtual ~NonlinearSystem() = default;
+  // r = F(x) at the current iterate.
+  virtual Status residual(Eigen::VectorXd& r) = 0;
+  // J = dF/dx at the current iterate; J arrives with the pattern's structure and zero values.
+  virtual Status jacobian(SparseMatrix& J) = 0;
+  // x <- x + dx.
+  virtual void correct(const Eigen::VectorXd& dx) = 0;
+  // The current iterate x, which scales the convergence test.
+  virtual const Eigen::VectorXd& unknowns() const = 0;
+  virtual std::string coordinate_name(Index i) const { return "x[" + std::to_string(i) + "]"; }
+  virtual std::string last_error() const { return {}; }
+};
+
+struct NewtonSettings {
+  double tolerance = 1e-10;          // |dx_i| <= tolerance (1 + |x_i|)
+  int max_iterations = 25;
+  int jacobian_update_interval = 1;  // evaluate J every this many iterations; 1 = full Newton
+};
+// Throws std::invalid_argument naming the offending setting.
+void validate(const NewtonSettings& settings);
+
+enum class NewtonOutcome {
+  converged,
+  not_converged,        // max_iterations reached
+  non_finite_residual,  // F(x) has a NaN or an infinity
+  non_finite_jacobian,  // J has a NaN or an infinity
+  non_finite_correction,
+  singular_matrix,
+  recoverable,          // the system said so (retry with a smaller step)
+  fatal,                // the system said so
+};
+
+struct NewtonReport {
+  NewtonOutcome outcome = NewtonOutcome::not_converged;
+  int iterations = 0;
+  double residual_norm = 0.0;   // max |F_i| of the last residual evaluated
+  Index worst = -1;             // row of the largest (or first non-finite) |F_i|, or J's column at fault
+  double worst_residual = 0.0;  // F_worst
+  bool jacobian_reused = false; // the first iteration used a J kept from an earlier solve
+  std::string detail;           // the linear solver's message or the system's last_error()
+  bool converged() const { return outcome == NewtonOutcome::converged; }
+};
+
+class NewtonSolver {
+ public:
+  // Analyses the pattern once; validates the settings.
+  NewtonSolver(const SparsePattern& pattern, const NewtonSettings& settings);
+
+  // Iterates on the system from its current iterate. Adds to the counters in statistics
+  // (residual/jacobian evaluations, linear solves, factorisations, Newton iterations, failures).
+  // Allocates nothing unless it fails.
+  NewtonReport solve(NonlinearSystem& system, SolverStatistics& statistics);
+
+  // The kept J no longer matches the system (other coefficients, another system): evaluate it afresh.
+  void invalidate_jacobian() { jacobian_current_ = false; }
+  const NewtonSettings& settings() const { return settings_; }
+
+ private:
+  bool jacobian_due() const;
+  bool evaluate_residual(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
+  bool refresh_jacobian(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
+  // One correction x <- x - J^-1 F(x); false (with report.outcome set) if it could not be made.
+  bool iterate(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
+  bool correction_small(const Eigen::VectorXd& x) const;
+
+  NewtonSettings settings_;
+  SparseMatrix J_;
+  KluSolver klu_;
+  Eigen::VectorXd r_;
+  Eigen::VectorXd dx_;
+  bool jacobian_current_ = false;
+  int iterations_since_jacobian_ = 0;
+};
+
+// One Newton solve with a solver of its own (a static equilibrium, say). statistics may be null.
+NewtonReport solve_newton(NonlinearSystem& system, const SparsePattern& pattern, const NewtonSettings& settings,
+                          SolverStatistics* statistics = nullptr);
+
+// A sentence on why a solve failed, e.g. "Newton did not converge at t = 1.5 s after 25 iterations:
+// |R| = 3.2e+05, worst platform.heave (R = 3.1e+05)"; where is inserted after the verb ("at t = 1.5 s").
+std::string describe_failure(const NewtonReport& report, const NonlinearSystem& system, const std::string& where);
+
+}  // namespace floatdyn

@@ -1,0 +1,643 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "analytic_problems.hpp"
+#include "integrators/newmark.hpp"
+#include "integrators/newton_solver.hpp"
+
+namespace floatdyn {
+namespace {
+
+using analytic::DampedOscillator;
+using analytic::DuffingOscillator;
+using analytic::StiffTwoDof;
+using analytic::UndampedOscillator;
+
+constexpr double pi = 3.14159265358979323846;
+
+Eigen::VectorXd vector_of(std::initializer_list<double> values) {
+  Eigen::VectorXd x(static_cast<Index>(values.size()));
+  Index i = 0;
+  for (double value : values) x[i++] = value;
+  return x;
+}
+
+NewmarkSettings newmark(double step, double beta = 0.25, double gamma = 0.5) {
+  NewmarkSettings s;
+  s.step = step;
+  s.beta = beta;
+  s.gamma = gamma;
+  return s;
+}
+
+NewmarkSettings with_step(NewmarkSettings s, double step) {
+  s.step = step;
+  return s;
+}
+
+struct State {
+  Eigen::VectorXd q;
+  Eigen::VectorXd v;
+};
+
+State run(SecondOrderProblem& problem, const NewmarkSettings& settings, const Eigen::VectorXd& q0,
+          const Eigen::VectorXd& v0, double t_end) {
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, q0, v0);
+  integrator.advance_to(t_end);
+  return {integrator.q(), integrator.v()};
+}
+
+// log2 of the ratios of successive errors under step halving.
+std::vector<double> observed_orders(const std::vector<double>& errors) {
+  std::vector<double> orders;
+  for (size_t i = 0; i + 1 < errors.size(); ++i) orders.push_back(std::log2(errors[i] / errors[i + 1]));
+  return orders;
+}
+
+void print_orders(const std::string& what, const std::vector<double>& errors) {
+  std::printf("[ orders   ] %-44s", what.c_str());
+  for (double p : observed_orders(errors)) std::printf(" %.4f", p);
+  std::printf("   (errors %.3e .. %.3e)\n", errors.front(), errors.back());
+}
+
+// Error at t_end of a 1-DOF linear oscillator against its closed form, in the state norm
+// sqrt(dq^2 + (dv / omega)^2), for steps h0, h0/2, ...
+std::vector<double> oscillator_errors(DampedOscillator& problem, const NewmarkSettings& settings, double h0,
+                                      int levels, double t_end) {
+  const double q0 = 1.0, v0 = 0.5;
+  const analytic::ExactState exact = problem.exact(q0, v0, t_end);
+  std::vector<double> errors;
+  double h = h0;
+  for (int level = 0; level < levels; ++level, h /= 2.0) {
+    const State s = run(problem, with_step(settings, h), vector_of({q0}), vector_of({v0}), t_end);
+    errors.push_back(std::hypot(s.q[0] - exact.q, (s.v[0] - exact.v) / problem.omega()));
+  }
+  return errors;
+}
+
+struct Scheme {
+  std::string name;
+  NewmarkSettings settings;
+};
+
+std::vector<Scheme> second_order_schemes() {
+  return {{"Newmark(1/4, 1/2)", newmark(0.01)},
+          {"HHT(alpha = -0.1)", NewmarkSettings::hht(-0.1, 0.01)},
+          {"HHT(alpha = -0.3)", NewmarkSettings::hht(-0.3, 0.01)}};
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Observed order of accuracy under step halving (closed forms).
+
+TEST(NewmarkOrder, UndampedOscillatorIsSecondOrder) {
+  UndampedOscillator problem(2.0 * pi);
+  for (const Scheme& scheme : second_order_schemes()) {
+    const std::vector<double> errors = oscillator_errors(problem, scheme.settings, 0.01, 4, 2.3);
+    print_orders("undamped oscillator, " + scheme.name, errors);
+    for (double p : observed_orders(errors)) EXPECT_NEAR(p, 2.0, 0.05) << scheme.name;
+  }
+}
+
+TEST(NewmarkOrder, DampedOscillatorIsSecondOrder) {
+  DampedOscillator problem(2.0 * pi, 0.05);
+  for (const Scheme& scheme : second_order_schemes()) {
+    const std::vector<double> errors = oscillator_errors(problem, scheme.settings, 0.01, 4, 2.3);
+    print_orders("damped oscillator, " + scheme.name, errors);
+    for (double p : observed_orders(errors)) EXPECT_NEAR(p, 2.0, 0.05) << scheme.name;
+  }
+}
+
+TEST(NewmarkOrder, GammaAboveOneHalfIsFirstOrder) {
+  const double gamma = 0.6;
+  const NewmarkSettings settings = newmark(0.01, (gamma + 0.5) * (gamma + 0.5) / 4.0, gamma);
+  UndampedOscillator undamped(2.0 * pi);
+  DampedOscillator damped(2.0 * pi, 0.05);
+  for (DampedOscillator* problem : {static_cast<DampedOscillator*>(&undamped), &damped}) {
+    const std::vector<double> errors = oscillator_errors(*problem, settings, 0.01, 4, 2.3);
+    print_orders("zeta = " + std::to_string(problem->zeta()) + ", Newmark(0.3025, 0.6)", errors);
+    for (double p : observed_orders(errors)) {
+      EXPECT_GE(p, 0.9);
+      EXPECT_LE(p, 1.1);
+    }
+  }
+}
+
+// Duffing has no closed form: errors of h, h/2, h/4 against a reference run with h/64.
+TEST(NewmarkOrder, DuffingOscillatorIsSecondOrderByRichardson) {
+  DuffingOscillator problem;
+  const double t_end = 5.0, h0 = 0.02;
+  const Eigen::VectorXd q0 = vector_of({1.0}), v0 = vector_of({0.0});
+  for (const Scheme& scheme : second_order_schemes()) {
+    const State reference = run(problem, with_step(scheme.settings, h0 / 64.0), q0, v0, t_end);
+    std::vector<double> errors;
+    for (double h : {h0, h0 / 2.0, h0 / 4.0}) {
+      const State s = run(problem, with_step(scheme.settings, h), q0, v0, t_end);
+      errors.push_back(std::hypot(s.q[0] - reference.q[0], s.v[0] - reference.v[0]));
+    }
+    print_orders("Duffing, " + scheme.name, errors);
+    for (double p : observed_orders(errors)) EXPECT_NEAR(p, 2.0, 0.05) << scheme.name;
+  }
+}
+
+// Two masses with an off-diagonal (non-trivial) pattern and a resolved fast mode, against the modal
+// closed form; every Newton iteration refactors the 2 x 2 matrix with KLU.
+TEST(NewmarkOrder, StiffTwoDofIsSecondOrder) {
+  StiffTwoDof problem(1.0, 1.0e4, 0.02, 1.0e-5);
+  const Eigen::Vector2d q0(1.0, 1.01), v0(0.0, 0.3);
+  const double t_end = 0.5;
+  const auto [q_exact, v_exact] = problem.exact(q0, v0, t_end);
+  for (const Scheme& scheme : second_order_schemes()) {
+    std::vector<double> errors;
+    for (double h : {1e-3, 5e-4, 2.5e-4, 1.25e-4}) {
+      const State s = run(problem, with_step(scheme.settings, h), q0, v0, t_end);
+      errors.push_back(std::sqrt((s.q - q_exact).squaredNorm() +
+                                 (s.v - v_exact).squaredNorm() / (problem.omega(1) * problem.omega(1))));
+    }
+    print_orders("stiff 2-DOF, " + scheme.name, errors);
+    for (double p : observed_orders(errors)) EXPECT_NEAR(p, 2.0, 0.05) << scheme.name;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Energy and numerical dissipation.
+
+TEST(NewmarkEnergy, AverageAccelerationConservesTheEnergyOfALinearOscillator) {
+  UndampedOscillator problem(2.0 * pi);
+  NewmarkIntegrator integrator(problem, newmark(0.01));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.5}));
+  const double e0 = problem.energy(integrator.q()[0], integrator.v()[0]);
+  double worst = 0.0;
+  for (int n = 1; n <= 1000; ++n) {
+    integrator.advance_to(n * 0.01);
+    worst = std::max(worst, std::abs(problem.energy(integrator.q()[0], integrator.v()[0]) - e0) / e0);
+  }
+  std::printf("[ energy   ] Newmark(1/4, 1/2): max |E - E0| / E0 over 1000 steps = %.2e\n", worst);
+  EXPECT_LT(worst, 1e-13);
+}
+
+// HHT's energy E = v^2 / 2 + omega^2 q^2 / 2 is not monotone from step to step (about half the steps of
+// this run raise it by ~1e-6 relative: a1 satisfies the equation at the alpha instant, not at t1), but
+// sampled once per period (100 steps) it decreases strictly.
+TEST(NewmarkEnergy, HhtDissipatesMonotonicallyPeriodByPeriod) {
+  UndampedOscillator problem(2.0 * pi);
+  NewmarkIntegrator integrator(problem, NewmarkSettings::hht(-0.3, 0.01));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.5}));
+  const double e0 = problem.energy(integrator.q()[0], integrator.v()[0]);
+  double previous = e0;
+  for (int period = 1; period <= 10; ++period) {
+    integrator.advance_to(period * 1.0);
+    const double e = problem.energy(integrator.q()[0], integrator.v()[0]);
+    EXPECT_LT(e, previous) << "period " << period;
+    previous = e;
+  }
+  std::printf("[ energy   ] HHT(alpha = -0.3): E / E0 after 1000 steps = %.6f\n", previous / e0);
+  EXPECT_LT(previous, e0 * (1.0 - 1e-4));  // far beyond round-off (Newmark above: ~1e-14)
+}
+
+// Energy of the fast mode of the stiff chain, E = (x'^2 + omega^2 x^2) / 2 with x = phi_fast^T q.
+double fast_mode_energy(const StiffTwoDof& problem, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  const Eigen::Vector2d phi = problem.modes().col(1);
+  const double x = phi.dot(Eigen::Vector2d(q[0], q[1]));
+  const double xd = phi.dot(Eigen::Vector2d(v[0], v[1]));
+  return 0.5 * (xd * xd + problem.omega(1) * problem.omega(1) * x * x);
+}
+
+// An unresolved fast mode of the stiff chain: average acceleration keeps its energy exactly.
+TEST(NewmarkEnergy, AverageAccelerationKeepsAnUnresolvedFastMode) {
+  StiffTwoDof problem(1.0, 1.0e4);
+  const double h = 70.0 / problem.omega(1);
+  const Eigen::VectorXd q0 = problem.modes().col(1);
+  const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(2);
+  NewmarkIntegrator integrator(problem, newmark(h));
+  integrator.initialise(0.0, q0, v0);
+  integrator.advance_to(40 * h);
+  EXPECT_NEAR(fast_mode_energy(problem, integrator.q(), integrator.v()) / fast_mode_energy(problem, q0, v0), 1.0,
+              1e-10);
+}
+
+// HHT damps a mode with omega h -> infinity at its spectral radius rho_inf = (1 + alpha) / (1 - alpha)
+// (Hilber, Hughes & Taylor 1977). On a linear mode the one-step map is a 3 x 3 matrix (q, v, a), so
+// by Cayley-Hamilton the modal coordinates x_n obey x_{n+1} = c1 x_n + c2 x_{n-1} + c3 x_{n-2}; the
+// c's fitted to six steps give the characteristic polynomial and its largest root. At omega h = 1e4
+// (two roots almost coalesced near -rho_inf) it must be rho_inf.
+TEST(NewmarkEnergy, HhtSpectralRadiusOfAnUnresolvedModeIsRhoInfinity) {
+  StiffTwoDof problem(1.0, 1.0e4);
+  const double h = 1.0e4 / problem.omega(1);
+  const Eigen::Vector2d phi = problem.modes().col(1);
+  for (double alpha : {-0.1, -0.3}) {
+    NewmarkIntegrator integrator(problem, NewmarkSettings::hht(alpha, h));
+    integrator.initialise(0.0, phi, Eigen::VectorXd::Zero(2));
+    double x[6];
+    x[0] = phi.dot(Eigen::Vector2d(integrator.q()[0], integrator.q()[1]));
+    for (int n = 1; n < 6; ++n) {
+      integrator.advance_to(n * h);
+      x[n] = phi.dot(Eigen::Vector2d(integrator.q()[0], integrator.q()[1]));
+    }
+    Eigen::Matrix3d hankel;
+    hankel << x[2], x[1], x[0], x[3], x[2], x[1], x[4], x[3], x[2];
+    const Eigen::Vector3d c = hankel.fullPivLu().solve(Eigen::Vector3d(x[3], x[4], x[5]));
+    Eigen::Matrix3d companion;
+    companion << c[0], c[1], c[2], 1.0, 0.0, 0.0, 0.0, 1.0, 0.0;
+    const double radius = companion.eigenvalues().cwiseAbs().maxCoeff();
+    const double rho_inf = (1.0 + alpha) / (1.0 - alpha);
+    std::printf("[ damping  ] HHT(alpha = %.1f), omega h = 1e4: spectral radius %.6f, rho_inf %.6f\n", alpha,
+                radius, rho_inf);
+    EXPECT_NEAR(radius, rho_inf, 1e-4 * rho_inf);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Initial acceleration, time keeping, statistics.
+
+TEST(Newmark, InitialAccelerationComesFromEquilibrium) {
+  const double omega = 3.0, zeta = 0.1;
+  DampedOscillator problem(omega, zeta);
+  NewmarkIntegrator integrator(problem, newmark(0.01));
+  integrator.initialise(0.0, vector_of({2.0}), vector_of({-1.0}));
+  EXPECT_NEAR(integrator.a()[0], -2.0 * zeta * omega * (-1.0) - omega * omega * 2.0, 1e-12);
+  EXPECT_EQ(integrator.time(), 0.0);
+}
+
+TEST(Newmark, KeepsTimeAsT0PlusNStepsWithoutDrift) {
+  UndampedOscillator problem(1.0);
+  NewmarkIntegrator integrator(problem, newmark(0.001));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  double summed = 0.0;
+  for (int n = 1; n <= 1000; ++n) {
+    integrator.advance_to(n * 0.001);
+    summed += 0.001;
+  }
+  EXPECT_NE(summed, 1.0);  // summing h drifts ...
+  EXPECT_EQ(integrator.time(), 1.0);  // ... t0 + n h does not
+  EXPECT_EQ(integrator.statistics().steps, 1000);
+}
+
+TEST(Newmark, RejectsAnOutputTimeThatIsNotAMultipleOfTheStep) {
+  UndampedOscillator problem(1.0);
+  NewmarkIntegrator integrator(problem, newmark(0.01));
+  integrator.initialise(0.5, vector_of({1.0}), vector_of({0.0}));
+  try {
+    integrator.advance_to(0.515);
+    FAIL() << "t_out = 0.515 accepted with h = 0.01 from t0 = 0.5";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("multiple"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(integrator.advance_to(0.6));
+  EXPECT_DOUBLE_EQ(integrator.time(), 0.6);
+  EXPECT_THROW(integrator.advance_to(0.5), std::invalid_argument);
+}
+
+TEST(Newmark, ValidatesItsSettings) {
+  UndampedOscillator problem(1.0);
+  const auto expect_rejected = [&](NewmarkSettings s, const std::string& setting) {
+    try {
+      NewmarkIntegrator integrator(problem, s);
+      ADD_FAILURE() << setting << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(setting), std::string::npos) << e.what();
+    }
+  };
+  NewmarkSettings s = newmark(0.01);
+  s.beta = 0.0;
+  expect_rejected(s, "beta");
+  s = newmark(0.01, 0.25, 0.45);
+  expect_rejected(s, "gamma");
+  expect_rejected(NewmarkSettings::hht(-0.4, 0.01), "alpha");
+  expect_rejected(NewmarkSettings::hht(0.1, 0.01), "alpha");
+  expect_rejected(newmark(0.0), "step");
+  s = newmark(0.01);
+  s.newton_tolerance = 0.0;
+  expect_rejected(s, "newton_tolerance");
+  s = newmark(0.01);
+  s.max_newton_iterations = 0;
+  expect_rejected(s, "max_newton_iterations");
+  s = newmark(0.01);
+  s.jacobian_update_interval = 0;
+  expect_rejected(s, "jacobian_update_interval");
+  EXPECT_NO_THROW(NewmarkIntegrator(problem, NewmarkSettings::hht(-1.0 / 3.0, 0.01)));
+}
+
+// Newton on a linear problem with the exact iteration matrix (c_q, c_v, c_a of the scheme) converges in
+// one correction and confirms it with a second, tiny one; a wrong coefficient would need more.
+TEST(Newmark, CountsTheWorkOfFullNewton) {
+  DampedOscillator problem(2.0 * pi, 0.05);
+  for (const Scheme& scheme : second_order_schemes()) {
+    NewmarkIntegrator integrator(problem, scheme.settings);
+    integrator.initialise(0.0, vector_of({1.0}), vector_of({0.5}));
+    integrator.advance_to(1.0);
+    const SolverStatistics& s = integrator.statistics();
+    const long solves = 100 + 1;  // steps and the initial acceleration
+    EXPECT_EQ(s.steps, 100) << scheme.name;
+    EXPECT_EQ(s.newton_iterations, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.residual_evaluations, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.jacobian_evaluations, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.factorizations, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.linear_solves, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.newton_failures, 0) << scheme.name;
+    EXPECT_EQ(s.error_test_failures, 0) << scheme.name;
+    EXPECT_GT(s.wall_time, 0.0) << scheme.name;
+  }
+}
+
+// The iteration matrix of a linear problem is constant for a fixed step, so modified Newton that keeps
+// it across steps needs one factorisation for the run (plus one for the initial acceleration) and
+// reaches the same solution.
+TEST(Newmark, ModifiedNewtonKeepsTheJacobianAcrossSteps) {
+  StiffTwoDof problem(1.0, 1.0e4, 0.02, 1.0e-5);
+  const Eigen::Vector2d q0(1.0, 1.01), v0(0.0, 0.3);
+  NewmarkSettings settings = NewmarkSettings::hht(-0.1, 1e-3);
+  const State full = run(problem, settings, q0, v0, 0.5);
+  settings.jacobian_update_interval = 1000000;
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, q0, v0);
+  integrator.advance_to(0.5);
+  EXPECT_EQ(integrator.statistics().factorizations, 2);
+  EXPECT_EQ(integrator.statistics().jacobian_evaluations, 2);
+  EXPECT_LT((integrator.q() - full.q).lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_LT((integrator.v() - full.v).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
+// On a nonlinear problem a kept Jacobian converges linearly, to the same discrete solution.
+TEST(Newmark, ModifiedNewtonOnDuffingMatchesFullNewton) {
+  DuffingOscillator problem;
+  const Eigen::VectorXd q0 = vector_of({1.0}), v0 = vector_of({0.0});
+  NewmarkSettings settings = newmark(0.01);
+  const State full = run(problem, settings, q0, v0, 5.0);
+  settings.jacobian_update_interval = 4;
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, q0, v0);
+  integrator.advance_to(5.0);
+  EXPECT_LT(std::abs(integrator.q()[0] - full.q[0]), 1e-8);
+  EXPECT_LT(std::abs(integrator.v()[0] - full.v[0]), 1e-8);
+  EXPECT_LT(integrator.statistics().factorizations, integrator.statistics().newton_iterations);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Failures.
+
+// The oscillator q'' + q = 0 whose residual becomes NaN from t_bad on.
+class NanResidual : public UndampedOscillator {
+ public:
+  explicit NanResidual(double t_bad) : UndampedOscillator(1.0, "platform.heave"), t_bad_(t_bad) {}
+  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                  Eigen::VectorXd& r) override {
+    UndampedOscillator::residual(t, q, v, a, r);
+    if (t >= t_bad_ - 1e-12) r[0] = std::numeric_limits<double>::quiet_NaN();
+    return Status::ok;
+  }
+
+ private:
+  double t_bad_;
+};
+
+TEST(NewmarkFailure, NanResidualNamesTimeAndCoordinate) {
+  NanResidual problem(0.25);
+  NewmarkIntegrator integrator(problem, newmark(0.05));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  try {
+    integrator.advance_to(1.0);
+    FAIL() << "a NaN residual went unnoticed";
+  } catch (const IntegrationError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("not finite"), std::string::npos) << what;
+    EXPECT_NE(what.find("t = 0.25 s"), std::string::npos) << what;
+    EXPECT_NE(what.find("platform.heave"), std::string::npos) << what;
+    EXPECT_NEAR(e.time(), 0.25, 1e-12);
+  }
+  EXPECT_NEAR(integrator.time(), 0.2, 1e-12);  // the last accepted step
+  EXPECT_EQ(integrator.statistics().newton_failures, 1);
+}
+
+// From t_fail on, R = (a - 1/2)^2 + 1, which has no real root: Newton wanders (it is the doubling map
+// in disguise, x = cot(theta) -> cot(2 theta)) until max_newton_iterations. Before t_fail, R = a + q.
+class NoSolution : public analytic::OneDofProblem {
+ public:
+  explicit NoSolution(double t_fail) : OneDofProblem("platform.pitch"), t_fail_(t_fail) {}
+  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& /*v*/, const Eigen::VectorXd& a,
+                  Eigen::VectorXd& r) override {
+    r[0] = t < t_fail_ - 1e-12 ? a[0] + q[0] : (a[0] - 0.5) * (a[0] - 0.5) + 1.0;
+    return Status::ok;
+  }
+  Status jacobian(double t, const Eigen::VectorXd& /*q*/, const Eigen::VectorXd& /*v*/, const Eigen::VectorXd& a,
+                  double c_q, double /*c_v*/, double c_a, SparseMatrix& J) override {
+    J.coeffRef(0, 0) += t < t_fail_ - 1e-12 ? c_q + c_a : c_a * 2.0 * (a[0] - 0.5);
+    return Status::ok;
+  }
+
+ private:
+  double t_fail_;
+};
+
+TEST(NewmarkFailure, ResidualWithoutSolutionStopsAfterMaxIterations) {
+  {
+    NoSolution problem(0.0);
+    NewmarkIntegrator integrator(problem, newmark(0.1));
+    try {
+      integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+      FAIL() << "an initial acceleration was found for R = (a - 1/2)^2 + 1";
+    } catch (const IntegrationError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("did not converge at t = 0 s after 25 iterations"), std::string::npos) << what;
+      EXPECT_NE(what.find("worst platform.pitch"), std::string::npos) << what;
+    }
+    EXPECT_EQ(integrator.statistics().newton_iterations, 25);
+    EXPECT_EQ(integrator.statistics().newton_failures, 1);
+    EXPECT_THROW(integrator.advance_to(1.0), std::logic_error);
+  }
+  {
+    NoSolution problem(0.3);
+    NewmarkSettings settings = newmark(0.1);
+    settings.max_newton_iterations = 12;
+    NewmarkIntegrator integrator(problem, settings);
+    integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+    try {
+      integrator.advance_to(1.0);
+      FAIL() << "a step was taken for R = (a - 1/2)^2 + 1";
+    } catch (const IntegrationError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("Newmark: Newton did not converge at t = 0.3 s after 12 iterations: |R| = "),
+                std::string::npos)
+          << what;
+      EXPECT_NE(what.find("worst platform.pitch (R = "), std::string::npos) << what;
+      EXPECT_NE(what.find("try a smaller simulation.dt or a looser newton_tolerance"), std::string::npos) << what;
+      EXPECT_NEAR(e.time(), 0.3, 1e-12);
+    }
+  }
+}
+
+// The oscillator q'' + q = 0 that says "recoverable" at evaluation times in (t_from, t_to]: either
+// once (the first such call) or always. last_error() explains.
+class RecoverableWindow : public UndampedOscillator {
+ public:
+  RecoverableWindow(double t_from, double t_to, bool once)
+      : UndampedOscillator(1.0), t_from_(t_from), t_to_(t_to), once_(once) {}
+  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                  Eigen::VectorXd& r) override {
+    if (t > t_from_ + 1e-12 && t <= t_to_ + 1e-12 && !(once_ && refused_ > 0)) {
+      ++refused_;
+      return Status::recoverable;
+    }
+    return UndampedOscillator::residual(t, q, v, a, r);
+  }
+  std::string last_error() const override { return "fairlead outside the line's reach"; }
+  int refused() const { return refused_; }
+
+ private:
+  double t_from_, t_to_;
+  bool once_;
+  int refused_ = 0;
+};
+
+// One refused step from 0.3 to 0.4 is taken as two halves; the result equals integrating with h to
+// 0.3, with h / 2 to 0.4 and with h again to 1.0 (Newmark with alpha = 0 keeps R(t, q, v, a) = 0 at
+// every step, so restarting from (q, v) with equilibrium accelerations continues the same solution).
+TEST(NewmarkFailure, RecoverableFailureHalvesTheStep) {
+  const double h = 0.1;
+  RecoverableWindow problem(0.3, 0.4, true);
+  NewmarkIntegrator integrator(problem, newmark(h));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  integrator.advance_to(1.0);
+  EXPECT_EQ(problem.refused(), 1);
+  EXPECT_EQ(integrator.statistics().newton_failures, 1);
+  EXPECT_EQ(integrator.statistics().steps, 11);
+  EXPECT_DOUBLE_EQ(integrator.time(), 1.0);
+
+  UndampedOscillator plain(1.0);
+  NewmarkIntegrator first(plain, newmark(h));
+  first.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  first.advance_to(0.3);
+  NewmarkIntegrator halves(plain, newmark(h / 2.0));
+  halves.initialise(first.time(), first.q(), first.v());
+  halves.advance_to(0.4);
+  NewmarkIntegrator rest(plain, newmark(h));
+  rest.initialise(halves.time(), halves.q(), halves.v());
+  rest.advance_to(1.0);
+  EXPECT_NEAR(integrator.q()[0], rest.q()[0], 1e-10);
+  EXPECT_NEAR(integrator.v()[0], rest.v()[0], 1e-10);
+}
+
+TEST(NewmarkFailure, PersistentRecoverableFailureGivesUpAfterMaxHalvings) {
+  RecoverableWindow problem(0.3, 1.0, false);
+  NewmarkSettings settings = newmark(0.1);
+  settings.max_step_halvings = 4;
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  try {
+    integrator.advance_to(1.0);
+    FAIL() << "a refused step was accepted";
+  } catch (const IntegrationError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("t = 0.30625 s"), std::string::npos) << what;  // 0.3 + 0.1 / 2^4
+    EXPECT_NE(what.find("recoverable"), std::string::npos) << what;
+    EXPECT_NE(what.find("fairlead outside the line's reach"), std::string::npos) << what;
+  }
+  EXPECT_EQ(integrator.statistics().newton_failures, settings.max_step_halvings + 1);
+  EXPECT_EQ(problem.refused(), settings.max_step_halvings + 1);
+}
+
+// A problem that fails for good from t = 0.2 on.
+class FatalAfter : public UndampedOscillator {
+ public:
+  FatalAfter() : UndampedOscillator(1.0) {}
+  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                  Eigen::VectorXd& r) override {
+    if (t > 0.2 - 1e-12) return Status::fatal;
+    return UndampedOscillator::residual(t, q, v, a, r);
+  }
+  std::string last_error() const override { return "mooring line 3 broke"; }
+};
+
+TEST(NewmarkFailure, FatalStatusStopsWithTheProblemsExplanation) {
+  FatalAfter problem;
+  NewmarkIntegrator integrator(problem, NewmarkSettings::hht(-0.2, 0.05));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  try {
+    integrator.advance_to(1.0);
+    FAIL() << "a fatal status was ignored";
+  } catch (const IntegrationError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("HHT-alpha: "), std::string::npos) << what;
+    EXPECT_NE(what.find("mooring line 3 broke"), std::string::npos) << what;
+  }
+}
+
+// A Jacobian that forgets dR/da: the matrix of the initial-acceleration solve is zero.
+class ForgetfulJacobian : public UndampedOscillator {
+ public:
+  ForgetfulJacobian() : UndampedOscillator(1.0, "tower.top.x") {}
+  Status jacobian(double, const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&, double,
+                  double, double, SparseMatrix&) override {
+    return Status::ok;
+  }
+};
+
+TEST(NewmarkFailure, SingularIterationMatrixIsReported) {
+  ForgetfulJacobian problem;
+  NewmarkIntegrator integrator(problem, newmark(0.01));
+  try {
+    integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+    FAIL() << "a zero iteration matrix was factored";
+  } catch (const IntegrationError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("singular"), std::string::npos) << what;
+    EXPECT_NE(what.find("tower.top.x"), std::string::npos) << what;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The Newton solver on its own (a static solve): x^2 + y^2 = 4, x = y has the root x = y = sqrt(2).
+
+class CircleAndDiagonal : public NonlinearSystem {
+ public:
+  CircleAndDiagonal() : x_(Eigen::Vector2d(1.0, 0.5)) {}
+  Status residual(Eigen::VectorXd& r) override {
+    r[0] = x_[0] * x_[0] + x_[1] * x_[1] - 4.0;
+    r[1] = x_[0] - x_[1];
+    return Status::ok;
+  }
+  Status jacobian(SparseMatrix& J) override {
+    add_to_pattern(J, 0, 0, 2.0 * x_[0]);
+    add_to_pattern(J, 0, 1, 2.0 * x_[1]);
+    add_to_pattern(J, 1, 0, 1.0);
+    add_to_pattern(J, 1, 1, -1.0);
+    return Status::ok;
+  }
+  void correct(const Eigen::VectorXd& dx) override { x_ += dx; }
+  const Eigen::VectorXd& unknowns() const override { return x_; }
+
+ private:
+  Eigen::VectorXd x_;
+};
+
+TEST(NewtonSolver, SolvesAStaticNonlinearSystem) {
+  CircleAndDiagonal system;
+  SolverStatistics statistics;
+  const NewtonReport report = solve_newton(system, SparsePattern::dense(2), NewtonSettings{}, &statistics);
+  ASSERT_TRUE(report.converged()) << describe_failure(report, system, "in the test");
+  EXPECT_NEAR(system.unknowns()[0], std::sqrt(2.0), 1e-14);
+  EXPECT_NEAR(system.unknowns()[1], std::sqrt(2.0), 1e-14);
+  EXPECT_LE(report.iterations, 7);  // quadratic convergence from |x - x*| ~ 0.6
+  EXPECT_EQ(statistics.newton_iterations, report.iterations);
+  EXPECT_EQ(statistics.factorizations, report.iterations);
+
+  CircleAndDiagonal slow;
+  NewtonSettings two_iterations;
+  two_iterations.max_iterations = 2;
+  const NewtonReport failed = solve_newton(slow, SparsePattern::dense(2), two_iterations);
+  EXPECT_EQ(failed.outcome, NewtonOutcome::not_converged);
+  EXPECT_EQ(failed.iterations, 2);
+  EXPECT_NE(describe_failure(failed, slow, "here").find("worst x["), std::string::npos);
+}
+
+}  // namespace
+}  // namespace floatdyn
