@@ -1,13 +1,20 @@
-# GoogleTest, mirroring the three code layers: tests/integrators, tests/models, tests/app.
+# GoogleTest, mirroring the three code layers: tests/integrators, tests/models, tests/app. Each test binary
+# links only its own layer, so the tests also check that the layers stay apart.
 include(GoogleTest)
+set(FLOATDYN_LAYER_LIBRARY_integrators floatdyn_integrators)
+set(FLOATDYN_LAYER_LIBRARY_models floatdyn_models)
+set(FLOATDYN_LAYER_LIBRARY_app floatdyn_app)
 foreach(layer integrators models app)
   file(GLOB FLOATDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(FLOATDYN_TEST_SOURCES)
     add_executable(test_${layer} ${FLOATDYN_TEST_SOURCES})
-    target_link_libraries(test_${layer} PRIVATE floatdyn_app GTest::gtest GTest::gtest_main)
-    target_compile_definitions(test_${layer} PRIVATE
-      FLOATDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FLOATDYN_BINARY="$<TARGET_FILE:floatdyn>")
-    add_dependencies(test_${layer} floatdyn)
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    target_link_libraries(test_${layer} PRIVATE ${FLOATDYN_LAYER_LIBRARY_${layer}} GTest::gtest GTest::gtest_main)
+    target_include_directories(test_${layer} PRIVATE ${CMAKE_SOURCE_DIR})
+    target_compile_definitions(test_${layer} PRIVATE FLOATDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    if(layer STREQUAL "app")
+      target_compile_definitions(test_app PRIVATE FLOATDYN_BINARY="$<TARGET_FILE:floatdyn>")
+      add_dependencies(test_app floatdyn)
+    endif()
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()

@@ -1,12 +1,277 @@
 #include "src/cli/commands.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
 #include <iostream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "floatdyn_version.hpp"
+#include "models/mooring/catenary.hpp"
+#include "src/cli/arguments.hpp"
+#include "src/cli/json.hpp"
+#include "src/io/input_error.hpp"
+#include "src/io/model_reader.hpp"
+#include "src/system/model_builder.hpp"
+#include "src/system/simulation.hpp"
+#include "src/system/static_equilibrium.hpp"
 
 namespace floatdyn::cli {
 
-int run_command_line(int, char**) {
-  std::cerr << "usage: floatdyn <run|statics|catenary> ...\n";
-  return 2;
+namespace {
+
+constexpr int exit_ok = 0;
+constexpr int exit_failure = 1;
+constexpr int exit_bad_input = 2;
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+
+const char* usage_text =
+    "usage: floatdyn <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run MODEL [-o FILE.h5] [--set key.path=value ...] [--quiet]\n"
+    "      time-domain simulation; results appended to FILE.h5 during the run (default: MODEL's name .h5)\n"
+    "  statics MODEL [--set key.path=value ...] [--json]\n"
+    "      static equilibrium in still water: platform offset and line tensions\n"
+    "  catenary --span X --height Z --length L --ea EA --weight W [--cb CB] [--json]\n"
+    "      one elastic catenary line (W: weight per unit length in water, N/m; CB: seabed friction)\n"
+    "  version\n"
+    "\n"
+    "exit status: 0 success, 1 the computation failed, 2 bad input or usage\n";
+
+std::string joined_command_line(int argc, char** argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) out += (i ? " " : "") + std::string(argv[i]);
+  return out;
+}
+
+// Reads the model with the --set overrides; returns the description and the effective text.
+std::pair<ModelDescription, std::string> load_model(const std::string& path, const std::vector<std::string>& sets) {
+  YamlReader reader = YamlReader::from_file(path);
+  for (const std::string& s : sets) reader.set(s);
+  ModelDescription model = read_model(reader);
+  return {std::move(model), reader.effective_text()};
+}
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+  void update(const RunProgress& p) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (p.time < p.duration && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double fraction = p.duration > 0.0 ? p.time / p.duration : 1.0;
+    const int width = 30;
+    const int filled = static_cast<int>(fraction * width);
+    std::string bar(static_cast<size_t>(filled), '=');
+    if (filled < width) bar += '>' + std::string(static_cast<size_t>(width - filled - 1), ' ');
+    const double speed = p.wall_seconds > 0.0 ? p.time / p.wall_seconds : 0.0;
+    std::fprintf(stderr, "\r[%s] %5.1f%%  t = %.1f / %.1f s  %.1f simulated s per wall s ", bar.c_str(),
+                 100.0 * fraction, p.time, p.duration, speed);
+    std::fflush(stderr);
+    if (p.time >= p.duration) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+void print_run_summary(const ModelDescription& model, const RunSummary& s, const std::string& output) {
+  std::ostringstream out;
+  out << std::fixed;
+  out << "floatdyn " << version_string << ": " << (model.name.empty() ? model.file : model.name) << "\n";
+  out << std::defaultfloat << "integrator " << s.integrator << ", dt " << model.simulation.dt << " s, "
+      << s.duration << " s simulated, " << s.output_rows << " output rows";
+  if (!output.empty()) out << " -> " << output;
+  out << "\n";
+  const Vector6& p0 = s.start_position;
+  out << std::fixed << std::setprecision(3) << "start: surge " << p0[0] << " m, heave " << p0[2] << " m, pitch "
+      << p0[4] * rad_to_deg << " deg" << (model.simulation.start_from_equilibrium ? " (static equilibrium)" : "")
+      << "\n";
+  out << "motion over " << std::setprecision(1) << s.analysis_start << "-" << s.duration << " s"
+      << "        mean   amplitude\n";
+  const auto row = [&](const char* name, const char* unit, double scale) {
+    const SignalSummary& m = s.motions.at(name);
+    out << "  " << std::left << std::setw(7) << name << std::setw(6) << unit << std::right << std::setprecision(4)
+        << std::setw(17) << m.mean * scale << std::setw(12) << m.amplitude * scale << "\n";
+  };
+  row("surge", "[m]", 1.0);
+  row("heave", "[m]", 1.0);
+  row("pitch", "[deg]", rad_to_deg);
+  if (!s.fairlead_tension.empty()) {
+    out << "fairlead tension [kN]           min         max\n";
+    for (const auto& [name, t] : s.fairlead_tension)
+      out << "  " << std::left << std::setw(13) << name << std::right << std::setprecision(1) << std::setw(17)
+          << t.min / 1e3 << std::setw(12) << t.max / 1e3 << "\n";
+  }
+  const SolverStatistics& st = s.statistics;
+  out << std::setprecision(2) << "wall time " << s.wall_time << " s ("
+      << std::setprecision(1) << (s.wall_time > 0 ? s.duration / s.wall_time : 0.0)
+      << " simulated s per wall s); steps " << st.steps << "; Newton iterations " << st.newton_iterations << " ("
+      << std::setprecision(2) << (st.steps ? double(st.newton_iterations) / double(st.steps) : 0.0)
+      << " per step); residual evaluations " << st.residual_evaluations << "; Jacobian evaluations "
+      << st.jacobian_evaluations << "\n";
+  std::cout << out.str();
+}
+
+int command_run(Arguments& args) {
+  std::string output = args.option("-o", "");
+  const std::vector<std::string> sets = args.repeated("--set");
+  const bool quiet = args.flag("--quiet");
+  const std::string model_path = args.positional("MODEL");
+  args.finish();
+  auto [model, text] = load_model(model_path, sets);
+  if (output.empty()) {
+    std::string stem = model_path.substr(model_path.find_last_of('/') + 1);
+    stem = stem.substr(0, stem.find_last_of('.'));
+    output = stem + ".h5";
+  }
+  RunOptions options;
+  options.output_path = output;
+  options.model_text = text;
+  options.command_line = args.command_line();
+  ProgressBar bar(!quiet && isatty(STDERR_FILENO));
+  options.on_progress = [&bar](const RunProgress& p) { bar.update(p); };
+  const RunSummary summary = run_simulation(model, options);
+  if (!quiet) print_run_summary(model, summary, output);
+  return exit_ok;
+}
+
+int command_statics(Arguments& args) {
+  const std::vector<std::string> sets = args.repeated("--set");
+  const bool json = args.flag("--json");
+  const std::string model_path = args.positional("MODEL");
+  args.finish();
+  auto [model, text] = load_model(model_path, sets);
+  BuiltModel built = build_model(model, SeaCondition::still_water);
+  const StaticResult eq = solve_static_equilibrium(*built.system, Eigen::VectorXd::Zero(body_dofs));
+  const Vector6 q = eq.q.head<6>();
+  const Vector6 zero = Vector6::Zero();
+  const BodyMotion<double> motion = BodyMotion<double>::from_coordinates(q, zero, zero);
+  std::vector<CatenarySolution> states;
+  if (built.mooring) states = built.mooring->line_states(motion);
+
+  if (json) {
+    JsonWriter w;
+    w.begin_object();
+    w.key("platform").begin_object().key("offset").array(std::vector<double>(q.data(), q.data() + 6)).end_object();
+    w.key("lines").begin_array();
+    for (size_t i = 0; i < states.size(); ++i) {
+      const CatenarySolution& s = states[i];
+      w.begin_object()
+          .key("name").string(built.mooring->lines()[i].line.name())
+          .key("fairlead_tension").number(std::hypot(s.fairlead_h, s.fairlead_v))
+          .key("anchor_tension").number(std::hypot(s.anchor_h, s.anchor_v))
+          .key("seabed_length").number(s.seabed_length)
+          .end_object();
+    }
+    w.end_array();
+    w.key("residual").number(eq.residual_norm).key("iterations").number(eq.iterations);
+    w.end_object();
+    std::cout << w.str() << "\n";
+    return exit_ok;
+  }
+  std::ostringstream out;
+  out << std::fixed << "static equilibrium of " << (model.name.empty() ? model.file : model.name) << " ("
+      << eq.iterations << " Newton iterations, max |R| = " << std::scientific << std::setprecision(2)
+      << eq.residual_norm << std::fixed << ")\n";
+  out << std::setprecision(4) << "platform offset: surge " << q[0] << " m, sway " << q[1] << " m, heave " << q[2]
+      << " m, roll " << q[3] * rad_to_deg << " deg, pitch " << q[4] * rad_to_deg << " deg, yaw "
+      << q[5] * rad_to_deg << " deg\n";
+  if (!states.empty()) out << "line           fairlead [kN]   anchor [kN]   on seabed [m]\n";
+  for (size_t i = 0; i < states.size(); ++i) {
+    const CatenarySolution& s = states[i];
+    out << "  " << std::left << std::setw(12) << built.mooring->lines()[i].line.name() << std::right
+        << std::setprecision(1) << std::setw(15) << std::hypot(s.fairlead_h, s.fairlead_v) / 1e3 << std::setw(14)
+        << std::hypot(s.anchor_h, s.anchor_v) / 1e3 << std::setw(16) << s.seabed_length << "\n";
+  }
+  std::cout << out.str();
+  return exit_ok;
+}
+
+int command_catenary(Arguments& args) {
+  CatenaryLine line;
+  const double span = args.number("--span", "horizontal anchor-to-fairlead distance, m");
+  const double height = args.number("--height", "fairlead height above the anchor, m");
+  line.length = args.positive("--length", "unstretched length, m");
+  line.axial_stiffness = args.positive("--ea", "axial stiffness EA, N");
+  line.weight = args.positive("--weight", "weight per unit length in water, N/m");
+  line.seabed_friction = args.has("--cb") ? args.non_negative("--cb", "seabed friction coefficient") : 0.0;
+  const bool json = args.flag("--json");
+  args.finish();
+  if (span < 0.0) throw InputError("command line", "--span", "expected a non-negative distance (m)");
+  if (height <= 0.0) throw InputError("command line", "--height", "expected a positive height (m)");
+  CatenarySolution s;
+  try {
+    s = solve_catenary(line, span, height);
+  } catch (const CatenaryError& e) {
+    throw InputError("command line", "--length", e.what());
+  }
+  if (json) {
+    JsonWriter w;
+    w.begin_object()
+        .key("fairlead_h").number(s.fairlead_h)
+        .key("fairlead_v").number(s.fairlead_v)
+        .key("anchor_h").number(s.anchor_h)
+        .key("anchor_v").number(s.anchor_v)
+        .key("seabed_length").number(s.seabed_length)
+        .key("fairlead_tension").number(std::hypot(s.fairlead_h, s.fairlead_v))
+        .end_object();
+    std::cout << w.str() << "\n";
+    return exit_ok;
+  }
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  out << "fairlead: H " << s.fairlead_h / 1e3 << " kN, V " << s.fairlead_v / 1e3 << " kN, tension "
+      << std::hypot(s.fairlead_h, s.fairlead_v) / 1e3 << " kN\n";
+  out << "anchor:   H " << s.anchor_h / 1e3 << " kN, V " << s.anchor_v / 1e3 << " kN\n";
+  out << std::setprecision(2) << "on the seabed: " << s.seabed_length << " m\n";
+  std::cout << out.str();
+  return exit_ok;
+}
+
+}  // namespace
+
+int run_command_line(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << usage_text;
+    return exit_bad_input;
+  }
+  const std::string command = argv[1];
+  Arguments args(argc, argv, 2, joined_command_line(argc, argv));
+  try {
+    if (command == "run") return command_run(args);
+    if (command == "statics") return command_statics(args);
+    if (command == "catenary") return command_catenary(args);
+    if (command == "version" || command == "--version") {
+      std::cout << "floatdyn " << version_string << "\n";
+      return exit_ok;
+    }
+    if (command == "help" || command == "--help" || command == "-h") {
+      std::cout << usage_text;
+      return exit_ok;
+    }
+    std::cerr << "floatdyn: unknown command \"" << command << "\"\n" << usage_text;
+    return exit_bad_input;
+  } catch (const InputError& e) {
+    std::cerr << "floatdyn: " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const UsageError& e) {
+    std::cerr << "floatdyn " << command << ": " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "floatdyn: " << e.what() << "\n";
+    return exit_failure;
+  }
 }
 
 }  // namespace floatdyn::cli

@@ -583,7 +583,42 @@ YamlReader& YamlReader::operator=(const YamlReader& other) {
   return *this;
 }
 
-YamlReader YamlReader::from_file(const std::string& path) {
+namespace {
+
+// `over` laid on `base`: maps merge key by key (recursively), anything else in `over` replaces.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& entry : over) {
+    const std::string key = entry.first.Scalar();
+    out[key] = out[key] ? merged(out[key], entry.second) : YAML::Clone(entry.second);
+  }
+  return out;
+}
+
+constexpr int max_extends_depth = 8;
+
+}  // namespace
+
+YamlReader YamlReader::from_file(const std::string& path) { return from_file(path, 0); }
+
+YamlReader YamlReader::from_file(const std::string& path, int depth) {
+  YamlReader reader = read_file(path);
+  const YAML::Node base_name = reader.root_.IsMap() ? reader.root_["extends"] : YAML::Node();
+  if (!base_name) return reader;
+  if (!base_name.IsScalar()) throw InputError(path, "extends", "expected the path of a base model file");
+  if (depth >= max_extends_depth)
+    throw InputError(path, "extends", "expected at most " + std::to_string(max_extends_depth) + " levels of extends (a cycle?)");
+  const std::filesystem::path base_path =
+      std::filesystem::path(path).parent_path() / std::filesystem::path(base_name.Scalar());
+  const YamlReader base = from_file(base_path.string(), depth + 1);
+  YAML::Node own = YAML::Clone(reader.root_);
+  own.remove("extends");
+  reader.root_.reset(merged(base.root_, own));
+  return reader;
+}
+
+YamlReader YamlReader::read_file(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     throw InputError(path, "", std::filesystem::exists(path, error) ? "not a regular file" : "no such file");

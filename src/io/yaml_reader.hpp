@@ -111,6 +111,9 @@ class YamlReader {
   YamlReader& operator=(const YamlReader& other);  // rebinds, as InputNode's
 
   // InputError if the file cannot be read or is not valid YAML ("file:line:col: YAML syntax error").
+  // A file whose top level has `extends: base.yaml` (relative to the file) is that base with this file's
+  // keys laid over it: maps merge key by key, anything else replaces. The merged document is what is
+  // read, checked and stored (effective_text).
   static YamlReader from_file(const std::string& path);
   static YamlReader from_string(const std::string& text, const std::string& name = "<string>");
 
@@ -133,6 +136,8 @@ class YamlReader {
 
  private:
   YamlReader(std::string text, YAML::Node root, std::shared_ptr<ReadLog> log);
+  static YamlReader from_file(const std::string& path, int depth);
+  static YamlReader read_file(const std::string& path);
 
   std::string text_;
   YAML::Node root_;

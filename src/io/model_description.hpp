@@ -1,0 +1,103 @@
+// Everything a model file says, as plain data in SI units and radians: what the reader produces and the
+// builder consumes. Defaults here are the documented defaults of the model-file format (docs/model-file.md).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/common/vec.hpp"
+#include "models/hydro/member.hpp"
+#include "models/structure/mass_properties.hpp"
+
+namespace floatdyn {
+
+struct WaveDescription {
+  std::string type = "still";      // still | regular
+  double height = 0.0;             // m (regular)
+  double period = 0.0;             // s (regular)
+  double heading = 0.0;            // rad, direction of travel
+  double phase = 0.0;              // rad
+  bool wheeler_stretching = true;
+  double ramp_time = 0.0;          // s
+};
+
+struct CurrentDescription {
+  std::string type = "none";       // none | uniform | power_law
+  double speed = 0.0;              // m/s, at the surface
+  double heading = 0.0;            // rad
+  double exponent = 1.0 / 7.0;     // power law
+};
+
+struct EnvironmentDescription {
+  double depth = 0.0;              // m
+  double rho = 1025.0;             // kg/m^3
+  double g = 9.80665;              // m/s^2
+  WaveDescription waves;
+  CurrentDescription current;
+};
+
+struct LineTypeDescription {
+  std::string name;
+  double diameter = 0.0;           // m, volume-equivalent diameter (buoyancy)
+  double mass_per_length = 0.0;    // kg/m, in air
+  double axial_stiffness = 0.0;    // N, EA
+  double seabed_friction = 0.0;    // CB
+};
+
+struct MooringPointDescription {
+  std::string name;
+  std::string type;                // fixed (world) | body (moves with the platform)
+  Vector3 position = Vector3::Zero();  // m, world for fixed points, body frame for body points
+};
+
+struct MooringLineDescription {
+  std::string name;
+  std::string type;                // a line type name
+  double length = 0.0;             // m, unstretched
+  std::string anchor;              // point name
+  std::string fairlead;            // point name
+  int line_type_index = -1;        // resolved by the reader
+  int anchor_index = -1;
+  int fairlead_index = -1;
+};
+
+struct MooringDescription {
+  std::string model = "quasi-static";
+  std::vector<LineTypeDescription> line_types;
+  std::vector<MooringPointDescription> points;
+  std::vector<MooringLineDescription> lines;
+};
+
+struct NewmarkDescription {
+  double beta = 0.25;
+  double gamma = 0.5;
+  double alpha = -0.1;             // used by the hht integrator only
+  double newton_tolerance = 1e-10;
+  int max_newton_iterations = 25;
+};
+
+struct SimulationDescription {
+  std::string integrator = "newmark";  // newmark | hht
+  double dt = 0.05;                 // s
+  double duration = 0.0;            // s
+  double output_dt = 0.0;           // s (default: dt)
+  NewmarkDescription newmark;
+  bool start_from_equilibrium = true;
+  Vector6 initial_offset = Vector6::Zero();    // added to the start position (m, rad)
+  Vector6 initial_velocity = Vector6::Zero();  // m/s, rad/s
+};
+
+struct ModelDescription {
+  std::string name;
+  std::string file;                 // where it was read from
+  EnvironmentDescription environment;
+  std::vector<RigidMass> masses;    // platform, ballast, tower, RNA, ...
+  std::vector<Member> members;      // already repeated over their headings
+  Matrix6 linear_damping = Matrix6::Zero();
+  Matrix6 linear_stiffness = Matrix6::Zero();
+  MooringDescription mooring;
+  SimulationDescription simulation;
+};
+
+}  // namespace floatdyn

@@ -1,0 +1,327 @@
+#include "src/io/model_reader.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "src/io/input_error.hpp"
+
+namespace floatdyn {
+
+namespace {
+
+constexpr double degree = std::numbers::pi / 180.0;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+// A per-station coefficient: a single number for all stations, or one number per station.
+std::vector<double> station_values(const InputNode& node, const std::string& key, size_t count,
+                                   double fallback) {
+  std::vector<double> values;
+  if (!node.has(key)) return std::vector<double>(count, fallback);
+  if (node.is_sequence(key)) {
+    values = node.numbers(key, count);
+  } else {
+    values.assign(count, node.number(key));
+  }
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!(values[i] >= 0.0))
+      node.fail(key, "expected non-negative coefficients, got " + std::to_string(values[i]) + " at station " +
+                         std::to_string(i));
+  return values;
+}
+
+// A heading list (deg): a number or a sequence of numbers; default one heading of 0.
+std::vector<double> headings(const InputNode& node, const std::string& key) {
+  if (!node.has(key)) return {0.0};
+  std::vector<double> out = node.is_sequence(key) ? node.numbers(key) : std::vector<double>{node.number(key)};
+  if (out.empty()) node.fail(key, "expected at least one heading (deg)");
+  for (double& h : out) h *= degree;
+  return out;
+}
+
+Matrix3 inertia_tensor(const InputNode& node) {
+  if (!node.has("inertia")) return Matrix3::Zero();
+  const std::vector<double> v = node.numbers("inertia");
+  if (v.size() != 3 && v.size() != 6)
+    node.fail("inertia", "expected [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2), got " +
+                             std::to_string(v.size()) + " values");
+  for (int i = 0; i < 3; ++i)
+    if (!(v[static_cast<size_t>(i)] >= 0.0))
+      node.fail("inertia", "expected non-negative moments of inertia (kg m^2)");
+  Matrix3 I = Matrix3::Zero();
+  I.diagonal() << v[0], v[1], v[2];
+  if (v.size() == 6) {
+    I(0, 1) = I(1, 0) = v[3];
+    I(0, 2) = I(2, 0) = v[4];
+    I(1, 2) = I(2, 1) = v[5];
+  }
+  return I;
+}
+
+RigidMass read_rigid_mass(const InputNode& node) {
+  RigidMass m;
+  m.name = node.text("name");
+  m.properties.mass = node.positive("mass", "mass, kg");
+  m.properties.centre_of_gravity = node.vector3("cog");
+  m.properties.inertia_about_cog = inertia_tensor(node);
+  node.reject_unknown_keys();
+  return m;
+}
+
+void read_rigid_masses(const InputNode& section, const std::string& key, std::vector<RigidMass>& out) {
+  if (!section.has(key)) return;
+  for (const InputNode& item : section.sequence(key)) out.push_back(read_rigid_mass(item));
+}
+
+std::vector<Member> read_member(const InputNode& node) {
+  Member m;
+  m.name = node.text("name");
+  m.end_a = node.vector3("rA");
+  m.end_b = node.vector3("rB");
+  if ((m.end_b - m.end_a).norm() <= 0.0) node.fail("rB", "expected an end point different from rA");
+  m.stations = node.numbers("stations");
+  const size_t n = m.stations.size();
+  if (n < 2) node.fail("stations", "expected at least two station positions");
+  for (size_t i = 1; i < n; ++i)
+    if (m.stations[i] < m.stations[i - 1])
+      node.fail("stations", "expected non-decreasing station positions");
+  if (!(m.stations.back() > m.stations.front()))
+    node.fail("stations", "expected the last station beyond the first");
+  if (node.is_sequence("d")) {
+    m.diameters = node.numbers("d", n);
+  } else {
+    m.diameters.assign(n, node.number("d"));
+  }
+  for (size_t i = 0; i < n; ++i)
+    if (!(m.diameters[i] > 0.0))
+      node.fail("d", "expected positive diameters (m), got " + std::to_string(m.diameters[i]) + " at station " +
+                         std::to_string(i));
+  m.added_mass = station_values(node, "Ca", n, 1.0);
+  m.drag = station_values(node, "Cd", n, 0.6);
+  m.end_added_mass = station_values(node, "CaEnd", n, 0.0);
+  m.end_drag = station_values(node, "CdEnd", n, 0.0);
+  m.max_strip_length = node.positive("dlsMax", 1.0, "maximum strip length, m");
+  m.axial_froude_krylov = node.boolean("axial_froude_krylov", true);
+  const std::vector<double> heading_list = headings(node, "heading");
+  node.reject_unknown_keys();
+
+  std::vector<Member> out;
+  for (size_t k = 0; k < heading_list.size(); ++k) {
+    Member copy = rotated_about_z(m, heading_list[k]);
+    if (heading_list.size() > 1) copy.name += "_" + std::to_string(k + 1);
+    if (copy.end_a.z() >= 0.0 && copy.end_b.z() >= 0.0)
+      node.fail("rA", "the member lies entirely above the still water level (both ends at z >= 0): members carry "
+                      "only hydrodynamic loads, so remove it (its mass belongs in rigid_masses) or check the sign of z");
+    out.push_back(std::move(copy));
+  }
+  return out;
+}
+
+Matrix6 matrix6(const InputNode& node, const std::string& key) {
+  Matrix6 M = Matrix6::Zero();
+  if (!node.has(key)) return M;
+  const std::vector<InputNode> rows = node.sequence(key);
+  if (rows.size() == 6 && !rows.empty()) {
+    for (size_t i = 0; i < 6; ++i) {
+      const std::vector<InputNode> cols = rows[i].items();
+      if (cols.size() != 6) node.fail(key, "expected a 6 x 6 matrix (six rows of six numbers)");
+      for (size_t j = 0; j < 6; ++j) M(static_cast<int>(i), static_cast<int>(j)) = cols[j].as_number();
+    }
+    return M;
+  }
+  node.fail(key, "expected a 6 x 6 matrix (six rows of six numbers) in SI units (N, m, rad, s)");
+}
+
+EnvironmentDescription read_environment(const InputNode& node) {
+  EnvironmentDescription env;
+  env.depth = node.positive("depth", "water depth, m");
+  env.rho = node.positive("rho", 1025.0, "water density, kg/m^3");
+  env.g = node.positive("g", 9.80665, "gravitational acceleration, m/s^2");
+  if (const auto waves = node.optional_child("waves")) {
+    WaveDescription& w = env.waves;
+    w.type = waves->choice("type", {"still", "regular"});
+    if (w.type == "regular") {
+      w.height = waves->positive("height", "wave height H, m");
+      w.period = waves->positive("period", "wave period T, s");
+      w.heading = waves->number("heading", 0.0) * degree;
+      w.phase = waves->number("phase", 0.0) * degree;
+    }
+    w.wheeler_stretching = waves->boolean("wheeler_stretching", true);
+    w.ramp_time = waves->non_negative("ramp_time", 0.0, "ramp-in time, s");
+    waves->reject_unknown_keys();
+  }
+  if (const auto current = node.optional_child("current")) {
+    CurrentDescription& c = env.current;
+    c.type = current->choice("type", {"none", "uniform", "power_law"});
+    if (c.type != "none") {
+      c.speed = current->non_negative("speed", "current speed at the surface, m/s");
+      c.heading = current->number("heading", 0.0) * degree;
+    }
+    if (c.type == "power_law") c.exponent = current->positive("exponent", 1.0 / 7.0, "power-law exponent");
+    current->reject_unknown_keys();
+  }
+  node.reject_unknown_keys();
+  return env;
+}
+
+template <class Item>
+int find_by_name(const std::vector<Item>& items, const std::string& name) {
+  for (size_t i = 0; i < items.size(); ++i)
+    if (items[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+template <class Item>
+std::vector<std::string> names_of(const std::vector<Item>& items) {
+  std::vector<std::string> out;
+  for (const auto& i : items) out.push_back(i.name);
+  return out;
+}
+
+MooringDescription read_mooring(const InputNode& node) {
+  MooringDescription m;
+  m.model = node.choice("model", {"quasi-static"}, "quasi-static");
+  for (const InputNode& t : node.sequence("line_types")) {
+    LineTypeDescription lt;
+    lt.name = t.text("name");
+    lt.diameter = t.positive("diameter", "volume-equivalent diameter, m");
+    lt.mass_per_length = t.positive("mass_per_length", "mass per unit length in air, kg/m");
+    lt.axial_stiffness = t.positive("EA", "axial stiffness EA, N");
+    lt.seabed_friction = t.non_negative("seabed_friction", 0.0, "seabed friction coefficient CB");
+    t.reject_unknown_keys();
+    if (find_by_name(m.line_types, lt.name) >= 0) t.fail("name", "expected a unique line type name");
+    m.line_types.push_back(lt);
+  }
+  for (const InputNode& p : node.sequence("points")) {
+    MooringPointDescription pt;
+    pt.name = p.text("name");
+    pt.type = p.choice("type", {"fixed", "body"});
+    pt.position = p.vector3("position");
+    p.reject_unknown_keys();
+    if (find_by_name(m.points, pt.name) >= 0) p.fail("name", "expected a unique point name");
+    m.points.push_back(pt);
+  }
+  for (const InputNode& l : node.sequence("lines")) {
+    MooringLineDescription line;
+    line.name = l.text("name");
+    line.type = l.text("type");
+    line.length = l.positive("length", "unstretched line length, m");
+    line.anchor = l.text("anchor");
+    line.fairlead = l.text("fairlead");
+    l.reject_unknown_keys();
+    line.line_type_index = find_by_name(m.line_types, line.type);
+    if (line.line_type_index < 0)
+      l.fail("type", "unknown line type \"" + line.type + "\" (defined: " + joined(names_of(m.line_types)) + ")");
+    line.anchor_index = find_by_name(m.points, line.anchor);
+    if (line.anchor_index < 0)
+      l.fail("anchor", "unknown point \"" + line.anchor + "\" (defined: " + joined(names_of(m.points)) + ")");
+    if (m.points[static_cast<size_t>(line.anchor_index)].type != "fixed")
+      l.fail("anchor", "expected a point of type fixed, got \"" + line.anchor + "\" of type body");
+    line.fairlead_index = find_by_name(m.points, line.fairlead);
+    if (line.fairlead_index < 0)
+      l.fail("fairlead", "unknown point \"" + line.fairlead + "\" (defined: " + joined(names_of(m.points)) + ")");
+    if (m.points[static_cast<size_t>(line.fairlead_index)].type != "body")
+      l.fail("fairlead", "expected a point of type body, got \"" + line.fairlead + "\" of type fixed");
+    if (find_by_name(m.lines, line.name) >= 0) l.fail("name", "expected a unique line name");
+    m.lines.push_back(line);
+  }
+  node.reject_unknown_keys();
+  return m;
+}
+
+Vector6 pose(const InputNode& node, const std::string& key) {
+  const std::vector<double> v = node.numbers(key, 6);
+  Vector6 out;
+  for (int i = 0; i < 6; ++i) out[i] = v[static_cast<size_t>(i)] * (i < 3 ? 1.0 : degree);
+  return out;
+}
+
+bool is_multiple(double value, double step) {
+  const double n = std::round(value / step);
+  return n >= 1.0 && std::abs(value - n * step) <= 1e-9 * step * std::max(1.0, n);
+}
+
+SimulationDescription read_simulation(const InputNode& node) {
+  SimulationDescription s;
+  s.integrator = node.choice("integrator", {"newmark", "hht"}, "newmark");
+  s.dt = node.positive("dt", "time step, s");
+  s.duration = node.positive("duration", "simulated duration, s");
+  s.output_dt = node.positive("output_dt", s.dt, "output interval, s");
+  if (!is_multiple(s.output_dt, s.dt))
+    node.fail("output_dt", "expected a multiple of simulation.dt = " + std::to_string(s.dt) + " s");
+  if (!is_multiple(s.duration, s.output_dt))
+    node.fail("duration", "expected a multiple of simulation.output_dt = " + std::to_string(s.output_dt) + " s");
+  if (const auto nm = node.optional_child("newmark")) {
+    s.newmark.beta = nm->positive("beta", 0.25, "Newmark beta");
+    s.newmark.gamma = nm->positive("gamma", 0.5, "Newmark gamma");
+    if (s.newmark.gamma < 0.5) nm->fail("gamma", "expected gamma >= 1/2 (unconditional stability needs it)");
+    if (s.newmark.beta < s.newmark.gamma / 2.0 - 1e-12)
+      nm->fail("beta", "expected beta >= gamma / 2 for an implicit, unconditionally stable scheme");
+    s.newmark.newton_tolerance = nm->positive("newton_tolerance", 1e-10, "Newton tolerance");
+    s.newmark.max_newton_iterations = nm->integer("max_newton_iterations", 25);
+    if (s.newmark.max_newton_iterations < 1) nm->fail("max_newton_iterations", "expected at least 1");
+    nm->reject_unknown_keys();
+  }
+  if (const auto hht = node.optional_child("hht")) {
+    s.newmark.alpha = hht->number("alpha", -0.1);
+    if (s.newmark.alpha < -1.0 / 3.0 || s.newmark.alpha > 0.0)
+      hht->fail("alpha", "expected alpha in [-1/3, 0]");
+    s.newmark.newton_tolerance = hht->positive("newton_tolerance", s.newmark.newton_tolerance, "Newton tolerance");
+    s.newmark.max_newton_iterations = hht->integer("max_newton_iterations", s.newmark.max_newton_iterations);
+    hht->reject_unknown_keys();
+  }
+  if (const auto init = node.optional_child("initial")) {
+    s.start_from_equilibrium = init->boolean("from_equilibrium", true);
+    if (init->has("offset")) s.initial_offset = pose(*init, "offset");
+    if (init->has("velocity")) s.initial_velocity = pose(*init, "velocity");
+    init->reject_unknown_keys();
+  }
+  node.reject_unknown_keys();
+  return s;
+}
+
+}  // namespace
+
+ModelDescription read_model(YamlReader& reader) {
+  const InputNode root = reader.root();
+  ModelDescription model;
+  model.file = reader.file();
+  model.name = root.text("name", "");
+  model.environment = read_environment(root.child("environment"));
+
+  const InputNode platform = root.child("platform");
+  read_rigid_masses(platform, "rigid_masses", model.masses);
+  if (model.masses.empty()) platform.fail("rigid_masses", "expected at least one rigid mass (the platform)");
+  for (const InputNode& member : platform.sequence("members")) {
+    std::vector<Member> copies = read_member(member);
+    model.members.insert(model.members.end(), copies.begin(), copies.end());
+  }
+  if (const auto linear = platform.optional_child("linear")) {
+    model.linear_damping = matrix6(*linear, "damping");
+    model.linear_stiffness = matrix6(*linear, "stiffness");
+    linear->reject_unknown_keys();
+  }
+  platform.reject_unknown_keys();
+  if (const auto turbine = root.optional_child("turbine")) {
+    read_rigid_masses(*turbine, "rigid_masses", model.masses);
+    turbine->reject_unknown_keys();
+  }
+  if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring);
+  model.simulation = read_simulation(root.child("simulation"));
+  root.reject_unknown_keys();
+  reader.reject_unknown_keys();
+  return model;
+}
+
+ModelDescription read_model_file(const std::string& path, const std::vector<std::string>& overrides) {
+  YamlReader reader = YamlReader::from_file(path);
+  for (const std::string& assignment : overrides) reader.set(assignment);
+  return read_model(reader);
+}
+
+}  // namespace floatdyn

@@ -1,0 +1,17 @@
+// Reads a floatdyn model file (YAML, format in docs/model-file.md) into a ModelDescription. Every problem
+// is an InputError naming the file, the key path and what was expected; unknown keys are errors.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "src/io/model_description.hpp"
+#include "src/io/yaml_reader.hpp"
+
+namespace floatdyn {
+
+// Reads and checks the model. `overrides` are --set assignments ("simulation.dt=0.02") applied first.
+ModelDescription read_model(YamlReader& reader);
+ModelDescription read_model_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace floatdyn

@@ -1,0 +1,92 @@
+#include "src/system/model_builder.hpp"
+
+#include <numbers>
+
+#include "models/structure/gravity_load.hpp"
+#include "models/structure/linear_load.hpp"
+#include "models/waves/dispersion.hpp"
+#include "src/io/input_error.hpp"
+
+namespace floatdyn {
+
+namespace {
+
+std::shared_ptr<const SeaState> make_sea(const EnvironmentDescription& env, SeaCondition condition) {
+  WaveSettings settings;
+  settings.depth = env.depth;
+  settings.g = env.g;
+  settings.rho = env.rho;
+  settings.wheeler_stretching = env.waves.wheeler_stretching;
+  settings.ramp_time = env.waves.ramp_time;
+  auto sea = std::make_shared<SeaState>();
+  if (env.waves.type == "regular" && condition == SeaCondition::as_described) {
+    sea->waves = WaveField::regular(settings, env.waves.height, env.waves.period, env.waves.heading, env.waves.phase);
+  } else {
+    sea->waves = WaveField(settings, {});
+  }
+  const CurrentDescription& c = env.current;
+  if (c.type == "uniform") sea->current = Current::uniform(c.speed, c.heading);
+  if (c.type == "power_law") sea->current = Current::power_law(c.speed, c.heading, env.depth, c.exponent);
+  return sea;
+}
+
+std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, const MooringDescription& m) {
+  std::vector<MooredLine> lines;
+  for (size_t i = 0; i < m.lines.size(); ++i) {
+    const MooringLineDescription& l = m.lines[i];
+    const LineTypeDescription& type = m.line_types[static_cast<size_t>(l.line_type_index)];
+    CatenaryLine line;
+    line.length = l.length;
+    line.axial_stiffness = type.axial_stiffness;
+    line.weight = submerged_weight(type, model.environment.rho, model.environment.g);
+    line.seabed_friction = type.seabed_friction;
+    const std::string path = "mooring.lines[" + std::to_string(i) + "]";
+    if (!(line.weight > 0.0))
+      throw InputError(model.file, "mooring.line_types." + type.name,
+                       "expected a line heavier than the water it displaces (mass_per_length > rho pi d^2 / 4)");
+    const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
+    const Vector3 fairlead = m.points[static_cast<size_t>(l.fairlead_index)].position;
+    if (anchor.z() < -model.environment.depth - 1e-6 || anchor.z() >= fairlead.z())
+      throw InputError(model.file, "mooring.points." + l.anchor,
+                       "expected an anchor between the seabed (z = -depth) and below its fairlead");
+    QuasiStaticLine qs(l.name, line, anchor);
+    try {
+      (void)qs.solve(fairlead);  // the platform's rest position: the line must have an equilibrium there
+    } catch (const CatenaryError& e) {
+      throw InputError(model.file, path + ".length", std::string("no catenary equilibrium at rest: ") + e.what());
+    }
+    lines.push_back({std::move(qs), fairlead});
+  }
+  return std::make_unique<QuasiStaticMooring>(std::move(lines));
+}
+
+}  // namespace
+
+double submerged_weight(const LineTypeDescription& type, double rho, double g) {
+  const double area = std::numbers::pi * type.diameter * type.diameter / 4.0;
+  return (type.mass_per_length - rho * area) * g;
+}
+
+BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
+  BuiltModel out;
+  out.sea = make_sea(model.environment, condition);
+  const MassProperties mass = combine(model.masses);
+  out.body = std::make_shared<RigidBody>(mass);
+  out.body->add_load(std::make_unique<GravityLoad>(mass, model.environment.g));
+
+  auto hydro = std::make_unique<MemberLoads>(out.sea, model.members);
+  out.hydrodynamics = hydro.get();
+  out.body->add_load(std::move(hydro));
+
+  if (!model.mooring.lines.empty()) {
+    auto mooring = make_mooring(model, model.mooring);
+    out.mooring = mooring.get();
+    out.body->add_load(std::move(mooring));
+  }
+  if (!model.linear_damping.isZero() || !model.linear_stiffness.isZero())
+    out.body->add_load(std::make_unique<LinearLoad>("linear", model.linear_damping, model.linear_stiffness));
+  out.system = std::make_unique<CoupledSystem>(out.body);
+  return out;
+}
+
+}  // namespace floatdyn

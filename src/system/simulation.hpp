@@ -1,0 +1,51 @@
+// One simulation run: static equilibrium (or the given start), time integration to the output instants,
+// results appended to the HDF5 file as they are computed, and a summary.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "integrators/time_integrator.hpp"
+#include "src/io/model_description.hpp"
+
+namespace floatdyn {
+
+struct RunProgress {
+  double time;            // s, simulated
+  double duration;        // s, to simulate
+  double wall_seconds;    // s since the start of the integration
+};
+
+struct RunOptions {
+  std::string output_path;                 // HDF5 file; empty: no file
+  std::string model_text;                  // the effective model text (after --set), stored in the file
+  std::string command_line;                // stored in the file
+  std::function<void(const RunProgress&)> on_progress;  // called after each output instant
+};
+
+struct SignalSummary {
+  double mean = 0.0;       // over the analysis window
+  double amplitude = 0.0;  // (max - min) / 2 over the analysis window
+  double min = 0.0;
+  double max = 0.0;
+};
+
+struct RunSummary {
+  std::string integrator;
+  double duration = 0.0;
+  double analysis_start = 0.0;        // s: means and amplitudes are taken over [analysis_start, duration]
+  long output_rows = 0;
+  Vector6 start_position = Vector6::Zero();
+  std::map<std::string, SignalSummary> motions;      // surge, sway, heave, roll, pitch, yaw (m, rad)
+  std::map<std::string, SignalSummary> fairlead_tension;  // per line (N), over the whole run
+  SolverStatistics statistics;
+  double wall_time = 0.0;             // s, the whole run including set-up and output
+};
+
+// Throws InputError for a bad model, IntegrationError if the integrator fails (the file then keeps every row
+// written so far and is marked failed).
+RunSummary run_simulation(const ModelDescription& model, const RunOptions& options);
+
+}  // namespace floatdyn

@@ -1,0 +1,32 @@
+// Static equilibrium of a SecondOrderProblem: R(t, q, 0, 0) = 0 solved for q by Newton-Raphson with the
+// problem's exact Jacobian dR/dq (c_q = 1, c_v = c_a = 0), a sparse LU (KLU) and a backtracking line search
+// on the residual norm scaled by the row scales (so forces and moments are compared fairly).
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "integrators/problem.hpp"
+
+namespace floatdyn {
+
+struct StaticSettings {
+  double time = 0.0;              // s, where the residual is evaluated (still water: any time)
+  double tolerance = 1e-10;       // |dq_i| <= tol (1 + |q_i|)
+  int max_iterations = 100;
+  double max_step = 10.0;         // largest change of any coordinate in one iteration (m or rad scaled)
+};
+
+struct StaticResult {
+  Eigen::VectorXd q;
+  double residual_norm = 0.0;     // max |R_i| at the solution
+  int iterations = 0;
+  int worst_coordinate = -1;      // index of the largest |R_i|
+};
+
+// Throws std::runtime_error with the iteration count, residual and worst coordinate if Newton fails.
+StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::VectorXd& q_guess,
+                                      const StaticSettings& settings = {});
+
+}  // namespace floatdyn

@@ -1,0 +1,14 @@
+# The default floatdyn run: OC4 DeepCwind semi-submersible (oc4-semi.yaml) in a regular Airy wave of height
+# 3 m and period 14.1 s travelling along +x, for 600 s, starting from the static equilibrium in still water.
+# The wave is ramped in over 30 s (about two periods) so that the start-up transient stays small.
+extends: oc4-semi.yaml
+name: OC4 DeepCwind semi-submersible, regular wave H 3 m, T 14.1 s
+environment:
+  waves:
+    type: regular
+    height: 3.0         # m
+    period: 14.1        # s
+    heading: 0          # deg, towards +x
+    ramp_time: 30       # s
+simulation:
+  duration: 600         # s
