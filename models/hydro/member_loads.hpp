@@ -34,6 +34,7 @@ namespace floatdyn {
 // The parts of one strip's load, world frame (N): for reports and for the paper's force-component figures.
 template <class T>
 struct StripLoad {
+  bool wet = false;       // some of the strip is at or below the surface
   Vec3<T> point;          // where the forces act: centre of the wetted part
   T wetted_volume;        // m^3
   Vec3<T> buoyancy;
@@ -58,7 +59,7 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     Vec6<T> Q = Vec6<T>::Zero();
     for (const Strip& s : strips_) {
       const auto load = strip_load(s, t, m);
-      if (!(value_of(load.wetted_volume) > 0.0)) continue;
+      if (!load.wet) continue;
       Q += m.generalized_force(load.point, load.force());
       Q += m.generalized_wrench(Vec3<T>::Zero(), load.waterplane_moment);
     }
@@ -82,13 +83,16 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     const T eta = sea_->elevation(mid.x(), mid.y(), t);
     const T ha = a.z() - eta;  // height of each end above the surface
     const T hb = b.z() - eta;
-    if (value_of(ha) >= 0.0 && value_of(hb) >= 0.0) return out;
+    // A strip with an end exactly on the surface counts as wet (with zero volume there), so that the
+    // derivative of the wetted volume is not lost when the surface passes a strip boundary.
+    if (value_of(ha) > 0.0 && value_of(hb) > 0.0) return out;
+    out.wet = true;
     T fraction(1.0);
     Vec3<T> low = a, high = b;
     if (value_of(ha) > value_of(hb)) std::swap(low, high);
     const T h_low = value_of(ha) > value_of(hb) ? hb : ha;
     const T h_high = value_of(ha) > value_of(hb) ? ha : hb;
-    const bool crosses = value_of(h_high) > 0.0;
+    const bool crosses = value_of(h_high) > 0.0 && value_of(h_low) <= 0.0;
     if (crosses) {
       fraction = -h_low / (h_high - h_low);
       high = low + (high - low) * fraction;  // where the axis meets the surface
