@@ -12,6 +12,13 @@ namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
 
+// A number as a user wrote it: shortest round form ("-6.5", not "-6.500000").
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -30,7 +37,7 @@ std::vector<double> station_values(const InputNode& node, const std::string& key
   }
   for (size_t i = 0; i < values.size(); ++i)
     if (!(values[i] >= 0.0))
-      node.fail(key, "expected non-negative coefficients, got " + std::to_string(values[i]) + " at station " +
+      node.fail(key, "expected non-negative coefficients, got " + number_text(values[i]) + " at station " +
                          std::to_string(i));
   return values;
 }
@@ -99,7 +106,7 @@ std::vector<Member> read_member(const InputNode& node) {
   }
   for (size_t i = 0; i < n; ++i)
     if (!(m.diameters[i] > 0.0))
-      node.fail("d", "expected positive diameters (m), got " + std::to_string(m.diameters[i]) + " at station " +
+      node.fail("d", "expected positive diameters (m), got " + number_text(m.diameters[i]) + " at station " +
                          std::to_string(i));
   m.added_mass = station_values(node, "Ca", n, 1.0);
   m.drag = station_values(node, "Cd", n, 0.6);
@@ -253,9 +260,9 @@ SimulationDescription read_simulation(const InputNode& node) {
   s.duration = node.positive("duration", "simulated duration, s");
   s.output_dt = node.positive("output_dt", s.dt, "output interval, s");
   if (!is_multiple(s.output_dt, s.dt))
-    node.fail("output_dt", "expected a multiple of simulation.dt = " + std::to_string(s.dt) + " s");
+    node.fail("output_dt", "expected a multiple of simulation.dt = " + number_text(s.dt) + " s");
   if (!is_multiple(s.duration, s.output_dt))
-    node.fail("duration", "expected a multiple of simulation.output_dt = " + std::to_string(s.output_dt) + " s");
+    node.fail("duration", "expected a multiple of simulation.output_dt = " + number_text(s.output_dt) + " s");
   if (const auto nm = node.optional_child("newmark")) {
     s.newmark.beta = nm->positive("beta", 0.25, "Newmark beta");
     s.newmark.gamma = nm->positive("gamma", 0.5, "Newmark gamma");
