@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "models/structure/gravity_load.hpp"
+#include "models/structure/linear_load.hpp"
 #include "models/structure/rigid_body.hpp"
 #include "tests/support/finite_difference.hpp"
 
@@ -115,6 +116,31 @@ TEST(RigidBody, DualJacobianMatchesFiniteDifferences) {
     const Vector6 x = which == 0 ? q : which == 1 ? v : a;
     EXPECT_LT(testing::relative_difference(J, testing::central_difference(f, x)), 1e-7) << "block " << which;
   }
+}
+
+}  // namespace
+}  // namespace floatdyn
+
+namespace floatdyn {
+namespace {
+
+// Q = -C v - K (q - q0) and its exact derivatives -K, -C.
+TEST(LinearLoad, GeneralisedForceAndJacobian) {
+  Matrix6 C = Matrix6::Random(), K = Matrix6::Random();
+  Vector6 q0 = Vector6::Random(), q = Vector6::Random(), v = Vector6::Random();
+  const LinearLoad load("linear", C, K, q0);
+  const Vector6 Q = load.generalized_force(0.0, BodyMotion<double>::from_coordinates(q, v, Vector6::Zero()));
+  EXPECT_LT((Q - (-C * v - K * (q - q0))).norm(), 1e-12);
+  Vec6<BodyDual> qd = q.cast<BodyDual>(), vd = v.cast<BodyDual>();
+  for (int j = 0; j < 6; ++j) {
+    qd[j].d[j] = 1.0;
+    vd[j].d[j] = 2.0;  // seeded as c_q = 1, c_v = 2: the derivative is -(K + 2 C)
+  }
+  const Vec6<BodyDual> Qd =
+      load.generalized_force(0.0, BodyMotion<BodyDual>::from_coordinates(qd, vd, Vec6<BodyDual>::Zero()));
+  Matrix6 J;
+  for (int i = 0; i < 6; ++i) J.row(i) = Qd[i].d.transpose();
+  EXPECT_LT((J + K + 2.0 * C).norm(), 1e-12);
 }
 
 }  // namespace
