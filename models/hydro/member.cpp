@@ -27,7 +27,33 @@ std::string check_sizes(const Member& m) {
   return {};
 }
 
+// Index of the first step (two stations at one position) from end A, or -1.
+int first_step(const Member& m) {
+  for (size_t i = 0; i + 1 < m.stations.size(); ++i)
+    if (m.stations[i + 1] <= m.stations[i]) return static_cast<int>(i);
+  return -1;
+}
+
+std::string validate_heave_plate(const Member& m) {
+  const int step = first_step(m);
+  if (step <= 0) return "heave_plate: expected a step in diameter above the plate (two equal stations after end A)";
+  const size_t i = static_cast<size_t>(step);
+  for (size_t k = 1; k <= i; ++k)
+    if (m.diameters[k] != m.diameters[0]) return "heave_plate: expected one plate diameter from end A to the step";
+  if (!(m.diameters[i + 1] < m.diameters[i])) return "heave_plate: expected the column above the plate to be narrower";
+  if (m.heave_plate->added_mass && !(*m.heave_plate->added_mass >= 1.0))
+    return "heave_plate.Cmz: expected C_Mz >= 1 (C_Mz - 1 is the added-mass coefficient)";
+  if (!(m.heave_plate->drag >= 0.0)) return "heave_plate.Cdz: expected a non-negative coefficient";
+  return {};
+}
+
 }  // namespace
+
+double table4_plate_added_mass(double diameter, double thickness) {
+  const double sphere = 4.0 * pi * std::pow(diameter / 2.0, 3) / 3.0;
+  const double plate = pi * diameter * diameter / 4.0 * thickness;
+  return sphere / plate;
+}
 
 std::string validate(const Member& m) {
   if (std::string sizes = check_sizes(m); !sizes.empty()) return sizes;
@@ -45,8 +71,29 @@ std::string validate(const Member& m) {
     if (!(m.end_drag[i] >= 0.0)) return "CdEnd" + at + ": expected a non-negative coefficient";
   }
   if (!(m.max_strip_length > 0.0)) return "dlsMax: expected a positive strip length (m)";
+  if (m.heave_plate) return validate_heave_plate(m);
   return {};
 }
+
+namespace {
+
+// Eq. 3 on the plate: the bottom face carries rho (C_Mz - 1) V_z and C_dz A_C, the top annulus no axial
+// added mass or drag (its pressure comes from the strips).
+void apply_heave_plate(const Member& m, double scale, MemberDiscretisation& d) {
+  const size_t step = static_cast<size_t>(first_step(m));
+  const double thickness = (m.stations[step] - m.stations.front()) * scale;
+  const double diameter = m.diameters.front();
+  const double volume = pi * diameter * diameter / 4.0 * thickness;
+  const double cmz = m.heave_plate->added_mass.value_or(table4_plate_added_mass(diameter, thickness));
+  Face& bottom = d.faces.at(0);
+  bottom.added_mass_volume = (cmz - 1.0) * volume;
+  bottom.drag_area = m.heave_plate->drag * bottom.area;
+  Face& top = d.faces.at(1);
+  top.added_mass_volume = 0.0;
+  top.drag_area = 0.0;
+}
+
+}  // namespace
 
 MemberDiscretisation discretise(const Member& m, int member_index) {
   MemberDiscretisation out;
@@ -95,6 +142,7 @@ MemberDiscretisation discretise(const Member& m, int member_index) {
     }
   }
   add_face(length, m.diameters.back(), 0.0, m.end_added_mass.back(), m.end_drag.back());
+  if (m.heave_plate) apply_heave_plate(m, scale, out);
   return out;
 }
 

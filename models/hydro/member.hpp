@@ -6,12 +6,25 @@
 // every step are faces, where the axial end coefficients CaEnd, CdEnd act.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "models/common/vec.hpp"
 
 namespace floatdyn {
+
+// The paper's heave plate (Eq. 3) on the section at end A of a member, up to its first step: axial
+// Morison on the plate, F_z = rho (C_Mz - 1) V_z (w' - X3'') + 1/2 rho C_dz A_C |w - X3'| (w - X3'), with V_z
+// the plate volume and A_C = pi D_h^2 / 4 its area, acting on the plate's bottom face; the dynamic pressures
+// on the bottom face and the top annulus (A_C p_b - pi (D_h^2 - D_c^2)/4 p_t) come from the closed-element strips.
+struct HeavePlate {
+  std::optional<double> added_mass;  // C_Mz; default the paper's Table 4: 4 pi (D_h/2)^3 / (3 V_z)
+  double drag = 4.8;                 // C_dz (Table 4)
+};
+
+// C_Mz of Table 4: the volume of a sphere of the plate diameter over the plate volume, 4 pi (D/2)^3 / (3 V_z).
+double table4_plate_added_mass(double diameter, double thickness);
 
 struct Member {
   std::string name;
@@ -27,6 +40,7 @@ struct Member {
   double max_strip_length = 1.0;        // m
   // Dynamic pressure along the axis (the axial Froude-Krylov load, "DynPre" of the paper) on this member.
   bool axial_froude_krylov = true;
+  std::optional<HeavePlate> heave_plate;
 };
 
 // One strip: a short cylinder (or frustum) between body points a and b.

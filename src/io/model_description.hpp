@@ -88,10 +88,15 @@ struct SimulationDescription {
   Vector6 initial_velocity = Vector6::Zero();  // m/s, rad/s
 };
 
+struct HydroDescription {
+  bool axial_froude_krylov = true;  // the paper's "DynPre" on slender members (with / without)
+};
+
 struct ModelDescription {
   std::string name;
   std::string file;                 // where it was read from
   EnvironmentDescription environment;
+  HydroDescription hydro;
   std::vector<RigidMass> masses;    // platform, ballast, tower, RNA, ...
   std::vector<Member> members;      // already repeated over their headings
   Matrix6 linear_damping = Matrix6::Zero();

@@ -85,7 +85,28 @@ void read_rigid_masses(const InputNode& section, const std::string& key, std::ve
   for (const InputNode& item : section.sequence(key)) out.push_back(read_rigid_mass(item));
 }
 
-std::vector<Member> read_member(const InputNode& node) {
+// Whether a member carries the axial Froude-Krylov load: as the member says, else as the model's
+// hydro.axial_froude_krylov says for slender members (braces, pontoons: the paper's "DynPre"); vertical
+// members and heave plates always do, since their axial pressure is the bottom and plate pressure that the
+// paper's model has with and without DynPre (Eq. 3's p_b, p_t).
+bool axial_froude_krylov(const InputNode& node, const Member& m, bool global) {
+  if (node.has("axial_froude_krylov")) return node.boolean("axial_froude_krylov");
+  const Vector3 axis = (m.end_b - m.end_a).normalized();
+  const bool vertical = std::abs(axis.z()) >= std::cos(10.0 * degree);
+  return global || vertical || m.heave_plate.has_value();
+}
+
+std::optional<HeavePlate> read_heave_plate(const InputNode& node) {
+  const auto plate = node.optional_child("heave_plate");
+  if (!plate) return std::nullopt;
+  HeavePlate p;
+  if (plate->has("Cmz")) p.added_mass = plate->positive("Cmz", "heave-plate inertia coefficient C_Mz");
+  p.drag = plate->non_negative("Cdz", 4.8, "heave-plate axial drag coefficient C_dz");
+  plate->reject_unknown_keys();
+  return p;
+}
+
+std::vector<Member> read_member(const InputNode& node, bool global_axial_froude_krylov) {
   Member m;
   m.name = node.text("name");
   m.end_a = node.vector3("rA");
@@ -113,9 +134,14 @@ std::vector<Member> read_member(const InputNode& node) {
   m.end_added_mass = station_values(node, "CaEnd", n, 0.0);
   m.end_drag = station_values(node, "CdEnd", n, 0.0);
   m.max_strip_length = node.positive("dlsMax", 1.0, "maximum strip length, m");
-  m.axial_froude_krylov = node.boolean("axial_froude_krylov", true);
+  m.heave_plate = read_heave_plate(node);
+  m.axial_froude_krylov = axial_froude_krylov(node, m, global_axial_froude_krylov);
   const std::vector<double> heading_list = headings(node, "heading");
   node.reject_unknown_keys();
+  if (const std::string problem = validate(m); !problem.empty()) {
+    const size_t colon = problem.find(':');
+    node.fail(problem.substr(0, colon), problem.substr(colon + 2));
+  }
 
   std::vector<Member> out;
   for (size_t k = 0; k < heading_list.size(); ++k) {
@@ -301,11 +327,15 @@ ModelDescription read_model(YamlReader& reader) {
   model.name = root.text("name", "");
   model.environment = read_environment(root.child("environment"));
 
+  if (const auto hydro = root.optional_child("hydro")) {
+    model.hydro.axial_froude_krylov = hydro->boolean("axial_froude_krylov", true);
+    hydro->reject_unknown_keys();
+  }
   const InputNode platform = root.child("platform");
   read_rigid_masses(platform, "rigid_masses", model.masses);
   if (model.masses.empty()) platform.fail("rigid_masses", "expected at least one rigid mass (the platform)");
   for (const InputNode& member : platform.sequence("members")) {
-    std::vector<Member> copies = read_member(member);
+    std::vector<Member> copies = read_member(member, model.hydro.axial_froude_krylov);
     model.members.insert(model.members.end(), copies.begin(), copies.end());
   }
   if (const auto linear = platform.optional_child("linear")) {

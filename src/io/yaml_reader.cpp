@@ -305,8 +305,13 @@ void assign(YAML::Node node, const std::vector<Step>& steps, std::size_t i, cons
   if (!node.IsMap())
     throw InputError("--set", here, missing + " (" + described_path(done) + " is not a map)");
   const YAML::Node& lookup = node;
-  if (!lookup[step.key].IsDefined() && !last)
-    throw InputError("--set", here, missing + did_you_mean(closest(step.key, keys_of(node))));
+  if (!lookup[step.key].IsDefined() && !last) {
+    // A missing map on the way is created (e.g. --set hydro.axial_froude_krylov=false in a file without a
+    // hydro section), unless its name is close to an existing key: then it is a typo.
+    const auto candidate = closest(step.key, keys_of(node));
+    if (!did_you_mean(candidate).empty()) throw InputError("--set", here, missing + did_you_mean(candidate));
+    node[step.key] = YAML::Node(YAML::NodeType::Map);
+  }
   if (last)
     node[step.key] = value;
   else

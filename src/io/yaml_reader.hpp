@@ -123,7 +123,8 @@ class YamlReader {
 
   // "key.path=value", e.g. "simulation.dt=0.05", "platform.members[0].Cd=0.7", "x.y=[1, 2, 3]".
   // Every step of the path must exist, except that the last key may be new in an existing map (it is
-  // then added, and reject_unknown_keys will still catch it if nothing reads it). The value is parsed
+  // then added, and reject_unknown_keys will still catch it if nothing reads it), and a missing map on the
+  // way is created unless its name is close to an existing key (then it is reported as a typo). The value is parsed
   // as YAML. InputError with file "--set" for a bad assignment.
   void set(const std::string& assignment);
   // The document after every set(), as YAML: what a reproduction of the run reads.

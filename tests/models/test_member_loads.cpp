@@ -199,3 +199,77 @@ TEST(MemberLoads, DualJacobianMatchesFiniteDifferences) {
 
 }  // namespace
 }  // namespace floatdyn
+
+namespace floatdyn {
+namespace {
+
+Member plate_column(std::optional<double> cmz, double cdz) {
+  Member m = cylinder("column", {0, 0, -20}, {0, 0, 10}, 12.0, 1.0, 0.6, 0.5);
+  m.stations = {0.0, 6.0, 6.0, 30.0};
+  m.diameters = {24.0, 24.0, 12.0, 12.0};
+  m.added_mass.assign(4, 1.0);
+  m.drag.assign(4, 0.6);
+  m.end_added_mass.assign(4, 0.0);
+  m.end_drag.assign(4, 0.0);
+  m.heave_plate = HeavePlate{cmz, cdz};
+  return m;
+}
+
+TEST(HeavePlate, Table4InertiaCoefficient) {
+  // 4 pi (D/2)^3 / (3 V_z) for the paper's plate: D 280 mm, 5 mm thick.
+  const double V = pi * 0.28 * 0.28 / 4 * 0.005;
+  EXPECT_NEAR(table4_plate_added_mass(0.28, 0.005), 4 * pi * std::pow(0.14, 3) / 3 / V, 1e-12);
+  EXPECT_NEAR(table4_plate_added_mass(0.28, 0.005), 37.333, 1e-3);
+}
+
+// Oscillating in heave in still water, the force beyond hydrostatics is Eq. 3's added mass and drag on the
+// plate: F = -rho (C_Mz - 1) V_z z'' - 1/2 rho C_dz A_C |z'| z'.
+TEST(HeavePlate, OscillatingPlateInStillWaterFollowsEquation3) {
+  auto still = std::make_shared<SeaState>();
+  WaveSettings s;
+  s.depth = 200.0;
+  still->waves = WaveField(s, {});
+  const double cmz = 2.5, cdz = 4.8, rho = 1025.0;
+  const MemberLoads loads(still, {plate_column(cmz, cdz)});
+  const double Vz = pi * 24 * 24 / 4 * 6, Ac = pi * 24 * 24 / 4;
+  const double A = 1.5, w = 2 * pi / 17.0;
+  for (int i = 0; i < 12; ++i) {
+    const double t = 17.0 * i / 12.0;
+    Vector6 q = Vector6::Zero(), v = Vector6::Zero(), a = Vector6::Zero();
+    q[2] = A * std::sin(w * t);
+    v[2] = A * w * std::cos(w * t);
+    a[2] = -A * w * w * std::sin(w * t);
+    const double total = loads.generalized_force(t, BodyMotion<double>::from_coordinates(q, v, a))[2];
+    const double hydrostatic =
+        loads.generalized_force(t, BodyMotion<double>::from_coordinates(q, Vector6::Zero(), Vector6::Zero()))[2];
+    const double expected = -rho * (cmz - 1) * Vz * a[2] - 0.5 * rho * cdz * Ac * std::abs(v[2]) * v[2];
+    EXPECT_NEAR(total - hydrostatic, expected, 1e-9 * rho * Vz) << "t = " << t;
+  }
+}
+
+// Fixed in Airy waves: the pressure integral over the plate's faces plus Eq. 3's diffraction and drag terms
+// with the undisturbed flow at the plate's bottom face (z = -20 m).
+TEST(HeavePlate, FixedPlateInWavesIsPressureIntegralPlusEquation3) {
+  const double rho = 1025.0, h = 200.0, T = 10.0, H = 0.2, cdz = 4.8;
+  const double w = 2 * pi / T, k = wave_number(w, h, g), a = H / 2;
+  const MemberLoads loads(sea(h, rho, H, T, true), {plate_column(std::nullopt, cdz)});
+  const double Ah = pi * 24 * 24 / 4, Ac = pi * 12 * 12 / 4, Vz = Ah * 6.0;
+  const double cmz = table4_plate_added_mass(24.0, 6.0);
+  double worst = 0.0, scale = 0.0;
+  for (int i = 0; i < 16; ++i) {
+    const double t = T * i / 16.0;
+    // eta = a cos(-w t) at x = 0; w_z = w a sinh(k(z+h))/sinh(kh) sin(-w t); dw/dt = -w^2 a ... cos(-w t)
+    const double wz = w * a * std::sinh(k * (h - 20)) / std::sinh(k * h) * std::sin(-w * t);
+    const double dwz = -w * w * a * std::sinh(k * (h - 20)) / std::sinh(k * h) * std::cos(-w * t);
+    const double pressure = Ah * (rho * g * 20 + airy_pressure(rho, a, k, h, -20, w, t)) -
+                            (Ah - Ac) * (rho * g * 14 + airy_pressure(rho, a, k, h, -14, w, t));
+    const double eq3 = rho * (cmz - 1) * Vz * dwz + 0.5 * rho * cdz * Ah * std::abs(wz) * wz;
+    const double ours = loads.generalized_force(t, at_rest())[2];
+    worst = std::max(worst, std::abs(ours - pressure - eq3));
+    scale = std::max(scale, std::abs(rho * (cmz - 1) * Vz * dwz) + Ah * std::abs(airy_pressure(rho, a, k, h, -20, w, t)));
+  }
+  EXPECT_LT(worst / scale, 5e-3);
+}
+
+}  // namespace
+}  // namespace floatdyn
