@@ -20,6 +20,7 @@
 #include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/system/model_builder.hpp"
+#include "src/system/model_check.hpp"
 #include "src/system/simulation.hpp"
 #include "src/system/static_equilibrium.hpp"
 
@@ -40,6 +41,8 @@ const char* usage_text =
     "      time-domain simulation; results appended to FILE.h5 during the run (default: MODEL's name .h5)\n"
     "  statics MODEL [--set key.path=value ...] [--json]\n"
     "      static equilibrium in still water: platform offset and line tensions\n"
+    "  check MODEL [--set key.path=value ...] [--json]\n"
+    "      mass, hydrostatics, mooring stiffness, added mass and natural-period estimates at equilibrium\n"
     "  catenary --span X --height Z --length L --ea EA --weight W [--cb CB] [--json]\n"
     "      one elastic catenary line (W: weight per unit length in water, N/m; CB: seabed friction)\n"
     "  version\n"
@@ -198,6 +201,55 @@ int command_statics(Arguments& args) {
   return exit_ok;
 }
 
+std::vector<double> diagonal(const Matrix6& M) { return {M(0, 0), M(1, 1), M(2, 2), M(3, 3), M(4, 4), M(5, 5)}; }
+
+int command_check(Arguments& args) {
+  const std::vector<std::string> sets = args.repeated("--set");
+  const bool json = args.flag("--json");
+  const std::string model_path = args.positional("MODEL");
+  args.finish();
+  auto [model, text] = load_model(model_path, sets);
+  const ModelCheck c = check_model(model);
+  if (json) {
+    JsonWriter w;
+    w.begin_object();
+    w.key("mass").number(c.mass);
+    w.key("centre_of_gravity").array({c.centre_of_gravity[0], c.centre_of_gravity[1], c.centre_of_gravity[2]});
+    w.key("equilibrium").array(std::vector<double>(c.equilibrium.data(), c.equilibrium.data() + 6));
+    w.key("displaced_volume").number(c.displaced_volume);
+    w.key("mass_matrix_diagonal").array(diagonal(c.mass_matrix));
+    w.key("hydrostatic_stiffness_diagonal").array(diagonal(c.hydrostatic_stiffness));
+    w.key("mooring_stiffness_diagonal").array(diagonal(c.mooring_stiffness));
+    w.key("total_stiffness_diagonal").array(diagonal(c.total_stiffness));
+    w.key("natural_periods").array(std::vector<double>(c.natural_periods.data(), c.natural_periods.data() + 6));
+    w.end_object();
+    std::cout << w.str() << "\n";
+    return exit_ok;
+  }
+  std::ostringstream out;
+  out << std::setprecision(5) << "model " << (model.name.empty() ? model.file : model.name) << "\n";
+  out << "mass " << c.mass << " kg, centre of gravity (" << c.centre_of_gravity.transpose() << ") m\n";
+  out << c.strips << " strips, " << c.faces << " faces; displaced volume at equilibrium " << c.displaced_volume
+      << " m^3\n";
+  out << "equilibrium (m, deg): " << c.equilibrium.head<3>().transpose() << "  "
+      << (c.equilibrium.tail<3>() * rad_to_deg).transpose() << "\n";
+  const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  out << "dof      M + A (kg, kg m^2)   K hydrostatic    K gravity        K mooring        K total      T (s)\n";
+  for (int i = 0; i < 6; ++i)
+    out << std::left << std::setw(8) << names[i] << std::right << std::setw(14) << c.mass_matrix(i, i) + 0.0
+        << std::setw(17) << c.hydrostatic_stiffness(i, i) + 0.0 << std::setw(17) << c.gravity_stiffness(i, i) + 0.0
+        << std::setw(17) << c.mooring_stiffness(i, i) + 0.0 << std::setw(17) << c.total_stiffness(i, i) + 0.0
+        << std::setw(11)
+        << c.natural_periods[i] << "\n";
+  out << "(K in N/m for surge, sway, heave and N m/rad for roll, pitch, yaw; T = 2 pi sqrt((M + A)_ii / K_ii), "
+         "uncoupled)\n";
+  for (const LineCheck& l : c.lines)
+    out << "line " << l.name << ": fairlead " << l.fairlead_tension / 1e3 << " kN, anchor " << l.anchor_tension / 1e3
+        << " kN, " << l.seabed_length << " m on the seabed\n";
+  std::cout << out.str();
+  return exit_ok;
+}
+
 int command_catenary(Arguments& args) {
   CatenaryLine line;
   const double span = args.number("--span", "horizontal anchor-to-fairlead distance, m");
@@ -252,6 +304,7 @@ int run_command_line(int argc, char** argv) {
     if (command == "run") return command_run(args);
     if (command == "statics") return command_statics(args);
     if (command == "catenary") return command_catenary(args);
+    if (command == "check") return command_check(args);
     if (command == "version" || command == "--version") {
       std::cout << "floatdyn " << version_string << "\n";
       return exit_ok;

@@ -91,6 +91,27 @@ TEST_F(Cli, StaticsJson) {
   EXPECT_NE(r.out.find("\"offset\":["), std::string::npos);
 }
 
+// MODEL §6 linear hydrostatic and mooring stiffness of OC4 [Robertson et al. 2014] from `check --json`.
+TEST_F(Cli, CheckReportsTheOc4Stiffness) {
+  const Result r = run("check " + cases + "oc4-semi.yaml --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto diagonal = [&](const std::string& key, int i) {
+    const size_t at = r.out.find("\"" + key + "\":[");
+    EXPECT_NE(at, std::string::npos) << key;
+    std::stringstream values(r.out.substr(at + key.size() + 4));
+    double x = 0.0;
+    char comma = 0;
+    for (int k = 0; k <= i; ++k) values >> x >> comma;
+    return x;
+  };
+  EXPECT_NEAR(json_number(r.out, "displaced_volume") / 13917.0, 1.0, 5e-3);
+  EXPECT_NEAR(diagonal("hydrostatic_stiffness_diagonal", 2) / 3.836e6, 1.0, 2e-2);
+  EXPECT_NEAR(diagonal("hydrostatic_stiffness_diagonal", 3) / -3.776e8, 1.0, 2e-2);
+  EXPECT_NEAR(diagonal("hydrostatic_stiffness_diagonal", 4) / -3.776e8, 1.0, 2e-2);
+  EXPECT_NEAR(diagonal("mooring_stiffness_diagonal", 3) / 8.73e7, 1.0, 3e-2);
+  EXPECT_NEAR(diagonal("mooring_stiffness_diagonal", 4) / 8.73e7, 1.0, 3e-2);
+}
+
 TEST_F(Cli, RunWritesASelfDescribingFile) {
   const fs::path out = dir_ / "run.h5";
   const Result r = run("run " + cases + "oc4-semi-regular.yaml -o " + out.string() +

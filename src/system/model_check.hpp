@@ -1,0 +1,38 @@
+// What `floatdyn check` reports about a model at its static equilibrium in still water: mass properties,
+// displaced volume and hydrostatic stiffness, the linearised mooring stiffness, the rigid-body mass with
+// Morison added mass, and the uncoupled natural periods T_i = 2 pi sqrt((M + A)_ii / K_ii).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/common/vec.hpp"
+#include "src/io/model_description.hpp"
+
+namespace floatdyn {
+
+struct LineCheck {
+  std::string name;
+  double fairlead_tension = 0.0;  // N
+  double anchor_tension = 0.0;    // N
+  double seabed_length = 0.0;     // m
+};
+
+struct ModelCheck {
+  double mass = 0.0;                          // kg, all rigid masses
+  Vector3 centre_of_gravity = Vector3::Zero(); // m
+  Vector6 equilibrium = Vector6::Zero();      // m, rad
+  double displaced_volume = 0.0;              // m^3 at equilibrium
+  int strips = 0, faces = 0;
+  Matrix6 mass_matrix = Matrix6::Zero();      // dR/da at equilibrium: M + Morison added mass
+  Matrix6 hydrostatic_stiffness = Matrix6::Zero();  // -dQ_hydro/dq
+  Matrix6 gravity_stiffness = Matrix6::Zero();      // -dQ_gravity/dq
+  Matrix6 mooring_stiffness = Matrix6::Zero();      // -dQ_mooring/dq
+  Matrix6 total_stiffness = Matrix6::Zero();        // dR/dq
+  Vector6 natural_periods = Vector6::Zero();        // s, uncoupled estimates (0 where K_ii <= 0)
+  std::vector<LineCheck> lines;
+};
+
+ModelCheck check_model(const ModelDescription& model);
+
+}  // namespace floatdyn
