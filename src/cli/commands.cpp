@@ -20,7 +20,10 @@
 #include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/system/model_builder.hpp"
+#include "src/system/decay_study.hpp"
 #include "src/system/model_check.hpp"
+#include "src/system/rao_study.hpp"
+#include "src/io/result_file.hpp"
 #include "src/system/simulation.hpp"
 #include "src/system/static_equilibrium.hpp"
 
@@ -43,6 +46,10 @@ const char* usage_text =
     "      static equilibrium in still water: platform offset and line tensions\n"
     "  check MODEL [--set key.path=value ...] [--json]\n"
     "      mass, hydrostatics, mooring stiffness, added mass and natural-period estimates at equilibrium\n"
+    "  decay MODEL (--dof surge|sway|heave|roll|pitch|yaw | --all) [--amplitude A] [--duration S] [--json]\n"
+    "      free decay from the equilibrium offset by A (m or deg, default 1): natural period, damping ratio\n"
+    "  rao MODEL --periods 1.6:0.1:3.0 --height H [-o FILE.h5] [--heading DEG] [--json]\n"
+    "      regular-wave runs (in parallel): amplitude per unit wave amplitude and phase of motions and tensions\n"
     "  catenary --span X --height Z --length L --ea EA --weight W [--cb CB] [--json]\n"
     "      one elastic catenary line (W: weight per unit length in water, N/m; CB: seabed friction)\n"
     "  version\n"
@@ -250,6 +257,162 @@ int command_check(Arguments& args) {
   return exit_ok;
 }
 
+int dof_index(const std::string& name) {
+  for (int i = 0; i < body_dofs; ++i)
+    if (name == CoupledSystem::coordinate_label(i)) return i;
+  throw InputError("command line", "--dof", "expected surge, sway, heave, roll, pitch or yaw, got \"" + name + "\"");
+}
+
+int command_decay(Arguments& args) {
+  const std::vector<std::string> sets = args.repeated("--set");
+  const bool all = args.flag("--all");
+  const std::string dof = args.option("--dof", "");
+  const double amplitude = args.has("--amplitude") ? args.positive("--amplitude", "initial offset, m or deg") : 1.0;
+  const double duration = args.has("--duration") ? args.positive("--duration", "simulated time, s") : 0.0;
+  const bool json = args.flag("--json");
+  const std::string model_path = args.positional("MODEL");
+  args.finish();
+  if (all == !dof.empty()) throw UsageError("give either --dof NAME or --all");
+  auto [model, text] = load_model(model_path, sets);
+  std::vector<DecayRequest> requests;
+  for (int i = 0; i < body_dofs; ++i) {
+    if (!all && i != dof_index(dof)) continue;
+    requests.push_back({i, i < 3 ? amplitude : amplitude / rad_to_deg, duration});
+  }
+  const std::vector<DecayResult> results = run_decays(model, requests);
+  if (json) {
+    JsonWriter w;
+    w.begin_object();
+    for (const DecayResult& r : results) {
+      w.key(CoupledSystem::coordinate_label(r.request.dof)).begin_object();
+      w.key("period").number(r.analysis.period).key("damping_ratio").number(r.analysis.damping_ratio);
+      w.key("linear_damping_ratio").number(r.analysis.linear_damping_ratio);
+      w.key("quadratic_coefficient").number(r.analysis.quadratic_coefficient);
+      w.key("equilibrium").number(r.equilibrium).key("amplitude").number(r.request.amplitude);
+      w.end_object();
+    }
+    w.end_object();
+    std::cout << w.str() << "\n";
+    return exit_ok;
+  }
+  std::ostringstream out;
+  out << std::fixed << "free decay of " << (model.name.empty() ? model.file : model.name) << " ("
+      << model.simulation.integrator << ", dt " << std::defaultfloat << model.simulation.dt << " s)\n";
+  out << "dof      offset     period [s]   damping ratio (log decrement, first " << (results.empty() ? 0 : results[0].analysis.cycles_used)
+      << " cycles)   linear + quadratic fit: zeta_1, c_2\n";
+  for (const DecayResult& r : results) {
+    const bool angle = r.request.dof >= 3;
+    out << std::left << std::setw(8) << CoupledSystem::coordinate_label(r.request.dof) << std::right << std::fixed
+        << std::setprecision(2) << std::setw(6) << r.request.amplitude * (angle ? rad_to_deg : 1.0) << (angle ? " deg" : " m  ")
+        << std::setw(12) << r.analysis.period << std::setprecision(4) << std::setw(14) << r.analysis.damping_ratio
+        << std::setw(41) << r.analysis.linear_damping_ratio << ", " << std::scientific << std::setprecision(3)
+        << r.analysis.quadratic_coefficient << " per " << (angle ? "rad" : "m") << "\n";
+  }
+  std::cout << out.str();
+  return exit_ok;
+}
+
+// "1.6:0.1:3.0" (first:step:last) or "11.3,14.1,17" (s).
+std::vector<double> parse_periods(const std::string& text) {
+  std::vector<double> out;
+  const auto number = [&](const std::string& s) {
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !(x > 0.0))
+      throw InputError("command line", "--periods", "expected first:step:last or a comma list of positive periods (s), got \"" + text + "\"");
+    return x;
+  };
+  if (text.find(':') != std::string::npos) {
+    const size_t a = text.find(':'), b = text.find(':', a + 1);
+    if (b == std::string::npos) return parse_periods("");
+    const double first = number(text.substr(0, a)), step = number(text.substr(a + 1, b - a - 1)),
+                 last = number(text.substr(b + 1));
+    for (int k = 0; first + k * step <= last + 1e-9 * step; ++k) out.push_back(first + k * step);
+  } else {
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) out.push_back(number(item));
+  }
+  if (out.empty()) throw InputError("command line", "--periods", "expected at least one period");
+  return out;
+}
+
+void write_rao_file(const std::string& path, const RaoTable& table, const std::string& model_text,
+                    const std::string& command_line) {
+  ResultFile file(path);
+  file.set_root_attribute("floatdyn_version", version_string);
+  file.set_root_attribute("command_line", command_line);
+  file.set_root_attribute("model", model_text);
+  std::string responses, units;
+  for (size_t i = 0; i < table.responses.size(); ++i) {
+    responses += (i ? ", " : "") + table.responses[i];
+    units += (i ? ", " : "") + table.units[i];
+  }
+  file.set_root_attribute("responses", responses);
+  const int width = static_cast<int>(table.responses.size());
+  const int period = file.declare({"rao/period", 1, "s", "wave period"});
+  const int amplitude = file.declare({"rao/amplitude", width, units, "first-harmonic amplitude per unit wave amplitude; columns: " + responses});
+  const int phase = file.declare({"rao/phase", width, "rad", "first-harmonic phase relative to the wave elevation at the origin; columns: " + responses});
+  const int mean = file.declare({"rao/mean", width, "m, rad or N", "mean over the fitted periods; columns: " + responses});
+  const int second = file.declare({"rao/second_harmonic", width, units, "second-harmonic amplitude per unit wave amplitude; columns: " + responses});
+  file.start();
+  for (const RaoPoint& p : table.points) {
+    file.append(period, &p.period);
+    file.append(amplitude, p.amplitude.data());
+    file.append(phase, p.phase.data());
+    file.append(mean, p.mean.data());
+    file.append(second, p.second_harmonic.data());
+    file.end_row();
+  }
+  file.finish({}, {});
+}
+
+int command_rao(Arguments& args) {
+  const std::vector<std::string> sets = args.repeated("--set");
+  RaoSettings settings;
+  const std::vector<double> periods = parse_periods(args.option("--periods", ""));
+  settings.height = args.positive("--height", "wave height, m");
+  settings.heading = args.has("--heading") ? args.number("--heading", "wave heading, deg") / rad_to_deg : 0.0;
+  const std::string output = args.option("-o", "");
+  const bool json = args.flag("--json");
+  const std::string model_path = args.positional("MODEL");
+  args.finish();
+  auto [model, text] = load_model(model_path, sets);
+  const RaoTable table = run_raos(model, periods, settings);
+  if (!output.empty()) write_rao_file(output, table, text, args.command_line());
+  if (json) {
+    JsonWriter w;
+    w.begin_object().key("responses").begin_array();
+    for (const std::string& r : table.responses) w.string(r);
+    w.end_array().key("points").begin_array();
+    for (const RaoPoint& p : table.points) {
+      w.begin_object().key("period").number(p.period);
+      for (size_t i = 0; i < table.responses.size(); ++i)
+        w.key(table.responses[i]).begin_object().key("amplitude").number(p.amplitude[i]).key("phase").number(p.phase[i]).end_object();
+      w.end_object();
+    }
+    w.end_array().end_object();
+    std::cout << w.str() << "\n";
+    return exit_ok;
+  }
+  std::ostringstream out;
+  out << "RAOs of " << (model.name.empty() ? model.file : model.name) << ", H = " << settings.height
+      << " m: amplitude per unit wave amplitude [phase, deg]\n" << std::setw(8) << "T [s]";
+  for (const std::string& r : table.responses) out << std::setw(22) << r;
+  out << "\n";
+  for (const RaoPoint& p : table.points) {
+    out << std::fixed << std::setprecision(2) << std::setw(8) << p.period;
+    for (size_t i = 0; i < p.amplitude.size(); ++i) {
+      std::ostringstream cell;
+      cell << std::setprecision(4) << std::defaultfloat << p.amplitude[i] << " [" << std::fixed << std::setprecision(0)
+           << p.phase[i] * rad_to_deg << "]";
+      out << std::setw(22) << cell.str();
+    }
+    out << "\n";
+  }
+  std::cout << out.str();
+  return exit_ok;
+}
+
 int command_catenary(Arguments& args) {
   CatenaryLine line;
   const double span = args.number("--span", "horizontal anchor-to-fairlead distance, m");
@@ -305,6 +468,8 @@ int run_command_line(int argc, char** argv) {
     if (command == "statics") return command_statics(args);
     if (command == "catenary") return command_catenary(args);
     if (command == "check") return command_check(args);
+    if (command == "decay") return command_decay(args);
+    if (command == "rao") return command_rao(args);
     if (command == "version" || command == "--version") {
       std::cout << "floatdyn " << version_string << "\n";
       return exit_ok;

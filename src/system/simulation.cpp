@@ -62,6 +62,8 @@ class RunRecorder {
     file_->start();
   }
 
+  double elevation(double t) const { return model_.sea->elevation(0.0, 0.0, t); }
+
   // Records one output instant; returns the fairlead tensions for the summary.
   std::vector<double> record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                              const Eigen::VectorXd& a) {
@@ -166,7 +168,16 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
     for (size_t i = 0; i < tensions.size(); ++i) tension[i].add(tensions[i]);
     if (t >= summary.analysis_start - 1e-9)
       for (int i = 0; i < body_dofs; ++i) motion[static_cast<size_t>(i)].add(integrator->q()[i]);
+    if (!options.keep_series) return;
+    RunSeries& s = summary.series;
+    s.time.push_back(t);
+    s.position.push_back(integrator->q().head<6>());
+    s.elevation.push_back(recorder.elevation(t));
+    s.fairlead_tension.resize(tensions.size());
+    for (size_t i = 0; i < tensions.size(); ++i) s.fairlead_tension[i].push_back(tensions[i]);
   };
+  if (built.mooring)
+    for (const MooredLine& l : built.mooring->lines()) summary.series.line_names.push_back(l.line.name());
 
   observe(0.0);
   const long outputs = std::lround(sim.duration / sim.output_dt);

@@ -23,6 +23,16 @@ struct RunOptions {
   std::string model_text;                  // the effective model text (after --set), stored in the file
   std::string command_line;                // stored in the file
   std::function<void(const RunProgress&)> on_progress;  // called after each output instant
+  bool keep_series = false;                // also return the output time series in memory (analysis)
+};
+
+// The output time series of a run, kept in memory when RunOptions::keep_series is set.
+struct RunSeries {
+  std::vector<double> time;                          // s
+  std::vector<Vector6> position;                     // m, rad
+  std::vector<double> elevation;                     // m, at the origin
+  std::vector<std::vector<double>> fairlead_tension; // per line, N
+  std::vector<std::string> line_names;
 };
 
 struct SignalSummary {
@@ -42,6 +52,7 @@ struct RunSummary {
   std::map<std::string, SignalSummary> fairlead_tension;  // per line (N), over the whole run
   SolverStatistics statistics;
   double wall_time = 0.0;             // s, the whole run including set-up and output
+  RunSeries series;                   // filled when RunOptions::keep_series
 };
 
 // Throws InputError for a bad model, IntegrationError if the integrator fails (the file then keeps every row

@@ -1,0 +1,29 @@
+// Free-decay runs (paper cases 2.1-2.6): the platform is released from its still-water equilibrium with one
+// coordinate offset, and the natural period and damping come from the decay of that coordinate.
+#pragma once
+
+#include <vector>
+
+#include "src/analysis/decay_analysis.hpp"
+#include "src/io/model_description.hpp"
+
+namespace floatdyn {
+
+struct DecayRequest {
+  int dof = 0;              // 0 surge ... 5 yaw
+  double amplitude = 0.0;   // initial offset, m or rad
+  double duration = 0.0;    // s; 0: ten uncoupled natural periods (floatdyn check's estimate)
+};
+
+struct DecayResult {
+  DecayRequest request;
+  double equilibrium = 0.0;  // the coordinate's static value (m or rad)
+  DecayAnalysis analysis;
+};
+
+// Runs the requests in parallel on up to `threads` threads (0: all cores). Waves are switched off; the
+// model's current, integrator and mooring model are kept.
+std::vector<DecayResult> run_decays(const ModelDescription& model, const std::vector<DecayRequest>& requests,
+                                    int threads = 0);
+
+}  // namespace floatdyn
