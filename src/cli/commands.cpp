@@ -20,6 +20,7 @@
 #include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/system/model_builder.hpp"
+#include "src/system/convergence_study.hpp"
 #include "src/system/decay_study.hpp"
 #include "src/system/model_check.hpp"
 #include "src/system/rao_study.hpp"
@@ -50,6 +51,9 @@ const char* usage_text =
     "      free decay from the equilibrium offset by A (m or deg, default 1): natural period, damping ratio\n"
     "  rao MODEL --periods 1.6:0.1:3.0 --height H [-o FILE.h5] [--heading DEG] [--json]\n"
     "      regular-wave runs (in parallel): amplitude per unit wave amplitude and phase of motions and tensions\n"
+    "  study convergence MODEL --integrators newmark,hht,ida,cvode [--dt 0.4,0.2,...] [--rtol 1e-3,...]\n"
+    "        [--reference ida:1e-11] [-o study.h5]\n"
+    "      each setting against a reference run: errors, wall time, work (a work-precision table)\n"
     "  catenary --span X --height Z --length L --ea EA --weight W [--cb CB] [--json]\n"
     "      one elastic catenary line (W: weight per unit length in water, N/m; CB: seabed friction)\n"
     "  version\n"
@@ -413,6 +417,110 @@ int command_rao(Arguments& args) {
   return exit_ok;
 }
 
+std::vector<double> parse_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(x > 0.0))
+      throw InputError("command line", option, "expected a comma list of positive numbers, got \"" + text + "\"");
+    out.push_back(x);
+  }
+  return out;
+}
+
+const std::vector<std::string> study_integrators = {"newmark", "hht", "ida", "cvode"};
+
+void write_study_file(const std::string& path, const ConvergenceStudy& study, const std::string& model_text,
+                      const std::string& command_line) {
+  ResultFile file(path);
+  file.set_root_attribute("floatdyn_version", version_string);
+  file.set_root_attribute("command_line", command_line);
+  file.set_root_attribute("model", model_text);
+  std::string signals, codes;
+  for (size_t i = 0; i < study.signals.size(); ++i) signals += (i ? ", " : "") + study.signals[i];
+  for (size_t i = 0; i < study_integrators.size(); ++i)
+    codes += (i ? ", " : "") + std::to_string(i) + ": " + study_integrators[i];
+  file.set_root_attribute("signals", signals);
+  file.set_root_attribute("integrator_codes", codes);
+  file.set_root_attribute("reference", study.reference.integrator + ":" + std::to_string(study.reference.value));
+  const int width = static_cast<int>(study.signals.size());
+  const auto scalar = [&](const std::string& name, const std::string& units, const std::string& what) {
+    return file.declare({"study/" + name, 1, units, what});
+  };
+  const int code = scalar("integrator", "-", "integrator code: " + codes);
+  const int value = scalar("setting", "s or -", "time step (newmark, hht) or relative tolerance (ida, cvode)");
+  const int wall = scalar("wall_time", "s", "wall time of the whole run");
+  const int steps = scalar("steps", "-", "accepted steps");
+  const int residuals = scalar("residual_evaluations", "-", "residual evaluations");
+  const int jacobians = scalar("jacobian_evaluations", "-", "Jacobian evaluations");
+  const int solves = scalar("linear_solves", "-", "linear solves");
+  const int newton = scalar("newton_iterations", "-", "Newton iterations");
+  const int etf = scalar("error_test_failures", "-", "local error test failures");
+  const int motion = scalar("motion_error", "-", "largest max-error over the moving coordinates, relative to their amplitude");
+  const int tension = scalar("tension_error", "-", "largest max-error over the line tensions, relative to their amplitude");
+  const int emax = file.declare({"study/error_max", width, "m, rad, N", "max over the output grid of |x - x_ref|; columns: " + signals});
+  const int erms = file.declare({"study/error_rms", width, "m, rad, N", "rms over the output grid of x - x_ref; columns: " + signals});
+  const int erel = file.declare({"study/relative_error_max", width, "-", "error_max over the reference amplitude; columns: " + signals});
+  file.start();
+  for (const StudyRun& r : study.runs) {
+    const double c = static_cast<double>(
+        std::find(study_integrators.begin(), study_integrators.end(), r.setting.integrator) - study_integrators.begin());
+    const SolverStatistics& st = r.statistics;
+    const double values[] = {c, r.setting.value, r.wall_time, double(st.steps), double(st.residual_evaluations),
+                             double(st.jacobian_evaluations), double(st.linear_solves), double(st.newton_iterations),
+                             double(st.error_test_failures), r.motion_error, r.tension_error};
+    const int ids[] = {code, value, wall, steps, residuals, jacobians, solves, newton, etf, motion, tension};
+    for (size_t k = 0; k < std::size(ids); ++k) file.append(ids[k], &values[k]);
+    file.append(emax, r.error_max.data());
+    file.append(erms, r.error_rms.data());
+    file.append(erel, r.relative_error_max.data());
+    file.end_row();
+  }
+  file.finish({{"reference/wall_time[s]", study.reference_wall_time},
+               {"reference/steps", double(study.reference_statistics.steps)},
+               {"reference/residual_evaluations", double(study.reference_statistics.residual_evaluations)}},
+              {});
+}
+
+int command_study(Arguments& args) {
+  const std::string kind = args.positional("KIND");
+  if (kind != "convergence") throw UsageError("unknown study \"" + kind + "\" (known: convergence)");
+  const std::vector<std::string> sets = args.repeated("--set");
+  const std::string integrators = args.option("--integrators", "newmark");
+  const std::string dts = args.option("--dt", "");
+  const std::string rtols = args.option("--rtol", "");
+  const StudySetting reference = parse_setting(args.option("--reference", "ida:1e-11"));
+  const std::string output = args.option("-o", "");
+  const std::string model_path = args.positional("MODEL");
+  args.finish();
+  auto [model, text] = load_model(model_path, sets);
+  std::vector<StudySetting> settings;
+  std::stringstream in(integrators);
+  for (std::string name; std::getline(in, name, ',');) {
+    const bool fixed = name == "newmark" || name == "hht";
+    const std::string& list = fixed ? dts : rtols;
+    if (list.empty())
+      throw InputError("command line", fixed ? "--dt" : "--rtol", "expected values for integrator " + name);
+    for (double v : parse_list(list, fixed ? "--dt" : "--rtol")) settings.push_back({name, v});
+  }
+  const ConvergenceStudy study = run_convergence_study(model, settings, reference);
+  if (!output.empty()) write_study_file(output, study, text, args.command_line());
+  std::ostringstream out;
+  out << "work-precision against " << reference.integrator << ":" << reference.value << " ("
+      << study.reference_wall_time << " s)\n";
+  out << "integrator   setting    motion error  tension error   wall [s]     steps  residuals  Jacobians\n";
+  for (const StudyRun& r : study.runs)
+    out << std::left << std::setw(10) << r.setting.integrator << std::right << std::setw(10) << std::setprecision(3)
+        << r.setting.value << std::scientific << std::setprecision(2) << std::setw(15) << r.motion_error
+        << std::setw(15) << r.tension_error << std::fixed << std::setprecision(2) << std::setw(11) << r.wall_time
+        << std::setw(10) << r.statistics.steps << std::setw(11) << r.statistics.residual_evaluations << std::setw(11)
+        << r.statistics.jacobian_evaluations << std::defaultfloat << "\n";
+  std::cout << out.str();
+  return exit_ok;
+}
+
 int command_catenary(Arguments& args) {
   CatenaryLine line;
   const double span = args.number("--span", "horizontal anchor-to-fairlead distance, m");
@@ -470,6 +578,7 @@ int run_command_line(int argc, char** argv) {
     if (command == "check") return command_check(args);
     if (command == "decay") return command_decay(args);
     if (command == "rao") return command_rao(args);
+    if (command == "study") return command_study(args);
     if (command == "version" || command == "--version") {
       std::cout << "floatdyn " << version_string << "\n";
       return exit_ok;

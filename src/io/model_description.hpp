@@ -77,12 +77,24 @@ struct NewmarkDescription {
   int max_newton_iterations = 25;
 };
 
+// IDA and CVODE settings. Absolute tolerances scale with rtol: atol = rtol * length_scale for lengths (m),
+// rtol * angle_scale for angles (rad), and the same numbers per second for their rates.
+struct AdaptiveDescription {
+  double rtol = 1e-6;
+  double length_scale = 1.0;         // m
+  double angle_scale = 0.01;         // rad
+  int max_order = 5;                 // BDF order limit (1..5)
+  double max_step = 0.0;             // s, 0: none
+  std::string linear_solver = "reduced";  // IDA: reduced (n x n KLU) | full (2n x 2n SUNMatrix_Sparse)
+};
+
 struct SimulationDescription {
-  std::string integrator = "newmark";  // newmark | hht
+  std::string integrator = "newmark";  // newmark | hht | ida | cvode
   double dt = 0.05;                 // s
   double duration = 0.0;            // s
   double output_dt = 0.0;           // s (default: dt)
   NewmarkDescription newmark;
+  AdaptiveDescription adaptive;      // ida and cvode
   bool start_from_equilibrium = true;
   Vector6 initial_offset = Vector6::Zero();    // added to the start position (m, rad)
   Vector6 initial_velocity = Vector6::Zero();  // m/s, rad/s
