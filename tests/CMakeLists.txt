@@ -18,3 +18,8 @@ foreach(layer integrators models app)
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()
 endforeach()
+
+# Notebooks executed headless on small studies (Debian's python3 with h5py, matplotlib, nbconvert).
+add_test(NAME notebook_convergence
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/convergence_notebook.sh $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
+set_tests_properties(notebook_convergence PROPERTIES TIMEOUT 600)
