@@ -1,0 +1,518 @@
+#include "models/mooring/dynamic_line.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "models/mooring/catenary.hpp"
+#include "models/mooring/line_hydrodynamics.hpp"
+
+namespace floatdyn {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("dynamic line: " + what);
+}
+
+// No-compression smoothing of the elastic tension, T = EA f(e) (see the header).
+struct Slack {
+  double f, df;   // f(e), f'(e)
+  double g, dg;   // damping gate g(e), g'(e)
+  double energy;  // phi(e) = integral of f
+};
+
+Slack slack(double e, double e0) {
+  Slack s{};
+  if (e >= e0) {
+    s.f = e;
+    s.df = 1.0;
+    s.energy = 0.5 * e * e + e0 * e0 / 6.0;
+  } else if (e > -e0) {
+    const double p = e + e0;
+    s.f = p * p / (4.0 * e0);
+    s.df = p / (2.0 * e0);
+    s.energy = p * p * p / (12.0 * e0);
+  }
+  const double u = std::clamp((e + e0) / (2.0 * e0), 0.0, 1.0);
+  s.g = u * u * (3.0 - 2.0 * u);
+  s.dg = 6.0 * u * (1.0 - u) / (2.0 * e0);
+  return s;
+}
+
+// Catenary profile (x along the span, z up, m) at unstretched arclength s from the anchor, for fairlead
+// tension (H, V), weight w, length L and stiffness EA, without seabed friction (MODEL §7):
+//   on the seabed (s <= L_B = L - V/w):  x = s (1 + H/EA), z = 0;
+//   suspended from the touchdown point, V_s = w (s - L_B):
+//     x = L_B (1 + H/EA) + H/w asinh(V_s/H) + H (s - L_B)/EA,
+//     z = (sqrt(H^2 + V_s^2) - H)/w + w (s - L_B)^2 / (2 EA);
+//   anchor lifted, V_a = V - w L, V_s = V_a + w s:
+//     x = H/w [asinh(V_s/H) - asinh(V_a/H)] + H s/EA,
+//     z = (sqrt(H^2 + V_s^2) - sqrt(H^2 + V_a^2))/w + (V_a s + w s^2/2)/EA.
+Eigen::Vector2d catenary_point(double s, double h, double v, double w, double length, double ea) {
+  const auto h_asinh = [h](double y) { return h > 0.0 ? h * std::asinh(y / h) : 0.0; };
+  if (v <= w * length) {
+    const double lb = length - v / w;
+    if (s <= lb) return {s * (1.0 + h / ea), 0.0};
+    const double sp = s - lb;
+    const double vs = w * sp;
+    return {lb * (1.0 + h / ea) + h_asinh(vs) / w + h * sp / ea,
+            (std::hypot(h, vs) - h) / w + w * sp * sp / (2.0 * ea)};
+  }
+  const double va = v - w * length;
+  const double vs = va + w * s;
+  return {(h_asinh(vs) - h_asinh(va)) / w + h * s / ea,
+          (std::hypot(h, vs) - std::hypot(h, va)) / w + (va * s + 0.5 * w * s * s) / ea};
+}
+
+}  // namespace
+
+DynamicLine::DynamicLine(std::vector<LineSection> sections, const Vector3& anchor, Seabed seabed,
+                         DynamicLineSettings settings, std::vector<LineJoint> joints)
+    : sections_(std::move(sections)), anchor_(anchor), seabed_(std::move(seabed)), settings_(settings) {
+  require(!sections_.empty(), "a line needs at least one section");
+  require(anchor_.allFinite(), "the anchor position is not finite");
+  require(std::isfinite(settings_.slack_strain) && settings_.slack_strain > 0.0, "slack_strain must be > 0");
+  require(joints.size() < sections_.size(), "more joints than section boundaries");
+  arclength_.push_back(0.0);
+  point_mass_.push_back(0.0);
+  point_volume_.push_back(0.0);
+  for (size_t k = 0; k < sections_.size(); ++k) {
+    const LineSection& s = sections_[k];
+    check_line_type(s.type, "dynamic line section " + std::to_string(k + 1));
+    require(std::isfinite(s.length) && s.length > 0.0, "section length must be > 0 m");
+    require(s.elements >= 1, "a section needs at least one element");
+    for (int e = 0; e < s.elements; ++e) {
+      element_section_.push_back(static_cast<int>(k));
+      element_length_.push_back(s.length / s.elements);
+      arclength_.push_back(arclength_.back() + s.length / s.elements);
+      point_mass_.push_back(0.0);
+      point_volume_.push_back(0.0);
+    }
+    if (k < joints.size()) {
+      require(joints[k].mass >= 0.0 && joints[k].volume >= 0.0, "joint mass and volume must be >= 0");
+      point_mass_.back() = joints[k].mass;
+      point_volume_.back() = joints[k].volume;
+    }
+  }
+  const int n = elements();
+  require(n >= 2, "a line needs at least two elements (one free node)");
+  tributary_.assign(static_cast<size_t>(n + 1), 0.0);
+  friction_axial_.assign(static_cast<size_t>(n + 1), 0.0);
+  friction_transverse_.assign(static_cast<size_t>(n + 1), 0.0);
+  for (int e = 0; e < n; ++e) {
+    const double half = 0.5 * element_length_[static_cast<size_t>(e)];
+    const LineType& t = element_type(e);
+    for (int node : {e, e + 1}) {
+      tributary_[static_cast<size_t>(node)] += half;
+      friction_axial_[static_cast<size_t>(node)] += half * t.friction_axial;
+      friction_transverse_[static_cast<size_t>(node)] += half * t.friction_transverse;
+    }
+  }
+  for (int i = 0; i <= n; ++i) {
+    friction_axial_[static_cast<size_t>(i)] /= tributary_[static_cast<size_t>(i)];
+    friction_transverse_[static_cast<size_t>(i)] /= tributary_[static_cast<size_t>(i)];
+  }
+  for (int i = 1; i < n; ++i)
+    for (int j = std::max(1, i - 1); j <= std::min(n - 1, i + 1); ++j)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) entries_.emplace_back(3 * (i - 1) + a, 3 * (j - 1) + b);
+  contacts_ = ContactSet(n + 1);
+}
+
+const LineType& DynamicLine::element_type(int e) const {
+  return sections_[static_cast<size_t>(element_section_[static_cast<size_t>(e)])].type;
+}
+
+double DynamicLine::mass_own() const { return settings_.mass == MassModel::lumped ? 0.5 : 1.0 / 3.0; }
+double DynamicLine::mass_other() const { return settings_.mass == MassModel::lumped ? 0.0 : 1.0 / 6.0; }
+
+Vector3 DynamicLine::node_position(int i, const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const {
+  if (i == 0) return anchor_;
+  if (i == elements()) return fairlead;
+  return x.segment<3>(3 * (i - 1));
+}
+
+Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double rho, double g) const {
+  const int n = elements();
+  const double length = unstretched_length();
+  Eigen::VectorXd x(coordinates());
+  const auto straight = [&] {
+    for (int i = 1; i < n; ++i) x.segment<3>(3 * (i - 1)) = anchor_ + (arclength(i) / length) * (fairlead - anchor_);
+    return x;
+  };
+  double weight = 0.0, compliance = 0.0;  // N, m/N
+  for (const LineSection& s : sections_) {
+    weight += s.type.weight_in_water(rho, g) * s.length;
+    compliance += s.length / s.type.axial_stiffness;
+  }
+  const Vector3 d = fairlead - anchor_;
+  const double span = std::hypot(d.x(), d.y());
+  if (!(weight > 0.0) || !(d.z() > 0.0)) return straight();
+  const CatenaryLine equivalent{length, length / compliance, weight / length, 0.0};
+  CatenarySolution solution{};
+  try {
+    solution = solve_catenary(equivalent, span, d.z());
+  } catch (const CatenaryError&) {
+    return straight();
+  }
+  const Vector3 along = span > 1e-9 * length ? Vector3(d.x() / span, d.y() / span, 0.0) : Vector3::UnitX();
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector2d p = catenary_point(arclength(i), solution.fairlead_h, solution.fairlead_v,
+                                             equivalent.weight, length, equivalent.axial_stiffness);
+    x.segment<3>(3 * (i - 1)) = anchor_ + p[0] * along + p[1] * Vector3::UnitZ();
+  }
+  return x;
+}
+
+void DynamicLine::evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                           const PointMotion<double>& fairlead, LineEvaluation& out) const {
+  evaluate_impl(t, sea, x, xd, xdd, fairlead, false, 0.0, 0.0, 0.0, out);
+}
+
+void DynamicLine::evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                           const PointMotion<double>& fairlead, double c_q, double c_v, double c_a,
+                           LineEvaluation& out) const {
+  evaluate_impl(t, sea, x, xd, xdd, fairlead, true, c_q, c_v, c_a, out);
+}
+
+void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                const Eigen::Ref<const Eigen::VectorXd>& xd,
+                                const Eigen::Ref<const Eigen::VectorXd>& xdd, const PointMotion<double>& fairlead,
+                                bool jacobian, double c_q, double c_v, double c_a, LineEvaluation& out) const {
+  const int n = elements();
+  const auto nodes_count = static_cast<size_t>(n + 1);
+  if (out.x_.size() != nodes_count) {
+    out.x_.resize(nodes_count);
+    out.v_.resize(nodes_count);
+    out.a_.resize(nodes_count);
+    out.r_.resize(nodes_count);
+    out.k_.resize(3 * nodes_count);
+    out.c_.resize(3 * nodes_count);
+    out.m_.resize(3 * nodes_count);
+    out.tension.resize(static_cast<size_t>(n));
+    out.damping_tension.resize(static_cast<size_t>(n));
+    out.hydrodynamic_force.resize(nodes_count);
+    out.seabed_force.resize(nodes_count);
+    out.normal_force.resize(nodes_count);
+  }
+  out.residual.resize(coordinates());
+  auto& X = out.x_;
+  auto& V = out.v_;
+  auto& A = out.a_;
+  X[0] = anchor_;
+  V[0].setZero();
+  A[0].setZero();
+  for (int i = 1; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    X[k] = x.segment<3>(3 * (i - 1));
+    V[k] = xd.segment<3>(3 * (i - 1));
+    A[k] = xdd.segment<3>(3 * (i - 1));
+  }
+  X[nodes_count - 1] = fairlead.position;
+  V[nodes_count - 1] = fairlead.velocity;
+  A[nodes_count - 1] = fairlead.acceleration;
+  for (size_t i = 0; i < nodes_count; ++i) {
+    out.r_[i].setZero();
+    out.hydrodynamic_force[i].setZero();
+    out.seabed_force[i].setZero();
+    out.normal_force[i] = 0.0;
+  }
+  if (jacobian)
+    for (size_t b = 0; b < 3 * nodes_count; ++b) {
+      out.k_[b].setZero();
+      out.c_[b].setZero();
+      out.m_[b].setZero();
+    }
+  // Block of dR_i/d(.)_j, |i - j| <= 1.
+  const auto block = [](std::vector<Matrix3>& blocks, int i, int j) -> Matrix3& {
+    return blocks[static_cast<size_t>(3 * i + (j - i + 1))];
+  };
+
+  const double rho = sea.rho(), g = sea.g();
+  const double own = mass_own(), other = mass_other();
+  const bool moving_water = !(sea.waves.still() && sea.current.none());
+  const Matrix3 I = Matrix3::Identity();
+  ElementLoad hydro;
+
+  for (int e = 0; e < n; ++e) {
+    const int a = e, b = e + 1;
+    const auto ua = static_cast<size_t>(a), ub = static_cast<size_t>(b);
+    const LineType& type = element_type(e);
+    const double L = element_length_[static_cast<size_t>(e)];
+
+    // Truss: T = EA f(e) + BA e' g(e), force T u on A and -T u on B, u = (x_B - x_A) / l.
+    const Vector3 d = X[ub] - X[ua];
+    const double l = d.norm();
+    const Vector3 u = d / l;
+    const Vector3 dv = V[ub] - V[ua];
+    const double strain = (l - L) / L;
+    const double strain_rate = u.dot(dv) / L;
+    const Slack s = slack(strain, settings_.slack_strain);
+    const double damping = type.axial_damping * strain_rate * s.g;
+    const double tension = type.axial_stiffness * s.f + damping;
+    out.tension[static_cast<size_t>(e)] = tension;
+    out.damping_tension[static_cast<size_t>(e)] = damping;
+    out.r_[ua] -= tension * u;
+    out.r_[ub] += tension * u;
+
+    // Mass m L, distributed (own, other); weight in water (m - rho A) g L, half per node.
+    const double mass = type.mass_per_length * L;
+    out.r_[ua] += mass * (own * A[ua] + other * A[ub]);
+    out.r_[ub] += mass * (other * A[ua] + own * A[ub]);
+    const double half_weight = 0.5 * type.weight_in_water(rho, g) * L;
+    out.r_[ua].z() += half_weight;
+    out.r_[ub].z() += half_weight;
+
+    // Morison.
+    const ElementFlow flow =
+        moving_water ? sample_element_flow(sea, 0.5 * (X[ua] + X[ub]), t, jacobian) : ElementFlow{};
+    morison_element_load(type, L, rho, flow, X[ua], X[ub], V[ua], V[ub], A[ua], A[ub], own, other, jacobian, hydro);
+    out.r_[ua] -= hydro.force[0];
+    out.r_[ub] -= hydro.force[1];
+    out.hydrodynamic_force[ua] += hydro.force[0];
+    out.hydrodynamic_force[ub] += hydro.force[1];
+
+    if (!jacobian) continue;
+    // dR_B/dx_B = u dT/dx_B + (T / l) P with dT/dx_B = [(EA f' + BA e' g') / L] u^T + BA g (P dv)^T / (l L);
+    // dR_B/dx'_B = (BA g / L) u u^T; the other three blocks by symmetry of the pair.
+    const Matrix3 P = I - u * u.transpose();
+    const double dt_dl = (type.axial_stiffness * s.df + type.axial_damping * strain_rate * s.dg) / L;
+    const Vector3 dt_dx_axis = (type.axial_damping * s.g / (l * L)) * (P * dv);
+    const Matrix3 ke = u * (dt_dl * u + dt_dx_axis).transpose() + (tension / l) * P;
+    const Matrix3 ce = (type.axial_damping * s.g / L) * u * u.transpose();
+    block(out.k_, b, b) += ke;
+    block(out.k_, b, a) -= ke;
+    block(out.k_, a, a) += ke;
+    block(out.k_, a, b) -= ke;
+    block(out.c_, b, b) += ce;
+    block(out.c_, b, a) -= ce;
+    block(out.c_, a, a) += ce;
+    block(out.c_, a, b) -= ce;
+    block(out.m_, a, a) += (mass * own) * I;
+    block(out.m_, a, b) += (mass * other) * I;
+    block(out.m_, b, a) += (mass * other) * I;
+    block(out.m_, b, b) += (mass * own) * I;
+    const int ends[2] = {a, b};
+    for (int p = 0; p < 2; ++p)
+      for (int q = 0; q < 2; ++q) {
+        block(out.k_, ends[p], ends[q]) -= hydro.d_position[static_cast<size_t>(p)][static_cast<size_t>(q)];
+        block(out.c_, ends[p], ends[q]) -= hydro.d_velocity[static_cast<size_t>(p)][static_cast<size_t>(q)];
+        block(out.m_, ends[p], ends[q]) -= hydro.d_acceleration[static_cast<size_t>(p)][static_cast<size_t>(q)];
+      }
+  }
+
+  // Point masses and volumes at the joints: m_p a + (m_p - rho V_p) g e_z.
+  for (int i = 1; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    if (point_mass_[k] == 0.0 && point_volume_[k] == 0.0) continue;
+    out.r_[k] += point_mass_[k] * A[k];
+    out.r_[k].z() += (point_mass_[k] - rho * point_volume_[k]) * g;
+    if (jacobian) block(out.m_, i, i) += point_mass_[k] * I;
+  }
+
+  // Seabed, free nodes only.
+  const SeabedPlane& plane = seabed_.plane();
+  const Vector3& nrm = plane.normal;
+  const double v_c = seabed_.friction_velocity();
+  for (int i = 1; i < n && seabed_.contact() != SeabedContact::none; ++i) {
+    const auto k = static_cast<size_t>(i);
+    const double mu_a = friction_axial_[k], mu_t = friction_transverse_[k];
+    const bool friction = mu_a > 0.0 || mu_t > 0.0;
+    const Vector3 chord = X[k + 1] - X[k - 1];
+    if (seabed_.contact() == SeabedContact::penalty) {
+      const PenaltyNormalForce pf =
+          penalty_normal_force(seabed_.penalty_settings(), tributary_[k], plane.distance(X[k]), nrm.dot(V[k]));
+      Vector3 force = pf.total * nrm;
+      FrictionForce ff{};
+      if (friction) {
+        ff = seabed_friction(plane, mu_a, mu_t, v_c, pf.elastic, V[k], chord);
+        force += ff.force;
+      }
+      out.r_[k] -= force;
+      out.seabed_force[k] = force;
+      out.normal_force[k] = pf.total;
+      if (!jacobian) continue;
+      block(out.k_, i, i) -= pf.d_total_d_distance * nrm * nrm.transpose();
+      block(out.c_, i, i) -= pf.d_total_d_normal_velocity * nrm * nrm.transpose();
+      if (friction) {
+        block(out.k_, i, i) -= pf.d_elastic_d_distance * ff.d_normal_force * nrm.transpose();
+        block(out.c_, i, i) -= ff.d_velocity;
+        block(out.k_, i, i + 1) -= ff.d_chord;
+        block(out.k_, i, i - 1) += ff.d_chord;
+      }
+      continue;
+    }
+    if (!contacts_.held(i)) continue;
+    // Held node: lambda = n . R_i, friction F_f(lambda, x'_i, chord); rows t1, t2 of R_i - F_f and n . (x - p).
+    const double lambda = nrm.dot(out.r_[k]);
+    FrictionForce ff{};
+    ff.force.setZero();
+    if (friction) ff = seabed_friction(plane, mu_a, mu_t, v_c, lambda, V[k], chord);
+    const Vector3 reduced = out.r_[k] - ff.force;
+    const Vector3 t1 = plane.tangent1(), t2 = plane.tangent2();
+    out.seabed_force[k] = lambda * nrm + ff.force;
+    out.normal_force[k] = lambda;
+    out.r_[k] = Vector3(t1.dot(reduced), t2.dot(reduced), plane.distance(X[k]));
+    if (!jacobian) continue;
+    for (int j = i - 1; j <= i + 1; ++j) {
+      Matrix3* blocks[3] = {&block(out.k_, i, j), &block(out.c_, i, j), &block(out.m_, i, j)};
+      for (int kind = 0; kind < 3; ++kind) {
+        Matrix3& B = *blocks[kind];
+        Matrix3 reduced_b = B;
+        if (friction) {
+          reduced_b -= ff.d_normal_force * (nrm.transpose() * B);
+          if (kind == 1 && j == i) reduced_b -= ff.d_velocity;
+          if (kind == 0 && j == i + 1) reduced_b -= ff.d_chord;
+          if (kind == 0 && j == i - 1) reduced_b += ff.d_chord;
+        }
+        B.row(0) = t1.transpose() * reduced_b;
+        B.row(1) = t2.transpose() * reduced_b;
+        B.row(2) = (kind == 0 && j == i) ? Eigen::RowVector3d(nrm.transpose()) : Eigen::RowVector3d::Zero();
+      }
+    }
+  }
+
+  for (int i = 1; i < n; ++i) out.residual.segment<3>(3 * (i - 1)) = out.r_[static_cast<size_t>(i)];
+  out.fairlead_force = -out.r_[nodes_count - 1];
+  out.anchor_force = -out.r_[0];
+  if (!jacobian) return;
+  out.jacobian.resize(entries_.size());
+  size_t entry = 0;
+  for (int i = 1; i < n; ++i)
+    for (int j = std::max(1, i - 1); j <= std::min(n - 1, i + 1); ++j) {
+      const Matrix3 combined = c_q * block(out.k_, i, j) + c_v * block(out.c_, i, j) + c_a * block(out.m_, i, j);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out.jacobian[entry++] = combined(r, c);
+    }
+  out.force_d_fairlead_position = -block(out.k_, n, n);
+  out.force_d_fairlead_velocity = -block(out.c_, n, n);
+  out.force_d_fairlead_acceleration = -block(out.m_, n, n);
+  out.force_d_node_position = -block(out.k_, n, n - 1);
+  out.force_d_node_velocity = -block(out.c_, n, n - 1);
+  out.force_d_node_acceleration = -block(out.m_, n, n - 1);
+  out.rows_d_fairlead_position = block(out.k_, n - 1, n);
+  out.rows_d_fairlead_velocity = block(out.c_, n - 1, n);
+  out.rows_d_fairlead_acceleration = block(out.m_, n - 1, n);
+}
+
+std::vector<bool> DynamicLine::algebraic_rows() const {
+  std::vector<bool> rows(static_cast<size_t>(coordinates()), false);
+  if (seabed_.contact() != SeabedContact::constraint) return rows;
+  for (int i = 1; i < elements(); ++i)
+    if (contacts_.held(i)) rows[static_cast<size_t>(3 * (i - 1) + 2)] = true;
+  return rows;
+}
+
+void DynamicLine::hold_nodes_near_seabed(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead,
+                                         double tolerance) {
+  for (int i = 1; i < elements(); ++i) {
+    if (seabed_.contact() != SeabedContact::none &&
+        seabed_.plane().distance(node_position(i, x, fairlead)) <= tolerance)
+      contacts_.hold(i);
+    else
+      contacts_.release(i);
+  }
+}
+
+int DynamicLine::num_events() const { return seabed_.contact() == SeabedContact::constraint ? elements() - 1 : 0; }
+
+void DynamicLine::events(const LineEvaluation& evaluation, const Eigen::Ref<const Eigen::VectorXd>& x,
+                         const Vector3& fairlead, Eigen::Ref<Eigen::VectorXd> g) const {
+  if (num_events() == 0) return;
+  for (int i = 1; i < elements(); ++i)
+    g[i - 1] = contacts_.held(i) ? evaluation.normal_force[static_cast<size_t>(i)]
+                                 : seabed_.plane().distance(node_position(i, x, fairlead));
+}
+
+bool DynamicLine::handle_event(int node, int direction, Eigen::Ref<Eigen::VectorXd> x,
+                               Eigen::Ref<Eigen::VectorXd> xd) {
+  if (num_events() == 0 || node < 1 || node >= elements() || direction >= 0) return false;
+  const Vector3& nrm = seabed_.plane().normal;
+  if (contacts_.held(node)) {
+    contacts_.release(node);
+    return true;
+  }
+  auto p = x.segment<3>(3 * (node - 1));
+  auto v = xd.segment<3>(3 * (node - 1));
+  p -= seabed_.plane().distance(p) * nrm;
+  v -= nrm.dot(v) * nrm;
+  contacts_.hold(node);
+  return true;
+}
+
+bool DynamicLine::in_contact(int node, const Vector3& position) const {
+  switch (seabed_.contact()) {
+    case SeabedContact::constraint:
+      return contacts_.held(node);
+    case SeabedContact::penalty:
+      return seabed_.plane().distance(position) < 0.0;
+    default:
+      return false;
+  }
+}
+
+int DynamicLine::nodes_in_contact(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const {
+  int count = 0;
+  for (int i = 1; i < elements(); ++i) count += in_contact(i, node_position(i, x, fairlead)) ? 1 : 0;
+  return count;
+}
+
+double DynamicLine::seabed_length(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const {
+  int last = 0;
+  while (last + 1 < elements() && in_contact(last + 1, node_position(last + 1, x, fairlead))) ++last;
+  return arclength(last);
+}
+
+LineEnergy DynamicLine::energy(const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                               const Eigen::Ref<const Eigen::VectorXd>& xd, const PointMotion<double>& fairlead) const {
+  const int n = elements();
+  const auto velocity = [&](int i) -> Vector3 {
+    if (i == 0) return Vector3::Zero();
+    if (i == n) return fairlead.velocity;
+    return xd.segment<3>(3 * (i - 1));
+  };
+  const double own = mass_own(), other = mass_other();
+  LineEnergy energy;
+  for (int e = 0; e < n; ++e) {
+    const LineType& type = element_type(e);
+    const double L = element_length_[static_cast<size_t>(e)];
+    const Vector3 xa = node_position(e, x, fairlead.position), xb = node_position(e + 1, x, fairlead.position);
+    const Vector3 va = velocity(e), vb = velocity(e + 1);
+    // 1/2 m L [own (|v_A|^2 + |v_B|^2) + 2 other v_A . v_B]
+    energy.kinetic += 0.5 * type.mass_per_length * L *
+                      (own * (va.squaredNorm() + vb.squaredNorm()) + 2.0 * other * va.dot(vb));
+    energy.strain += type.axial_stiffness * L * slack(((xb - xa).norm() - L) / L, settings_.slack_strain).energy;
+    energy.potential += type.weight_in_water(sea.rho(), sea.g()) * L * 0.5 * (xa.z() + xb.z());
+  }
+  for (int i = 1; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    energy.kinetic += 0.5 * point_mass_[k] * velocity(i).squaredNorm();
+    energy.potential += (point_mass_[k] - sea.rho() * point_volume_[k]) * sea.g() * x[3 * (i - 1) + 2];
+  }
+  return energy;
+}
+
+LinePower DynamicLine::power(const LineEvaluation& evaluation, const Eigen::Ref<const Eigen::VectorXd>& xd,
+                             const PointMotion<double>& fairlead) const {
+  const int n = elements();
+  LinePower p;
+  p.fairlead = -evaluation.fairlead_force.dot(fairlead.velocity);
+  p.hydrodynamic = evaluation.hydrodynamic_force[static_cast<size_t>(n)].dot(fairlead.velocity);
+  for (int i = 1; i < n; ++i) {
+    const Vector3 v = xd.segment<3>(3 * (i - 1));
+    p.hydrodynamic += evaluation.hydrodynamic_force[static_cast<size_t>(i)].dot(v);
+    p.seabed += evaluation.seabed_force[static_cast<size_t>(i)].dot(v);
+  }
+  for (int e = 0; e < n; ++e) {
+    const Vector3 d = evaluation.x_[static_cast<size_t>(e + 1)] - evaluation.x_[static_cast<size_t>(e)];
+    const Vector3 dv = evaluation.v_[static_cast<size_t>(e + 1)] - evaluation.v_[static_cast<size_t>(e)];
+    p.axial_damping -= evaluation.damping_tension[static_cast<size_t>(e)] * d.dot(dv) / d.norm();
+  }
+  return p;
+}
+
+}  // namespace floatdyn

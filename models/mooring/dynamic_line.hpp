@@ -1,0 +1,225 @@
+// A dynamic mooring line (MODEL §4): geometrically nonlinear truss elements between an anchor fixed in
+// the world and a fairlead that moves with a body, with the line's mass, weight in water, Morison loads
+// (line_hydrodynamics.hpp), seabed contact and friction (seabed.hpp).
+//
+// Nodes 0..N along the line: node 0 the anchor, node N the fairlead. The fairlead node IS the body's
+// point, given by the caller (PointMotion: position, velocity, acceleration); the unknowns are the
+// coordinates of the free nodes 1..N-1, x = [x_1; ...; x_{N-1}] (world frame, m), 3 (N - 1) of them.
+// The line is one or more sections in series, each of one LineType, an unstretched length and a number
+// of elements of equal length; a joint node between two sections may carry a point mass m_p (kg) and a
+// volume V_p (m^3), a clump weight or a buoy, with weight (m_p - rho V_p) g and no hydrodynamic load.
+//
+// Element from node A to node B, unstretched length L, current length l = |x_B - x_A| (Total
+// Lagrangian, strain measured on the reference length):
+//   strain       e = (l - L) / L,   strain rate e' = (x_B - x_A) . (x'_B - x'_A) / (l L)
+//   tension      T = EA f(e) + BA e' g(e)                                               N
+//   no compression: f(e) = e for e >= e0, (e + e0)^2 / (4 e0) for |e| < e0, 0 for e <= -e0 (C1: T and
+//   dT/de are continuous; above e0 the tension is exact, below -e0 the element is slack). The damping
+//   is gated by the smoothstep g(e) = s^2 (3 - 2 s), s = (e + e0) / (2 e0) clipped to [0, 1], so it
+//   vanishes on slack elements; it may still give T < 0 when a nearly slack element shortens fast.
+//   The strain energy is EA L phi(e), phi' = f: phi = e^2/2 + e0^2/6 (e >= e0), (e + e0)^3 / (12 e0).
+//   force        T e_AB on A, -T e_AB on B (e_AB the unit vector from A to B)
+// Mass: m L per element with m the mass per unstretched length, lumped (half to each node) or
+// consistent (m L [[1/3, 1/6], [1/6, 1/3]] per coordinate direction). Weight in water per element
+// (m - rho pi d^2/4) g L, half to each node, along -z.
+//
+// Residual of free node i (N): R_i = sum_j M_ij a_j - f_i(t, x, x', x'') with f_i every force on the
+// node (tension, weight, Morison, seabed). In constraint mode a node held on the seabed has the rows
+//   [t1 . (R_i - F_f); t2 . (R_i - F_f); n . (x_i - p)]
+// (t1, t2, n the seabed's frame, so x, y, z rows for a flat seabed): the third is algebraic (m), and
+// its reaction is lambda_i = n . R_i. The Jacobian rows of the free nodes are 3 x 3 blocks, tridiagonal
+// in the nodes, written by hand; J = c_q dR/dx + c_v dR/dx' + c_a dR/dx''.
+//
+// Not thread-safe for one object: the constraint-mode contact set is state (events change it).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "models/common/vec.hpp"
+#include "models/mooring/line_type.hpp"
+#include "models/mooring/seabed.hpp"
+#include "models/structure/body_motion.hpp"
+#include "models/waves/sea_state.hpp"
+
+namespace floatdyn {
+
+enum class MassModel {
+  lumped,      // half of each element's mass (and added mass) on each node
+  consistent,  // the consistent mass matrix of a 2-node bar
+};
+
+struct LineSection {
+  LineType type;
+  double length = 0.0;  // m, unstretched
+  int elements = 1;     // equal elements
+};
+
+struct LineJoint {      // on the node between section k and section k + 1
+  double mass = 0.0;    // kg, point mass
+  double volume = 0.0;  // m^3, displaced volume
+};
+
+struct DynamicLineSettings {
+  MassModel mass = MassModel::lumped;
+  double slack_strain = 1e-6;  // -, e0 of the no-compression smoothing
+};
+
+// Mechanical energy of the line (J): kinetic 1/2 x'^T M x' of all nodes (the fairlead's share moving
+// with the fairlead; structural mass only), strain sum EA L phi(e), potential of the weight in water
+// sum W_i z_i. Seabed penalty springs and added mass are not included.
+struct LineEnergy {
+  double kinetic = 0.0;
+  double strain = 0.0;
+  double potential = 0.0;
+  double total() const { return kinetic + strain + potential; }
+};
+
+// Power flows into the line (W); d(LineEnergy)/dt = total() along a solution.
+struct LinePower {
+  double fairlead = 0.0;       // by the body on the line: -F . r', F the line's force on the fairlead
+  double hydrodynamic = 0.0;   // Morison loads (drag, Froude-Krylov, added mass) on all nodes
+  double axial_damping = 0.0;  // -sum T_d l'
+  double seabed = 0.0;         // penalty (elastic and damping) and friction forces
+  double total() const { return fairlead + hydrodynamic + axial_damping + seabed; }
+};
+
+// Everything one evaluation of a line computes. Reused between calls (allocates only on the first).
+class LineEvaluation {
+ public:
+  Eigen::VectorXd residual;    // 3 (N - 1) rows of the free nodes (N, or m for algebraic rows)
+  std::vector<double> jacobian;  // values of J in DynamicLine::pattern_entries() order (if requested)
+
+  // Force by the line on the fairlead point (N): tension of the last element plus the fairlead node's
+  // share of weight, Morison loads and inertia (-m_end r'' ...), i.e. -R_N.
+  Vector3 fairlead_force = Vector3::Zero();
+  // Its partial derivatives with respect to the fairlead's position, velocity and acceleration
+  // (N/m, N s/m, kg) and to those of the last free node N-1 (filled with the Jacobian).
+  Matrix3 force_d_fairlead_position, force_d_fairlead_velocity, force_d_fairlead_acceleration;
+  Matrix3 force_d_node_position, force_d_node_velocity, force_d_node_acceleration;
+  // Partial derivatives of the last free node's three residual rows with respect to the fairlead's
+  // position, velocity and acceleration.
+  Matrix3 rows_d_fairlead_position, rows_d_fairlead_velocity, rows_d_fairlead_acceleration;
+
+  // Force by the line on the anchor (N), -R_0: tension of the first element plus the anchor node's share
+  // of weight and Morison loads.
+  Vector3 anchor_force = Vector3::Zero();
+  std::vector<double> tension;          // N, per element (elastic plus damping)
+  std::vector<double> damping_tension;  // N, per element, BA e' g(e)
+  std::vector<Vector3> hydrodynamic_force;  // N, per node 0..N
+  std::vector<Vector3> seabed_force;        // N, per node: normal plus friction (0 for nodes 0 and N)
+  std::vector<double> normal_force;         // N, per node: penalty force or reaction lambda
+
+  double anchor_tension() const { return tension.front(); }  // N, first element
+  double fairlead_tension() const { return fairlead_force.norm(); }
+
+ private:
+  friend class DynamicLine;
+  std::vector<Vector3> x_, v_, a_;  // all nodes 0..N
+  std::vector<Vector3> r_;          // R_i for all nodes, before the constraint rows
+  std::vector<Matrix3> k_, c_, m_;  // dR_i/dx_j, dR_i/dx'_j, dR_i/dx''_j at 3 i + (j - i + 1)
+};
+
+class DynamicLine {
+ public:
+  // Throws std::invalid_argument for no section, a bad LineType, length or element count, fewer than
+  // two elements in all, more joints than section boundaries, or a non-finite anchor.
+  DynamicLine(std::vector<LineSection> sections, const Vector3& anchor, Seabed seabed = {},
+              DynamicLineSettings settings = {}, std::vector<LineJoint> joints = {});
+
+  int elements() const { return static_cast<int>(element_length_.size()); }  // N
+  int nodes() const { return elements() + 1; }                               // N + 1
+  int coordinates() const { return 3 * (elements() - 1); }                   // 3 (N - 1)
+  const Vector3& anchor() const { return anchor_; }
+  const Seabed& seabed() const { return seabed_; }
+  const DynamicLineSettings& settings() const { return settings_; }
+  const std::vector<LineSection>& sections() const { return sections_; }
+  double unstretched_length() const { return arclength_.back(); }
+  double arclength(int node) const { return arclength_[static_cast<size_t>(node)]; }  // m, from the anchor
+  double element_length(int e) const { return element_length_[static_cast<size_t>(e)]; }
+  const LineType& element_type(int e) const;
+
+  // World position of node i (0..N) for free-node coordinates x and the fairlead position.
+  Vector3 node_position(int i, const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const;
+
+  // Free-node coordinates on the elastic catenary (catenary.hpp, no seabed friction) from the anchor to
+  // the fairlead, each node at its unstretched arclength: the part on the seabed straight, the
+  // suspended part along the catenary. A line of several sections uses one equivalent catenary (mean
+  // weight, series EA). Where no catenary exists (fairlead not above the anchor, line too short or
+  // buoyant) the nodes are placed on the straight chord. rho, g of the water.
+  Eigen::VectorXd initial_positions(const Vector3& fairlead, double rho, double g) const;
+
+  // Residual and outputs at (t, x, x', x'') with the fairlead motion.
+  void evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                const PointMotion<double>& fairlead, LineEvaluation& out) const;
+  // The same, plus the Jacobian J = c_q dR/dx + c_v dR/dx' + c_a dR/dx'' and the fairlead partials.
+  void evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                const PointMotion<double>& fairlead, double c_q, double c_v, double c_a,
+                LineEvaluation& out) const;
+
+  // (row, column) of every Jacobian entry, local indices, blocks of 3 x 3 for node pairs (i, i-1),
+  // (i, i), (i, i+1); row-major inside a block. Includes every entry any contact state may fill.
+  const std::vector<std::pair<int, int>>& pattern_entries() const { return entries_; }
+  // Rows that are algebraic constraints now (constraint mode: the normal row of each held node).
+  std::vector<bool> algebraic_rows() const;
+
+  // Constraint mode: the nodes held on the seabed.
+  const ContactSet& contacts() const { return contacts_; }
+  void hold(int node) { contacts_.hold(node); }
+  void release(int node) { contacts_.release(node); }
+  // Holds every free node within tolerance (m) of the seabed or below it, releases the others.
+  void hold_nodes_near_seabed(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead,
+                              double tolerance);
+
+  // Event functions (constraint mode, one per free node, g[i - 1] for node i): the height above the
+  // seabed (m) of a free node, touchdown when it falls through zero; the reaction lambda (N) of a held
+  // node, lift-off when it falls through zero (the seabed would pull). None in the other modes.
+  int num_events() const;
+  void events(const LineEvaluation& evaluation, const Eigen::Ref<const Eigen::VectorXd>& x,
+              const Vector3& fairlead, Eigen::Ref<Eigen::VectorXd> g) const;
+  // Handles event g[node - 1] crossing in direction (+1 rising, -1 falling): at touchdown the node is
+  // held, put on the plane and its normal velocity set to zero (inelastic); at lift-off it is released.
+  // Returns true if the contact set changed (the integrator must reinitialise).
+  bool handle_event(int node, int direction, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xd);
+
+  // Nodes in contact: held (constraint) or with d(x) < 0 (penalty); 0 without seabed.
+  int nodes_in_contact(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const;
+  // Unstretched length from the anchor to the last node of the run of contact nodes that starts at the
+  // anchor (m).
+  double seabed_length(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const;
+
+  LineEnergy energy(const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                    const Eigen::Ref<const Eigen::VectorXd>& xd, const PointMotion<double>& fairlead) const;
+  // From an evaluation at (x, x') with the fairlead motion.
+  LinePower power(const LineEvaluation& evaluation, const Eigen::Ref<const Eigen::VectorXd>& xd,
+                  const PointMotion<double>& fairlead) const;
+
+ private:
+  void evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                     const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                     const PointMotion<double>& fairlead, bool jacobian, double c_q, double c_v, double c_a,
+                     LineEvaluation& out) const;
+  bool in_contact(int node, const Vector3& position) const;
+  double mass_own() const;
+  double mass_other() const;
+
+  std::vector<LineSection> sections_;
+  Vector3 anchor_;
+  Seabed seabed_;
+  DynamicLineSettings settings_;
+  std::vector<int> element_section_;    // section of each element
+  std::vector<double> element_length_;  // m, L
+  std::vector<double> arclength_;       // m, s of nodes 0..N
+  std::vector<double> point_mass_;      // kg, per node
+  std::vector<double> point_volume_;    // m^3, per node
+  std::vector<double> tributary_;       // m, (L_{i-1} + L_i) / 2 per node
+  std::vector<double> friction_axial_, friction_transverse_;  // per node, length-weighted
+  std::vector<std::pair<int, int>> entries_;
+  ContactSet contacts_;
+};
+
+}  // namespace floatdyn

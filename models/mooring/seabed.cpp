@@ -1,0 +1,128 @@
+#include "models/mooring/seabed.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace floatdyn {
+
+namespace {
+
+// softplus(s) = ln(1 + e^s), without overflow for large |s|.
+double softplus(double s) { return s > 0.0 ? s + std::log1p(std::exp(-s)) : std::log1p(std::exp(s)); }
+// sigmoid(s) = 1 / (1 + e^-s) = d softplus / ds.
+double sigmoid(double s) {
+  if (s >= 0.0) return 1.0 / (1.0 + std::exp(-s));
+  const double e = std::exp(s);
+  return e / (1.0 + e);
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+SeabedPlane SeabedPlane::flat(double depth) {
+  require(std::isfinite(depth) && depth > 0.0, "seabed depth must be finite and > 0 m (got " + std::to_string(depth) + ")");
+  return SeabedPlane{Vector3(0.0, 0.0, -depth), Vector3::UnitZ()};
+}
+
+SeabedPlane SeabedPlane::sloped(const Vector3& point, const Vector3& normal) {
+  require(point.allFinite() && normal.allFinite(), "seabed point and normal must be finite");
+  const double length = normal.norm();
+  require(length > 0.0 && normal.z() > 0.0, "seabed normal must point up (z component > 0)");
+  return SeabedPlane{point, normal / length};
+}
+
+Vector3 SeabedPlane::tangent1() const {
+  // e_x projected on the plane; e_y if the plane is nearly vertical to x.
+  Vector3 t = Vector3::UnitX() - normal.x() * normal;
+  if (t.norm() < 1e-3) t = Vector3::UnitY() - normal.y() * normal;
+  return t.normalized();
+}
+
+SeabedPenalty SeabedPenalty::for_line(double weight_in_water, double mass_per_length, double static_penetration,
+                                      double damping_ratio, double smoothing_fraction) {
+  require(weight_in_water > 0.0 && mass_per_length > 0.0 && static_penetration > 0.0 && damping_ratio >= 0.0 &&
+              smoothing_fraction > 0.0,
+          "SeabedPenalty::for_line: weight, mass, penetration and smoothing fraction must be > 0, damping ratio >= 0");
+  SeabedPenalty p;
+  p.stiffness = weight_in_water / static_penetration;
+  p.smoothing = smoothing_fraction * static_penetration;
+  p.damping = 2.0 * damping_ratio * std::sqrt(p.stiffness * mass_per_length);
+  return p;
+}
+
+PenaltyNormalForce penalty_normal_force(const SeabedPenalty& p, double tributary_length, double distance,
+                                        double normal_velocity) {
+  const double s = -distance / p.smoothing;  // delta / eps
+  const double gate = sigmoid(s);
+  const double k = p.stiffness * tributary_length;  // N/m
+  const double c = p.damping * tributary_length;    // N s/m
+  PenaltyNormalForce f;
+  f.elastic = k * p.smoothing * softplus(s);
+  f.total = f.elastic - c * normal_velocity * gate;
+  f.d_elastic_d_distance = -k * gate;
+  // d sigmoid(s) / d distance = -sigmoid (1 - sigmoid) / eps.
+  f.d_total_d_distance = f.d_elastic_d_distance + c * normal_velocity * gate * (1.0 - gate) / p.smoothing;
+  f.d_total_d_normal_velocity = -c * gate;
+  return f;
+}
+
+// With A = (mu_a - mu_t) t t^T + mu_t P_n and s = sqrt(|P_n v|^2 + v_c^2): F = -(F_n / s) A v,
+//   dF/dF_n = -A v / s,   dF/dv = -(F_n / s) A + (F_n / s^3) (A v) (P_n v)^T,
+//   dF/dc = -(F_n / s) (mu_a - mu_t) [(t . v) I + t v^T] (I - t t^T) P_n / |P_n c|.
+FrictionForce seabed_friction(const SeabedPlane& plane, double mu_a, double mu_t, double v_c, double normal_force,
+                              const Vector3& velocity, const Vector3& chord) {
+  const Vector3& n = plane.normal;
+  const Matrix3 pn = Matrix3::Identity() - n * n.transpose();
+  const Vector3 u = pn * chord;
+  const double u_norm = u.norm();
+  const bool has_axis = u_norm > 1e-12 * (chord.norm() + 1e-300);
+  const Vector3 t = has_axis ? Vector3(u / u_norm) : Vector3::Zero();
+  const double mu_difference = has_axis ? mu_a - mu_t : 0.0;
+  const Matrix3 A = mu_difference * t * t.transpose() + mu_t * pn;
+  const Vector3 vt = pn * velocity;
+  const double s = std::sqrt(vt.squaredNorm() + v_c * v_c);
+  const Vector3 av = A * velocity;
+  FrictionForce f;
+  f.force = -(normal_force / s) * av;
+  f.d_normal_force = -av / s;
+  f.d_velocity = -(normal_force / s) * A + (normal_force / (s * s * s)) * av * vt.transpose();
+  if (has_axis && mu_difference != 0.0) {
+    const Matrix3 dt_dc = (Matrix3::Identity() - t * t.transpose()) * pn / u_norm;
+    f.d_chord = -(normal_force / s) * mu_difference *
+                (t.dot(velocity) * Matrix3::Identity() + t * velocity.transpose()) * dt_dc;
+  } else {
+    f.d_chord.setZero();
+  }
+  return f;
+}
+
+Seabed Seabed::penalty(const SeabedPlane& plane, const SeabedPenalty& penalty, double friction_velocity) {
+  require(std::isfinite(penalty.stiffness) && penalty.stiffness > 0.0, "seabed penalty stiffness must be > 0 N/m^2");
+  require(std::isfinite(penalty.smoothing) && penalty.smoothing > 0.0, "seabed penalty smoothing must be > 0 m");
+  require(std::isfinite(penalty.damping) && penalty.damping >= 0.0, "seabed penalty damping must be >= 0 N s/m^2");
+  require(std::isfinite(friction_velocity) && friction_velocity > 0.0, "seabed friction velocity must be > 0 m/s");
+  Seabed s;
+  s.contact_ = SeabedContact::penalty;
+  s.plane_ = plane;
+  s.penalty_ = penalty;
+  s.friction_velocity_ = friction_velocity;
+  return s;
+}
+
+Seabed Seabed::constraint(const SeabedPlane& plane, double friction_velocity) {
+  require(std::isfinite(friction_velocity) && friction_velocity > 0.0, "seabed friction velocity must be > 0 m/s");
+  Seabed s;
+  s.contact_ = SeabedContact::constraint;
+  s.plane_ = plane;
+  s.friction_velocity_ = friction_velocity;
+  return s;
+}
+
+int ContactSet::count() const { return static_cast<int>(std::count(held_.begin(), held_.end(), char{1})); }
+
+}  // namespace floatdyn

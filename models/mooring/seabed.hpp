@@ -1,0 +1,123 @@
+// The seabed a dynamic mooring line rests on (MODEL §4): a plane, and the two ways a node touches it.
+//
+// Geometry: a plane through `point` with unit normal n pointing into the water; a node at x is at the
+// distance d(x) = n . (x - point) above it (d < 0: penetration delta = -d).
+//
+// (a) Smoothed penalty, per node of tributary (unstretched) length l_i (DESIGN.md, numerical notes):
+//       F_n = k l_i eps softplus(delta / eps) - c l_i v_n sigmoid(delta / eps)           N, along n
+//     with softplus(s) = ln(1 + e^s), sigmoid(s) = 1 / (1 + e^-s), v_n = n . x' (m/s). The elastic part
+//     tends to k l_i delta once delta >> eps and to 0 above the plane, smoothly: no jump in force or
+//     Jacobian at touchdown. The damping is gated by the same sigmoid; it can pull a node that leaves
+//     the plane fast (v_n > 0), by c l_i v_n / 2 at d = 0. Static penetration: w / k for a line of
+//     weight w (N/m) in water; eps must be a few % of it, else the smoothing becomes a modelling error.
+// (b) Unilateral constraint: a node on the seabed keeps d(x) = 0 through an algebraic row; its contact
+//     force is the reaction, the residual of the dropped normal equation of motion. The bookkeeping of
+//     which nodes are held is ContactSet below; the events and their handler live in DynamicLine.
+//
+// Friction in both modes, regularised anisotropic Coulomb on the in-plane velocity v_t = P_n x'
+// (P_n = I - n n^T), split along the line's direction on the plane (unit t) and across it:
+//       F_f = -F_n [mu_a (t . v_t) t + mu_t (v_t - (t . v_t) t)] / sqrt(|v_t|^2 + v_c^2)      N
+// with F_n the elastic normal force (penalty) or the reaction (constraint) and v_c (m/s) the
+// regularisation speed: below it friction is viscous, above it Coulomb-like. At rest friction vanishes,
+// so no static friction is modelled.
+#pragma once
+
+#include <vector>
+
+#include "models/common/vec.hpp"
+
+namespace floatdyn {
+
+struct SeabedPlane {
+  Vector3 point = Vector3::Zero();  // m, a point of the plane
+  Vector3 normal = Vector3::UnitZ();  // unit normal into the water
+
+  // z = -depth (depth > 0, m), normal +z.
+  static SeabedPlane flat(double depth);
+  // Plane through point with the given normal (normalised; its z component must be > 0).
+  static SeabedPlane sloped(const Vector3& point, const Vector3& normal);
+
+  double distance(const Vector3& x) const { return normal.dot(x - point); }  // m, > 0 above
+  // Orthonormal in-plane directions t1, t2 with t1 x t2 = n (t1 = e_x, t2 = e_y for a flat seabed).
+  Vector3 tangent1() const;
+  Vector3 tangent2() const { return normal.cross(tangent1()); }
+};
+
+struct SeabedPenalty {
+  double stiffness = 0.0;  // N/m^2, k: normal force per unit penetration and unit unstretched length
+  double smoothing = 0.0;  // m, eps
+  double damping = 0.0;    // N s/m^2, c: per unit normal speed and unit length
+
+  // k = w / delta_s (static penetration delta_s, m, of a line of weight w N/m in water),
+  // eps = smoothing_fraction delta_s, c = 2 zeta sqrt(k m) (damping ratio zeta of a node of mass
+  // m kg/m on the penalty spring).
+  static SeabedPenalty for_line(double weight_in_water, double mass_per_length, double static_penetration,
+                                double damping_ratio = 1.0, double smoothing_fraction = 0.05);
+};
+
+// Normal penalty force on one node and its partial derivatives (see the header comment).
+struct PenaltyNormalForce {
+  double elastic;          // N, k l eps softplus(delta / eps)
+  double total;            // N, elastic plus the gated damping
+  double d_elastic_d_distance;  // N/m
+  double d_total_d_distance;    // N/m
+  double d_total_d_normal_velocity;  // N s/m
+};
+
+PenaltyNormalForce penalty_normal_force(const SeabedPenalty& p, double tributary_length, double distance,
+                                        double normal_velocity);
+
+// Friction force on one node and its partial derivatives.
+struct FrictionForce {
+  Vector3 force;             // N
+  Vector3 d_normal_force;    // dF/dF_n, -
+  Matrix3 d_velocity;        // dF/dx', N s/m
+  Matrix3 d_chord;           // dF/dc, N/m, with c the chord fixing the line's direction t = P_n c / |P_n c|
+};
+
+// mu_a, mu_t: axial and transverse coefficients; v_c > 0 (m/s); normal_force F_n (N); velocity x' of the
+// node (m/s); chord c (m) along the line at the node (x_{i+1} - x_{i-1}). A chord normal to the plane
+// leaves no axial direction: then mu_t applies in every direction.
+FrictionForce seabed_friction(const SeabedPlane& plane, double mu_a, double mu_t, double v_c, double normal_force,
+                              const Vector3& velocity, const Vector3& chord);
+
+enum class SeabedContact {
+  none,        // no seabed
+  penalty,     // (a) smoothed penalty
+  constraint,  // (b) unilateral constraint with events
+};
+
+class Seabed {
+ public:
+  Seabed() = default;  // no seabed
+  static Seabed penalty(const SeabedPlane& plane, const SeabedPenalty& penalty, double friction_velocity = 0.01);
+  static Seabed constraint(const SeabedPlane& plane, double friction_velocity = 0.01);
+
+  SeabedContact contact() const { return contact_; }
+  const SeabedPlane& plane() const { return plane_; }
+  const SeabedPenalty& penalty_settings() const { return penalty_; }
+  double friction_velocity() const { return friction_velocity_; }  // m/s, v_c
+
+ private:
+  SeabedContact contact_ = SeabedContact::none;
+  SeabedPlane plane_{};
+  SeabedPenalty penalty_{};
+  double friction_velocity_ = 0.01;
+};
+
+// Constraint mode: which nodes are held on the seabed (node indices 0..N of one line).
+class ContactSet {
+ public:
+  ContactSet() = default;
+  explicit ContactSet(int nodes) : held_(static_cast<size_t>(nodes), 0) {}
+  int nodes() const { return static_cast<int>(held_.size()); }
+  bool held(int node) const { return held_[static_cast<size_t>(node)] != 0; }
+  void hold(int node) { held_[static_cast<size_t>(node)] = 1; }
+  void release(int node) { held_[static_cast<size_t>(node)] = 0; }
+  int count() const;
+
+ private:
+  std::vector<char> held_;
+};
+
+}  // namespace floatdyn
