@@ -13,13 +13,30 @@
 namespace floatdyn {
 
 struct WaveDescription {
-  std::string type = "still";      // still | regular
+  std::string type = "still";      // still | regular | irregular | record
   double height = 0.0;             // m (regular)
   double period = 0.0;             // s (regular)
   double heading = 0.0;            // rad, direction of travel
   double phase = 0.0;              // rad
   bool wheeler_stretching = true;
   double ramp_time = 0.0;          // s
+  // irregular: a spectrum synthesised into components
+  std::string spectrum = "jonswap";  // jonswap | pierson_moskowitz | table
+  double hs = 0.0;                 // m
+  double tp = 0.0;                 // s
+  double gamma = 3.3;              // JONSWAP peak enhancement
+  std::string normalisation = "hm0";  // hm0 (m0 = Hs^2/16 exactly) | goda (the paper's Eq. 8)
+  std::vector<double> table_frequency;  // Hz (spectrum: table)
+  std::vector<double> table_density;    // m^2/Hz
+  int components = 200;
+  double f_min = 0.0, f_max = 0.0;  // Hz; 0: the synthesis default band
+  std::string spacing = "equal";    // equal | equal_energy
+  double jitter = 0.0;
+  long long seed = 1;
+  // record: an elevation time series at the origin
+  std::vector<double> record_time;      // s
+  std::vector<double> record_elevation; // m
+  double record_f_max = 0.0;            // Hz; 0: up to the Nyquist frequency
 };
 
 struct CurrentDescription {

@@ -4,7 +4,11 @@
 #include <numbers>
 #include <sstream>
 
+#include <filesystem>
+
+#include "src/io/elevation_file.hpp"
 #include "src/io/input_error.hpp"
+#include "src/io/numeric_table.hpp"
 
 namespace floatdyn {
 
@@ -170,6 +174,48 @@ Matrix6 matrix6(const InputNode& node, const std::string& key) {
   node.fail(key, "expected a 6 x 6 matrix (six rows of six numbers) in SI units (N, m, rad, s)");
 }
 
+// A path in a model file is relative to the model file's folder.
+std::string relative_to_model(const InputNode& node, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(node.file()).parent_path() / p).string();
+}
+
+void read_irregular(const InputNode& node, WaveDescription& w) {
+  w.spectrum = node.choice("spectrum", {"jonswap", "pierson_moskowitz", "table"}, "jonswap");
+  if (w.spectrum == "table") {
+    const std::string file = relative_to_model(node, node.text("file"));
+    for (const NumericRow& row : read_numeric_rows(file, "two numbers 'f S' (Hz, m^2/Hz)")) {
+      if (row.values.size() != 2)
+        throw InputError(file + ":" + std::to_string(row.line), "", "expected two numbers 'f S' (Hz, m^2/Hz)");
+      w.table_frequency.push_back(row.values[0]);
+      w.table_density.push_back(row.values[1]);
+    }
+  } else {
+    w.hs = node.positive("hs", "significant wave height Hs, m");
+    w.tp = node.positive("tp", "peak period Tp, s");
+    if (w.spectrum == "jonswap") w.gamma = node.number("gamma", 3.3);
+    if (w.gamma < 1.0) node.fail("gamma", "expected a peak enhancement factor >= 1");
+    w.normalisation = node.choice("normalisation", {"hm0", "goda"}, "hm0");
+  }
+  w.components = node.integer("components", 200);
+  if (w.components < 1) node.fail("components", "expected at least one wave component");
+  w.f_min = node.non_negative("f_min", 0.0, "lowest component frequency, Hz");
+  w.f_max = node.non_negative("f_max", 0.0, "highest component frequency, Hz");
+  if (w.f_max > 0.0 && w.f_max <= w.f_min) node.fail("f_max", "expected f_max above f_min");
+  w.spacing = node.choice("spacing", {"equal", "equal_energy"}, "equal");
+  w.jitter = node.number("jitter", 0.0);
+  if (w.jitter < 0.0 || w.jitter > 1.0) node.fail("jitter", "expected a jitter between 0 and 1 (fraction of a bin)");
+  w.seed = node.integer("seed", 1);
+}
+
+void read_record(const InputNode& node, WaveDescription& w) {
+  const ElevationRecord record = read_elevation_file(relative_to_model(node, node.text("file")));
+  w.record_time = record.time;
+  w.record_elevation = record.elevation;
+  w.record_f_max = node.non_negative("f_max", 0.0, "highest frequency kept from the record, Hz");
+}
+
 EnvironmentDescription read_environment(const InputNode& node) {
   EnvironmentDescription env;
   env.depth = node.positive("depth", "water depth, m");
@@ -177,13 +223,15 @@ EnvironmentDescription read_environment(const InputNode& node) {
   env.g = node.positive("g", 9.80665, "gravitational acceleration, m/s^2");
   if (const auto waves = node.optional_child("waves")) {
     WaveDescription& w = env.waves;
-    w.type = waves->choice("type", {"still", "regular"});
+    w.type = waves->choice("type", {"still", "regular", "irregular", "record"});
     if (w.type == "regular") {
       w.height = waves->positive("height", "wave height H, m");
       w.period = waves->positive("period", "wave period T, s");
-      w.heading = waves->number("heading", 0.0) * degree;
       w.phase = waves->number("phase", 0.0) * degree;
     }
+    if (w.type != "still") w.heading = waves->number("heading", 0.0) * degree;
+    if (w.type == "irregular") read_irregular(*waves, w);
+    if (w.type == "record") read_record(*waves, w);
     w.wheeler_stretching = waves->boolean("wheeler_stretching", true);
     w.ramp_time = waves->non_negative("ramp_time", 0.0, "ramp-in time, s");
     waves->reject_unknown_keys();

@@ -5,11 +5,32 @@
 #include "models/structure/gravity_load.hpp"
 #include "models/structure/linear_load.hpp"
 #include "models/waves/dispersion.hpp"
+#include "models/waves/elevation_record.hpp"
+#include "models/waves/wave_synthesis.hpp"
 #include "src/io/input_error.hpp"
 
 namespace floatdyn {
 
 namespace {
+
+WaveSpectrum spectrum_of(const WaveDescription& w) {
+  const JonswapNormalisation n = w.normalisation == "goda" ? JonswapNormalisation::goda : JonswapNormalisation::hm0;
+  if (w.spectrum == "table") return WaveSpectrum::table(w.table_frequency, w.table_density);
+  if (w.spectrum == "pierson_moskowitz") return WaveSpectrum::pierson_moskowitz(w.hs, w.tp, n);
+  return WaveSpectrum::jonswap(w.hs, w.tp, w.gamma, n);
+}
+
+SynthesisSettings synthesis_of(const WaveDescription& w) {
+  SynthesisSettings s;
+  s.count = w.components;
+  s.f_min = w.f_min;
+  s.f_max = w.f_max;
+  s.spacing = w.spacing == "equal_energy" ? FrequencySpacing::equal_energy : FrequencySpacing::equal;
+  s.jitter = w.jitter;
+  s.seed = static_cast<std::uint64_t>(w.seed);
+  s.heading = w.heading;
+  return s;
+}
 
 std::shared_ptr<const SeaState> make_sea(const EnvironmentDescription& env, SeaCondition condition) {
   WaveSettings settings;
@@ -19,10 +40,16 @@ std::shared_ptr<const SeaState> make_sea(const EnvironmentDescription& env, SeaC
   settings.wheeler_stretching = env.waves.wheeler_stretching;
   settings.ramp_time = env.waves.ramp_time;
   auto sea = std::make_shared<SeaState>();
-  if (env.waves.type == "regular" && condition == SeaCondition::as_described) {
-    sea->waves = WaveField::regular(settings, env.waves.height, env.waves.period, env.waves.heading, env.waves.phase);
-  } else {
+  const WaveDescription& w = env.waves;
+  if (condition == SeaCondition::still_water || w.type == "still") {
     sea->waves = WaveField(settings, {});
+  } else if (w.type == "regular") {
+    sea->waves = WaveField::regular(settings, w.height, w.period, w.heading, w.phase);
+  } else if (w.type == "irregular") {
+    sea->waves = WaveField(settings, synthesize(spectrum_of(w), synthesis_of(w), env.depth, env.g));
+  } else if (w.type == "record") {
+    sea->waves = WaveField(settings, components_from_record(w.record_time, w.record_elevation, env.depth, env.g,
+                                                            w.heading, w.record_f_max));
   }
   const CurrentDescription& c = env.current;
   if (c.type == "uniform") sea->current = Current::uniform(c.speed, c.heading);
@@ -69,7 +96,11 @@ double submerged_weight(const LineTypeDescription& type, double rho, double g) {
 
 BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
   BuiltModel out;
-  out.sea = make_sea(model.environment, condition);
+  try {
+    out.sea = make_sea(model.environment, condition);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(model.file, "environment.waves", e.what());
+  }
   const MassProperties mass = combine(model.masses);
   out.body = std::make_shared<RigidBody>(mass);
   out.body->add_load(std::make_unique<GravityLoad>(mass, model.environment.g));
