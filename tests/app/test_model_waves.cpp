@@ -46,6 +46,7 @@ TEST(ModelWaves, ElevationRecordIsReproducedAtItsSamples) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "floatdyn-record-test";
   std::filesystem::create_directories(dir);
   std::ofstream out(dir / "record.txt");
+  out.precision(17);
   out << "# t eta\n";
   std::vector<double> t, eta;
   for (int k = 0; k < 256; ++k) {
