@@ -233,6 +233,8 @@ int command_check(Arguments& args) {
     w.key("mooring_stiffness_diagonal").array(diagonal(c.mooring_stiffness));
     w.key("total_stiffness_diagonal").array(diagonal(c.total_stiffness));
     w.key("natural_periods").array(std::vector<double>(c.natural_periods.data(), c.natural_periods.data() + 6));
+    w.key("radiation_damping").array(std::vector<double>(c.radiation_damping.data(), c.radiation_damping.data() + 6));
+    w.key("rayleigh_damping_diagonal").array(diagonal(c.rayleigh_damping));
     w.end_object();
     std::cout << w.str() << "\n";
     return exit_ok;
@@ -254,6 +256,15 @@ int command_check(Arguments& args) {
         << c.natural_periods[i] << "\n";
   out << "(K in N/m for surge, sway, heave and N m/rad for roll, pitch, yaw; T = 2 pi sqrt((M + A)_ii / K_ii), "
          "uncoupled)\n";
+  for (int i = 0; i < 6; ++i)
+    if (c.radiation_damping[i] != 0.0)
+      out << "radiation damping " << names[i] << ": " << c.radiation_damping[i] << (i < 3 ? " kg/s" : " N m s/rad")
+          << " (" << c.radiation_source[static_cast<size_t>(i)] << ")\n";
+  if (!c.rayleigh_damping.isZero()) {
+    out << "Rayleigh damping diagonal (N s/m, N m s/rad):";
+    for (int i = 0; i < 6; ++i) out << " " << c.rayleigh_damping(i, i);
+    out << "\n";
+  }
   for (const LineCheck& l : c.lines)
     out << "line " << l.name << ": fairlead " << l.fairlead_tension / 1e3 << " kN, anchor " << l.anchor_tension / 1e3
         << " kN, " << l.seabed_length << " m on the seabed\n";

@@ -103,22 +103,42 @@ struct AdaptiveDescription {
   int max_order = 5;                 // BDF order limit (1..5)
   double max_step = 0.0;             // s, 0: none
   std::string linear_solver = "reduced";  // IDA: reduced (n x n KLU) | full (2n x 2n SUNMatrix_Sparse)
+  double nonlinear_convergence = 0.0;    // Newton stop as a fraction of the error tolerance; 0: SUNDIALS' default
 };
 
 struct SimulationDescription {
   std::string integrator = "newmark";  // newmark | hht | ida | cvode
-  double dt = 0.05;                 // s
+  double dt = 0.05;                 // s; for ida and cvode the first step (0: their estimate)
   double duration = 0.0;            // s
   double output_dt = 0.0;           // s (default: dt)
   NewmarkDescription newmark;
-  AdaptiveDescription adaptive;      // ida and cvode
+  AdaptiveDescription ida;
+  AdaptiveDescription cvode;
   bool start_from_equilibrium = true;
   Vector6 initial_offset = Vector6::Zero();    // added to the start position (m, rad)
   Vector6 initial_velocity = Vector6::Zero();  // m/s, rad/s
 };
 
+// Linear radiation damping per platform coordinate (MODEL §2.6): given directly, or the band average of a
+// B_ii(f) table (plain or WAMIT .1); `source` says which, for reports.
+struct RadiationDampingDescription {
+  Vector6 damping = Vector6::Zero();          // kg/s for translations, N m s/rad for rotations
+  std::vector<std::string> source = std::vector<std::string>(6);
+  double band_min = 0.0, band_max = 0.0;      // Hz, the averaging band of tables
+};
+
+// Rayleigh damping C = alpha (M + M_a) + beta K (MODEL §1, Eq. 5-6) from two target modes: natural periods
+// (s) and damping ratios; M + M_a and K are the system's at its still-water equilibrium.
+struct RayleighDescription {
+  bool enabled = false;
+  double period1 = 0.0, ratio1 = 0.0;
+  double period2 = 0.0, ratio2 = 0.0;
+};
+
 struct HydroDescription {
   bool axial_froude_krylov = true;  // the paper's "DynPre" on slender members (with / without)
+  RadiationDampingDescription radiation;
+  RayleighDescription rayleigh;
 };
 
 struct ModelDescription {

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include "models/hydro/radiation_damping.hpp"
+#include "src/io/damping_table.hpp"
 #include "src/io/elevation_file.hpp"
 #include "src/io/input_error.hpp"
 #include "src/io/numeric_table.hpp"
@@ -216,6 +218,74 @@ void read_record(const InputNode& node, WaveDescription& w) {
   w.record_f_max = node.non_negative("f_max", 0.0, "highest frequency kept from the record, Hz");
 }
 
+constexpr const char* dof_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+// One coordinate's radiation damping: a number, {table: file} (f in Hz, B) or {wamit: file.1, ulen: L}
+// averaged over the band.
+double radiation_damping_of(const InputNode& node, int dof, double rho, const RadiationDampingDescription& r,
+                            std::string& source) {
+  const std::string key = dof_names[dof];
+  if (!node.is_map(key)) {
+    const double b = node.non_negative(key, "radiation damping, kg/s or N m s/rad");
+    source = "given";
+    return b;
+  }
+  const InputNode spec = node.child(key);
+  if (!(r.band_max > r.band_min)) node.fail("band", "expected [f1, f2] (Hz) with f1 < f2 to average a table over");
+  std::vector<double> f, B;
+  std::string file;
+  if (spec.has("table")) {
+    file = relative_to_model(spec, spec.text("table"));
+    const DampingTable t = read_damping_table(file);
+    f = t.frequency;
+    B = t.damping;
+  } else {
+    file = relative_to_model(spec, spec.text("wamit"));
+    const double ulen = spec.positive("ulen", 1.0, "WAMIT length scale ULEN, m");
+    const auto series = read_wamit_1(file, rho, ulen);
+    const auto it = series.find({dof + 1, dof + 1});
+    if (it == series.end()) spec.fail("wamit", "expected the (" + std::to_string(dof + 1) + ", " + std::to_string(dof + 1) + ") pair in " + file);
+    f = it->second.frequency;
+    B = it->second.damping;
+  }
+  spec.reject_unknown_keys();
+  try {
+    const double b = band_average(f, B, r.band_min, r.band_max);
+    source = "band average of " + file;
+    return b;
+  } catch (const std::invalid_argument& e) {
+    node.fail(key, std::string("cannot average the table over the band: ") + e.what());
+  }
+}
+
+RadiationDampingDescription read_radiation(const InputNode& node, double rho) {
+  RadiationDampingDescription r;
+  if (node.has("band")) {
+    const std::vector<double> band = node.numbers("band", 2);
+    r.band_min = band[0];
+    r.band_max = band[1];
+  }
+  for (int i = 0; i < 6; ++i)
+    if (node.has(dof_names[i])) r.damping[i] = radiation_damping_of(node, i, rho, r, r.source[static_cast<size_t>(i)]);
+  node.reject_unknown_keys();
+  return r;
+}
+
+RayleighDescription read_rayleigh(const InputNode& node) {
+  RayleighDescription r;
+  const std::vector<InputNode> modes = node.sequence("modes");
+  if (modes.size() != 2) node.fail("modes", "expected two target modes {period, ratio}");
+  r.enabled = true;
+  r.period1 = modes[0].positive("period", "natural period of the first target mode, s");
+  r.ratio1 = modes[0].non_negative("ratio", "damping ratio of the first target mode");
+  r.period2 = modes[1].positive("period", "natural period of the second target mode, s");
+  r.ratio2 = modes[1].non_negative("ratio", "damping ratio of the second target mode");
+  for (const InputNode& m : modes) m.reject_unknown_keys();
+  if (r.period1 == r.period2) node.fail("modes", "expected two different periods");
+  node.reject_unknown_keys();
+  return r;
+}
+
 EnvironmentDescription read_environment(const InputNode& node) {
   EnvironmentDescription env;
   env.depth = node.positive("depth", "water depth, m");
@@ -327,14 +397,34 @@ bool is_multiple(double value, double step) {
   return n >= 1.0 && std::abs(value - n * step) <= 1e-9 * step * std::max(1.0, n);
 }
 
+AdaptiveDescription read_adaptive(const InputNode& node, bool ida) {
+  AdaptiveDescription a;
+  a.rtol = node.positive("rtol", 1e-6, "relative tolerance");
+  a.length_scale = node.positive("length_scale", 1.0, "length scale of the absolute tolerance, m");
+  a.angle_scale = node.positive("angle_scale", 0.01, "angle scale of the absolute tolerance, rad");
+  a.max_order = node.integer("max_order", 5);
+  if (a.max_order < 1 || a.max_order > 5) node.fail("max_order", "expected a BDF order from 1 to 5");
+  a.max_step = node.non_negative("max_step", 0.0, "largest step, s (0: no limit)");
+  if (ida) a.linear_solver = node.choice("linear_solver", {"reduced", "full"}, "reduced");
+  a.nonlinear_convergence = node.non_negative("nonlinear_convergence", 0.0, "Newton convergence coefficient");
+  node.reject_unknown_keys();
+  return a;
+}
+
 SimulationDescription read_simulation(const InputNode& node) {
   SimulationDescription s;
-  s.integrator = node.choice("integrator", {"newmark", "hht"}, "newmark");
-  s.dt = node.positive("dt", "time step, s");
+  s.integrator = node.choice("integrator", {"newmark", "hht", "ida", "cvode"}, "newmark");
+  const bool fixed_step = s.integrator == "newmark" || s.integrator == "hht";
   s.duration = node.positive("duration", "simulated duration, s");
-  s.output_dt = node.positive("output_dt", s.dt, "output interval, s");
-  if (!is_multiple(s.output_dt, s.dt))
-    node.fail("output_dt", "expected a multiple of simulation.dt = " + number_text(s.dt) + " s");
+  if (fixed_step) {
+    s.dt = node.positive("dt", "time step, s");
+    s.output_dt = node.positive("output_dt", s.dt, "output interval, s");
+    if (!is_multiple(s.output_dt, s.dt))
+      node.fail("output_dt", "expected a multiple of simulation.dt = " + number_text(s.dt) + " s");
+  } else {
+    s.dt = node.non_negative("dt", 0.0, "first time step, s (0: the integrator's estimate)");
+    s.output_dt = node.positive("output_dt", "output interval, s");
+  }
   if (!is_multiple(s.duration, s.output_dt))
     node.fail("duration", "expected a multiple of simulation.output_dt = " + number_text(s.output_dt) + " s");
   if (const auto nm = node.optional_child("newmark")) {
@@ -356,6 +446,8 @@ SimulationDescription read_simulation(const InputNode& node) {
     s.newmark.max_newton_iterations = hht->integer("max_newton_iterations", s.newmark.max_newton_iterations);
     hht->reject_unknown_keys();
   }
+  if (const auto ida = node.optional_child("ida")) s.ida = read_adaptive(*ida, true);
+  if (const auto cvode = node.optional_child("cvode")) s.cvode = read_adaptive(*cvode, false);
   if (const auto init = node.optional_child("initial")) {
     s.start_from_equilibrium = init->boolean("from_equilibrium", true);
     if (init->has("offset")) s.initial_offset = pose(*init, "offset");
@@ -377,6 +469,9 @@ ModelDescription read_model(YamlReader& reader) {
 
   if (const auto hydro = root.optional_child("hydro")) {
     model.hydro.axial_froude_krylov = hydro->boolean("axial_froude_krylov", true);
+    if (const auto radiation = hydro->optional_child("radiation_damping"))
+      model.hydro.radiation = read_radiation(*radiation, model.environment.rho);
+    if (const auto rayleigh = hydro->optional_child("rayleigh_damping")) model.hydro.rayleigh = read_rayleigh(*rayleigh);
     hydro->reject_unknown_keys();
   }
   const InputNode platform = root.child("platform");

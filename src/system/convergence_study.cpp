@@ -65,8 +65,10 @@ ModelDescription with_setting(const ModelDescription& model, const StudySetting&
                        "expected a multiple of every step of the study (" + setting.integrator + " dt " +
                            std::to_string(setting.value) + " s does not divide " + std::to_string(s.output_dt) + " s)");
     s.dt = setting.value;
-  } else if (setting.integrator == "ida" || setting.integrator == "cvode") {
-    s.adaptive.rtol = setting.value;
+  } else if (setting.integrator == "ida") {
+    s.ida.rtol = setting.value;
+  } else if (setting.integrator == "cvode") {
+    s.cvode.rtol = setting.value;
   } else {
     throw InputError("command line", "--integrators",
                      "expected newmark, hht, ida or cvode, got \"" + setting.integrator + "\"");

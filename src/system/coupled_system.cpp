@@ -16,6 +16,12 @@ bool all_finite(const Eigen::VectorXd& x) { return x.allFinite(); }
 CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body)
     : body_(std::move(body)), pattern_(SparsePattern::dense(body_dofs)) {}
 
+std::vector<bool> CoupledSystem::angle_coordinates() const {
+  std::vector<bool> angle(static_cast<size_t>(size()), false);
+  for (int i = 3; i < body_dofs; ++i) angle[static_cast<size_t>(i)] = true;
+  return angle;
+}
+
 const char* CoupledSystem::coordinate_label(int i) { return labels.at(static_cast<size_t>(i)); }
 
 std::string CoupledSystem::coordinate_name(int i) const {

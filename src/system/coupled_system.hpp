@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "integrators/problem.hpp"
 #include "models/structure/rigid_body.hpp"
@@ -27,6 +28,8 @@ class CoupledSystem : public SecondOrderProblem {
   std::string last_error() const override { return last_error_; }
 
   const RigidBody& body() const { return *body_; }
+  // Which coordinates are angles (rad); the others are lengths (m). For tolerances with units.
+  std::vector<bool> angle_coordinates() const;
   static const char* coordinate_label(int i);  // "surge", ..., "yaw"
 
  private:

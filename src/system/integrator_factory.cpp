@@ -2,11 +2,44 @@
 
 #include <stdexcept>
 
+#include "integrators/cvode_integrator.hpp"
+#include "integrators/ida_integrator.hpp"
 #include "integrators/newmark.hpp"
 
 namespace floatdyn {
 
-std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, SecondOrderProblem& problem) {
+namespace {
+
+template <class Settings>
+void set_adaptive(const AdaptiveDescription& a, double first_step, const std::vector<bool>& angle, Settings& out) {
+  out.rtol = a.rtol;
+  out.atol_q.resize(angle.size());
+  out.atol_v.resize(angle.size());
+  for (size_t i = 0; i < angle.size(); ++i) {
+    out.atol_q[i] = a.rtol * (angle[i] ? a.angle_scale : a.length_scale);
+    out.atol_v[i] = out.atol_q[i];  // per second
+  }
+  out.max_order = a.max_order;
+  out.max_step = a.max_step;
+  out.initial_step = first_step;
+  if (a.nonlinear_convergence > 0.0) out.nonlinear_convergence = a.nonlinear_convergence;
+}
+
+}  // namespace
+
+std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, SecondOrderProblem& problem,
+                                                const std::vector<bool>& angle) {
+  if (s.integrator == "ida") {
+    IdaSettings settings;
+    set_adaptive(s.ida, s.dt, angle, settings);
+    settings.linear_solver = s.ida.linear_solver == "full" ? IdaLinearSolver::full : IdaLinearSolver::reduced;
+    return std::make_unique<IdaIntegrator>(problem, settings);
+  }
+  if (s.integrator == "cvode") {
+    CvodeSettings settings;
+    set_adaptive(s.cvode, s.dt, angle, settings);
+    return std::make_unique<CvodeIntegrator>(problem, settings);
+  }
   NewmarkSettings settings;
   if (s.integrator == "hht") {
     settings = NewmarkSettings::hht(s.newmark.alpha, s.dt);

@@ -2,13 +2,16 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "integrators/time_integrator.hpp"
 #include "src/io/model_description.hpp"
 
 namespace floatdyn {
 
-std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& simulation,
-                                                SecondOrderProblem& problem);
+// `angle` marks the coordinates that are angles (rad); the others are lengths (m). The adaptive integrators'
+// absolute tolerances are rtol times the length or angle scale (per second for the rates).
+std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& simulation, SecondOrderProblem& problem,
+                                                const std::vector<bool>& angle);
 
 }  // namespace floatdyn

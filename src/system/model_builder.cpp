@@ -116,6 +116,10 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
   }
   if (!model.linear_damping.isZero() || !model.linear_stiffness.isZero())
     out.body->add_load(std::make_unique<LinearLoad>("linear", model.linear_damping, model.linear_stiffness));
+  if (!model.hydro.radiation.damping.isZero()) {
+    const Matrix6 C = model.hydro.radiation.damping.asDiagonal();
+    out.body->add_load(std::make_unique<LinearLoad>("radiation_damping", C, Matrix6::Zero()));
+  }
   out.system = std::make_unique<CoupledSystem>(out.body);
   return out;
 }

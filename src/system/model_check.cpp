@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "src/system/model_builder.hpp"
+#include "src/system/rayleigh_setup.hpp"
 #include "src/system/static_equilibrium.hpp"
 
 namespace floatdyn {
@@ -53,6 +54,9 @@ ModelCheck check_model(const ModelDescription& model) {
     const double K = c.total_stiffness(i, i);
     c.natural_periods[i] = K > 0.0 ? 2.0 * std::numbers::pi * std::sqrt(c.mass_matrix(i, i) / K) : 0.0;
   }
+  c.radiation_damping = model.hydro.radiation.damping;
+  c.radiation_source = model.hydro.radiation.source;
+  c.rayleigh_damping = rayleigh_damping_matrix(model, c.equilibrium);
   if (built.mooring) {
     const std::vector<CatenarySolution> states = built.mooring->line_states(rest);
     for (size_t i = 0; i < states.size(); ++i)

@@ -30,6 +30,9 @@ struct ModelCheck {
   Matrix6 mooring_stiffness = Matrix6::Zero();      // -dQ_mooring/dq
   Matrix6 total_stiffness = Matrix6::Zero();        // dR/dq
   Vector6 natural_periods = Vector6::Zero();        // s, uncoupled estimates (0 where K_ii <= 0)
+  Vector6 radiation_damping = Vector6::Zero();      // kg/s, N m s/rad (hydro.radiation_damping)
+  std::vector<std::string> radiation_source;        // "given", "band average of <file>", or empty
+  Matrix6 rayleigh_damping = Matrix6::Zero();       // hydro.rayleigh_damping at equilibrium
   std::vector<LineCheck> lines;
 };
 

@@ -8,6 +8,7 @@
 #include "src/io/result_file.hpp"
 #include "src/system/integrator_factory.hpp"
 #include "src/system/model_builder.hpp"
+#include "src/system/rayleigh_setup.hpp"
 #include "src/system/static_equilibrium.hpp"
 
 namespace floatdyn {
@@ -155,8 +156,9 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
   const Eigen::VectorXd v0 = sim.initial_velocity;
   summary.start_position = q0;
 
-  BuiltModel built = build_model(model, SeaCondition::as_described);
-  std::unique_ptr<TimeIntegrator> integrator = make_integrator(sim, *built.system);
+  BuiltModel built = build_model(with_rayleigh_damping(model, q0.head<6>() - sim.initial_offset),
+                                 SeaCondition::as_described);
+  std::unique_ptr<TimeIntegrator> integrator = make_integrator(sim, *built.system, built.system->angle_coordinates());
   integrator->initialise(0.0, q0, v0);
 
   RunRecorder recorder(built, options.output_path, options, model);
