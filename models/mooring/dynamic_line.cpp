@@ -66,6 +66,32 @@ Eigen::Vector2d catenary_point(double s, double h, double v, double w, double le
           (std::hypot(h, vs) - std::hypot(h, va)) / w + (va * s + 0.5 * w * s * s) / ea};
 }
 
+// A line of length L hanging freely between two points, the second at span X > 0 and height Z from
+// the first (inextensible catenary, weight only): z(x) = a [cosh((x - x0)/a) - cosh(x0/a)] with
+//   sqrt(L^2 - Z^2) = 2 a sinh(X / (2a)),   x0 = X/2 - a atanh(Z/L),
+// and the point at arclength s from the first end at x = x0 + a asinh(s/a - sinh(x0/a)).
+// Needs L > sqrt(X^2 + Z^2).
+struct HangingCatenary {
+  double a, x0;  // m
+
+  HangingCatenary(double span, double height, double length) {
+    // beta = X / (2a) solves sinh(beta) / beta = r = sqrt(L^2 - Z^2) / X > 1: bracket, then bisect.
+    const double r = std::sqrt(length * length - height * height) / span;
+    double lo = 0.0, hi = 1.0;
+    while (std::sinh(hi) < r * hi) hi *= 2.0;
+    for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (std::sinh(mid) < r * mid ? lo : hi) = mid;
+    }
+    a = span / (lo + hi);
+    x0 = 0.5 * span - a * std::atanh(height / length);
+  }
+  Eigen::Vector2d point(double s) const {
+    const double x = x0 + a * std::asinh(s / a - std::sinh(x0 / a));
+    return {x, a * (std::cosh((x - x0) / a) - std::cosh(x0 / a))};
+  }
+};
+
 }  // namespace
 
 DynamicLine::DynamicLine(std::vector<LineSection> sections, const Vector3& anchor, Seabed seabed,
@@ -138,8 +164,14 @@ Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double r
   const int n = elements();
   const double length = unstretched_length();
   Eigen::VectorXd x(coordinates());
-  const auto straight = [&] {
-    for (int i = 1; i < n; ++i) x.segment<3>(3 * (i - 1)) = anchor_ + (arclength(i) / length) * (fairlead - anchor_);
+  const Vector3 d = fairlead - anchor_;
+  const double span = std::hypot(d.x(), d.y());
+  const Vector3 along = span > 1e-9 * length ? Vector3(d.x() / span, d.y() / span, 0.0) : Vector3::UnitX();
+  const auto place = [&](const std::vector<Eigen::Vector2d>& points) {
+    for (int i = 1; i < n; ++i) {
+      const Eigen::Vector2d& p = points[static_cast<size_t>(i)];
+      x.segment<3>(3 * (i - 1)) = anchor_ + p[0] * along + p[1] * Vector3::UnitZ();
+    }
     return x;
   };
   double weight = 0.0, compliance = 0.0;  // N, m/N
@@ -147,22 +179,34 @@ Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double r
     weight += s.type.weight_in_water(rho, g) * s.length;
     compliance += s.length / s.type.axial_stiffness;
   }
-  const Vector3 d = fairlead - anchor_;
-  const double span = std::hypot(d.x(), d.y());
-  if (!(weight > 0.0) || !(d.z() > 0.0)) return straight();
-  const CatenaryLine equivalent{length, length / compliance, weight / length, 0.0};
-  CatenarySolution solution{};
-  try {
-    solution = solve_catenary(equivalent, span, d.z());
-  } catch (const CatenaryError&) {
-    return straight();
+  // On the seabed catenary when there is a seabed and a solution.
+  if (seabed_.contact() != SeabedContact::none && weight > 0.0 && d.z() > 0.0) {
+    const CatenaryLine equivalent{length, length / compliance, weight / length, 0.0};
+    try {
+      const CatenarySolution c = solve_catenary(equivalent, span, d.z());
+      std::vector<Eigen::Vector2d> points;
+      for (double s : arclength_)
+        points.push_back(
+            catenary_point(s, c.fairlead_h, c.fairlead_v, equivalent.weight, length, equivalent.axial_stiffness));
+      return place(points);
+    } catch (const CatenaryError&) {
+      // no seabed catenary reaches the fairlead: hang freely or straight
+    }
   }
-  const Vector3 along = span > 1e-9 * length ? Vector3(d.x() / span, d.y() / span, 0.0) : Vector3::UnitX();
-  for (int i = 1; i < n; ++i) {
-    const Eigen::Vector2d p = catenary_point(arclength(i), solution.fairlead_h, solution.fairlead_v,
-                                             equivalent.weight, length, equivalent.axial_stiffness);
-    x.segment<3>(3 * (i - 1)) = anchor_ + p[0] * along + p[1] * Vector3::UnitZ();
+  // Hanging freely (sagging down) when slack and not vertical, else on the straight chord. The nodes go
+  // on the catenary of a length stretched by (1 + delta) so that every element is taut: delta = w a / EA
+  // (the tension at the lowest point) plus (L_e / a)^2 / 12, twice the shortening of a chord of
+  // curvature 1/a against its arc.
+  if (weight > 0.0 && span > 1e-6 * length && d.norm() < (1.0 - 1e-6) * length) {
+    const HangingCatenary free(span, d.z(), length);
+    const double longest = *std::max_element(element_length_.begin(), element_length_.end());
+    const double delta = weight / length * free.a * compliance / length + std::pow(longest / free.a, 2) / 12.0;
+    const HangingCatenary stretched(span, d.z(), (1.0 + delta) * length);
+    std::vector<Eigen::Vector2d> points;
+    for (double s : arclength_) points.push_back(stretched.point((1.0 + delta) * s));
+    return place(points);
   }
+  for (int i = 1; i < n; ++i) x.segment<3>(3 * (i - 1)) = anchor_ + (arclength(i) / length) * d;
   return x;
 }
 

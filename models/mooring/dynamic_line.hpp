@@ -147,8 +147,9 @@ class DynamicLine {
   // Free-node coordinates on the elastic catenary (catenary.hpp, no seabed friction) from the anchor to
   // the fairlead, each node at its unstretched arclength: the part on the seabed straight, the
   // suspended part along the catenary. A line of several sections uses one equivalent catenary (mean
-  // weight, series EA). Where no catenary exists (fairlead not above the anchor, line too short or
-  // buoyant) the nodes are placed on the straight chord. rho, g of the water.
+  // weight, series EA). Without a seabed, or where no seabed catenary exists (fairlead not above the
+  // anchor, line too short), a slack line hangs on the free inextensible catenary through both ends;
+  // a taut, buoyant or vertical one is placed on the straight chord. rho, g of the water.
   Eigen::VectorXd initial_positions(const Vector3& fairlead, double rho, double g) const;
 
   // Residual and outputs at (t, x, x', x'') with the fairlead motion.

@@ -51,23 +51,27 @@ SeabedPenalty SeabedPenalty::for_line(double weight_in_water, double mass_per_le
   SeabedPenalty p;
   p.stiffness = weight_in_water / static_penetration;
   p.smoothing = smoothing_fraction * static_penetration;
-  p.damping = 2.0 * damping_ratio * std::sqrt(p.stiffness * mass_per_length);
+  p.damping = 2.0 * damping_ratio * std::sqrt(mass_per_length / p.stiffness) / static_penetration;
   return p;
 }
 
 PenaltyNormalForce penalty_normal_force(const SeabedPenalty& p, double tributary_length, double distance,
                                         double normal_velocity) {
+  // phi(x) = softplus(kappa (1 - lambda x)) / softplus(kappa), phi'(x) = -kappa lambda sigmoid(.) / softplus(kappa).
+  constexpr double kappa = 4.0;
+  static const double softplus_kappa = softplus(kappa);
+  static const double lambda = softplus_kappa / (kappa * sigmoid(kappa));
   const double s = -distance / p.smoothing;  // delta / eps
-  const double gate = sigmoid(s);
   const double k = p.stiffness * tributary_length;  // N/m
-  const double c = p.damping * tributary_length;    // N s/m
+  const double y = kappa * (1.0 - lambda * p.damping * normal_velocity);
+  const double phi = softplus(y) / softplus_kappa;
+  const double dphi_dv = -kappa * lambda * p.damping * sigmoid(y) / softplus_kappa;  // s/m
   PenaltyNormalForce f;
   f.elastic = k * p.smoothing * softplus(s);
-  f.total = f.elastic - c * normal_velocity * gate;
-  f.d_elastic_d_distance = -k * gate;
-  // d sigmoid(s) / d distance = -sigmoid (1 - sigmoid) / eps.
-  f.d_total_d_distance = f.d_elastic_d_distance + c * normal_velocity * gate * (1.0 - gate) / p.smoothing;
-  f.d_total_d_normal_velocity = -c * gate;
+  f.total = f.elastic * phi;
+  f.d_elastic_d_distance = -k * sigmoid(s);
+  f.d_total_d_distance = f.d_elastic_d_distance * phi;
+  f.d_total_d_normal_velocity = f.elastic * dphi_dv;
   return f;
 }
 
@@ -104,7 +108,7 @@ FrictionForce seabed_friction(const SeabedPlane& plane, double mu_a, double mu_t
 Seabed Seabed::penalty(const SeabedPlane& plane, const SeabedPenalty& penalty, double friction_velocity) {
   require(std::isfinite(penalty.stiffness) && penalty.stiffness > 0.0, "seabed penalty stiffness must be > 0 N/m^2");
   require(std::isfinite(penalty.smoothing) && penalty.smoothing > 0.0, "seabed penalty smoothing must be > 0 m");
-  require(std::isfinite(penalty.damping) && penalty.damping >= 0.0, "seabed penalty damping must be >= 0 N s/m^2");
+  require(std::isfinite(penalty.damping) && penalty.damping >= 0.0, "seabed penalty damping must be >= 0 s/m");
   require(std::isfinite(friction_velocity) && friction_velocity > 0.0, "seabed friction velocity must be > 0 m/s");
   Seabed s;
   s.contact_ = SeabedContact::penalty;

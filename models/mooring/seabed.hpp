@@ -4,11 +4,16 @@
 // distance d(x) = n . (x - point) above it (d < 0: penetration delta = -d).
 //
 // (a) Smoothed penalty, per node of tributary (unstretched) length l_i (DESIGN.md, numerical notes):
-//       F_n = k l_i eps softplus(delta / eps) - c l_i v_n sigmoid(delta / eps)           N, along n
-//     with softplus(s) = ln(1 + e^s), sigmoid(s) = 1 / (1 + e^-s), v_n = n . x' (m/s). The elastic part
-//     tends to k l_i delta once delta >> eps and to 0 above the plane, smoothly: no jump in force or
-//     Jacobian at touchdown. The damping is gated by the same sigmoid; it can pull a node that leaves
-//     the plane fast (v_n > 0), by c l_i v_n / 2 at d = 0. Static penetration: w / k for a line of
+//       F_n = F_e phi(b v_n),   F_e = k l_i eps softplus(delta / eps)                       N, along n
+//     with softplus(s) = ln(1 + e^s), v_n = n . x' (m/s), b (s/m) the damping coefficient. The elastic
+//     force F_e tends to k l_i delta once delta >> eps and to 0 above the plane, smoothly: no jump in
+//     force or Jacobian at touchdown. The damping is that of Hunt & Crossley (1975), proportional to
+//     the elastic force, so it is gated by the same softplus:
+//       phi(x) = softplus(kappa (1 - lambda x)) / softplus(kappa),  kappa = 4,
+//     lambda = softplus(kappa) / (kappa sigmoid(kappa)) so that phi(0) = 1, phi'(0) = -1: phi ~ 1 - x for
+//     x < 1/2 (the linear damper k l_i delta b at the penetration delta) and phi -> 0 for fast lift-off
+//     (the seabed never pulls). A linear damper c v_n gated by sigmoid(delta / eps) instead jumps by c v_n
+//     within eps at touchdown, and made Newton cycle across it. Static penetration: w / k for a line of
 //     weight w (N/m) in water; eps must be a few % of it, else the smoothing becomes a modelling error.
 // (b) Unilateral constraint: a node on the seabed keeps d(x) = 0 through an algebraic row; its contact
 //     force is the reaction, the residual of the dropped normal equation of motion. The bookkeeping of
@@ -46,19 +51,20 @@ struct SeabedPlane {
 struct SeabedPenalty {
   double stiffness = 0.0;  // N/m^2, k: normal force per unit penetration and unit unstretched length
   double smoothing = 0.0;  // m, eps
-  double damping = 0.0;    // N s/m^2, c: per unit normal speed and unit length
+  double damping = 0.0;    // s/m, b: the damping force is -F_e b v_n for slow normal speeds v_n
 
   // k = w / delta_s (static penetration delta_s, m, of a line of weight w N/m in water),
-  // eps = smoothing_fraction delta_s, c = 2 zeta sqrt(k m) (damping ratio zeta of a node of mass
-  // m kg/m on the penalty spring).
+  // eps = smoothing_fraction delta_s, b = 2 zeta sqrt(m / k) / delta_s: at the static penetration the
+  // damping k delta_s b = 2 zeta sqrt(k m) per unit length gives a node of mass m kg/m on the penalty
+  // spring the damping ratio zeta.
   static SeabedPenalty for_line(double weight_in_water, double mass_per_length, double static_penetration,
                                 double damping_ratio = 1.0, double smoothing_fraction = 0.05);
 };
 
 // Normal penalty force on one node and its partial derivatives (see the header comment).
 struct PenaltyNormalForce {
-  double elastic;          // N, k l eps softplus(delta / eps)
-  double total;            // N, elastic plus the gated damping
+  double elastic;          // N, F_e = k l eps softplus(delta / eps)
+  double total;            // N, F_e phi(b v_n)
   double d_elastic_d_distance;  // N/m
   double d_total_d_distance;    // N/m
   double d_total_d_normal_velocity;  // N s/m

@@ -203,7 +203,7 @@ TEST(DynamicLine, CountsNodesAndCoordinates) {
 }
 
 TEST(DynamicLine, JacobiansMatchFiniteDifferencesWithPenaltySeabed) {
-  const SeabedPenalty penalty{3e5, 0.01, 2e4};
+  const SeabedPenalty penalty{3e5, 0.01, 5.0};
   const Seabed seabed = Seabed::penalty(SeabedPlane::flat(200.0), penalty, 0.05);
   for (MassModel mass : {MassModel::lumped, MassModel::consistent}) {
     SCOPED_TRACE(mass == MassModel::lumped ? "lumped" : "consistent");
@@ -316,7 +316,7 @@ TEST(Seabed, PenaltyAndFrictionDerivativesMatchFiniteDifferences) {
   const SeabedPenalty p = SeabedPenalty::for_line(1065.0, 113.35, 0.005, 0.8);
   EXPECT_NEAR(p.stiffness, 1065.0 / 0.005, 1e-9);
   EXPECT_NEAR(p.smoothing, 0.05 * 0.005, 1e-15);
-  EXPECT_NEAR(p.damping, 2.0 * 0.8 * std::sqrt(p.stiffness * 113.35), 1e-9);
+  EXPECT_NEAR(p.damping * p.stiffness * 0.005, 2.0 * 0.8 * std::sqrt(p.stiffness * 113.35), 1e-9);
   const double l = 16.7;
   for (double d : {-0.02, -0.004, -0.0003, 0.0, 0.0002, 0.001}) {
     for (double vn : {-0.2, 0.05}) {
@@ -328,10 +328,18 @@ TEST(Seabed, PenaltyAndFrictionDerivativesMatchFiniteDifferences) {
       const double fd_e = (penalty_normal_force(p, l, d + h, vn).elastic - penalty_normal_force(p, l, d - h, vn).elastic) /
                           (2 * h);
       EXPECT_NEAR(f.d_total_d_distance, fd_d, 1e-6 * p.stiffness * l) << d;
-      EXPECT_NEAR(f.d_total_d_normal_velocity, fd_v, 1e-6 * p.damping * l) << d;
+      EXPECT_NEAR(f.d_total_d_normal_velocity, fd_v, 1e-6 * std::abs(fd_v) + 1e-12) << d;
       EXPECT_NEAR(f.d_elastic_d_distance, fd_e, 1e-6 * p.stiffness * l) << d;
     }
   }
+  // The damping at the static penetration delta_s is that of a linear damper 2 zeta sqrt(k m) l, and a
+  // fast lift-off leaves (almost) no force: the seabed does not pull.
+  const PenaltyNormalForce at_rest = penalty_normal_force(p, l, -0.005, 0.0);
+  EXPECT_NEAR(at_rest.total, at_rest.elastic, 1e-12 * at_rest.elastic);
+  EXPECT_NEAR(at_rest.d_total_d_normal_velocity, -2.0 * 0.8 * std::sqrt(p.stiffness * 113.35) * l,
+              1e-6 * 2.0 * 0.8 * std::sqrt(p.stiffness * 113.35) * l);
+  EXPECT_GT(penalty_normal_force(p, l, -0.005, 1.0).total, 0.0);
+  EXPECT_LT(penalty_normal_force(p, l, -0.005, 1.0).total, 1e-6 * at_rest.elastic);
   // Deep in: the elastic force is k l delta (softplus(s) -> s); far above: nothing.
   EXPECT_NEAR(penalty_normal_force(p, l, -0.01, 0.0).elastic, p.stiffness * l * 0.01, 1e-9 * p.stiffness * l * 0.01);
   EXPECT_LT(penalty_normal_force(p, l, 0.01, 0.0).elastic, 1e-10);
@@ -459,7 +467,7 @@ TEST(DynamicLine, TensionHasNoCompressionAndIsExactWhenTaut) {
 // (L_e kappa)^2 / 24: 0.04 % of H for L_e = 4.2 m (N = 200).
 TEST(DynamicLine, InitialPositionsFollowTheCatenary) {
   const int n = 200;
-  const DynamicLine line({LineSection{oc4_type(), 835.5, n}}, oc4_anchor);
+  const DynamicLine line({LineSection{oc4_type(), 835.5, n}}, oc4_anchor, Seabed::constraint(SeabedPlane::flat(200.0)));
   const Eigen::VectorXd x = line.initial_positions(oc4_fairlead, rho, g);
   const double w = oc4_type().weight_in_water(rho, g);
   const CatenarySolution cat = solve_catenary({835.5, 7.536e8, w, 0.0}, 796.732, 186.0);
@@ -487,6 +495,32 @@ TEST(DynamicLine, InitialPositionsFollowTheCatenary) {
 // above the plane, the reactions carry the nodes' weight in water, the event functions are those
 // reactions; lifting the middle node above the plane frees it at a falling reaction, and a free node
 // falling through the plane is held, put on it, and stopped normal to it.
+// Without a seabed a slack line hangs on the free catenary through its ends, z = a cosh((x - x0)/a) + c,
+// whose slope dz/dx = sinh((x - x0)/a) grows linearly with the arclength s (tan theta = (s - s0)/a).
+// A chord's slope is the tangent's at the middle of its arc times sinh(y)/y, y = dx / (2a), so the
+// second differences of the chord slopes of equal elements are O((L_e / a)^4), 1e-5 here (L_e = 1 m,
+// a = 18 m). Every element is a little stretched (taut, so that Newton starts with stiffness), and
+// the curve sags below both ends.
+TEST(DynamicLine, InitialPositionsHangFreelyWithoutSeabed) {
+  const int n = 100;
+  const DynamicLine line({LineSection{oc4_type(), 100.0, n}}, Vector3::Zero());
+  const Vector3 end(60.0, 20.0, -10.0);
+  const Eigen::VectorXd x = line.initial_positions(end, rho, g);
+  std::vector<double> slope;
+  double min_z = 0.0;
+  for (int e = 0; e < n; ++e) {
+    const Vector3 d = line.node_position(e + 1, x, end) - line.node_position(e, x, end);
+    EXPECT_GT(d.norm(), 1.0) << e;
+    EXPECT_LT(d.norm(), 1.0 + 1e-3) << e;
+    slope.push_back(d.z() / std::hypot(d.x(), d.y()));
+    min_z = std::min(min_z, line.node_position(e, x, end).z());
+  }
+  for (int e = 1; e + 1 < n; ++e) EXPECT_NEAR(slope[e + 1] - 2 * slope[e] + slope[e - 1], 0.0, 1e-5) << e;
+  EXPECT_LT(slope.front(), 0.0);
+  EXPECT_GT(slope.back(), 0.0);
+  EXPECT_LT(min_z, -20.0);
+}
+
 TEST(DynamicLine, ConstraintModeRowsReactionsAndEvents) {
   const int n = 6;
   const double L = 60.0;
