@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include "integrators/ida_integrator.hpp"
 #include "integrators/newmark.hpp"
 #include "models/mooring/catenary.hpp"
 #include "src/system/line_problem.hpp"
@@ -366,6 +367,30 @@ double tension_deviation(const LineRun& run, const LineRun& reference, size_t ra
   return deviation;
 }
 
+// The fairlead 15 m further from the anchor than its OC4 position at t = 0, moving there along a
+// smoothstep over 30 s, then held; a table sampled every second to t_end (a natural spline through a
+// table with long intervals overshoots).
+const Vector3 lowering_start =
+    oc4_fairlead + 15.0 * (oc4_fairlead - oc4_anchor).cwiseProduct(Vector3(1, 1, 0)).normalized();
+
+PrescribedMotion lowering_motion(double t_end) {
+  const double t_move = 30.0;
+  std::vector<double> times;
+  std::vector<Vector3> positions;
+  for (int k = 0; k <= static_cast<int>(t_end); ++k) {
+    const double s = std::min(k / t_move, 1.0);
+    times.push_back(k);
+    positions.push_back(lowering_start + (oc4_fairlead - lowering_start) * (s * s * (3 - 2 * s)));
+  }
+  return PrescribedMotion::table(times, positions);
+}
+
+LineType lowering_type() {
+  LineType type = oc4_wet_type();
+  type.axial_damping = 1.2e7;
+  return type;
+}
+
 // The OC4 line (20 elements, Can = 1, Cdn = 1.2, axial damping) starts at rest in equilibrium with the
 // fairlead 15 m further from the anchor, the whole chain lifted off the seabed, and the fairlead moves
 // smoothly (smoothstep over 30 s) to its OC4 position: the chain is laid onto the seabed (penalty
@@ -375,23 +400,11 @@ double tension_deviation(const LineRun& run, const LineRun& reference, size_t ra
 // the element tensions differ by little and converge under step halving: no spike that the reference
 // does not have.
 TEST(LineProblem, LineLoweredOntoTheSeabedSettlesWithoutTouchdownSpikes) {
-  LineType type = oc4_wet_type();
-  type.axial_damping = 1.2e7;
-  const Vector3 away = (oc4_fairlead - oc4_anchor).cwiseProduct(Vector3(1, 1, 0)).normalized();
-  const Vector3 start = oc4_fairlead + 15.0 * away;
-  const double t_end = 150.0, t_move = 30.0, t_touchdowns = 40.0;
-  // Sampled every second to the end: a natural spline through a table with long intervals overshoots.
-  std::vector<double> times;
-  std::vector<Vector3> positions;
-  for (int k = 0; k <= static_cast<int>(t_end); ++k) {
-    const double s = std::min(k / t_move, 1.0);
-    times.push_back(k);
-    positions.push_back(start + (oc4_fairlead - start) * (s * s * (3 - 2 * s)));
-  }
-  const PrescribedMotion lowering = PrescribedMotion::table(times, positions);
-  LineProblem problem = oc4_problem(20, oc4_penalty(), lowering, type);
+  const LineType type = lowering_type();
+  const double t_end = 150.0, t_touchdowns = 40.0;
+  LineProblem problem = oc4_problem(20, oc4_penalty(), lowering_motion(t_end), type);
   const StaticResult initial = problem.solve_static();
-  const int initial_contacts = problem.line(0).nodes_in_contact(initial.q, start);
+  const int initial_contacts = problem.line(0).nodes_in_contact(initial.q, lowering_start);
   const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(problem.size());
   const LineRun coarse = run_newmark(problem, initial.q, v0, 0.1, t_end);
   const LineRun medium = run_newmark(problem, initial.q, v0, 0.05, t_touchdowns);
@@ -430,6 +443,66 @@ TEST(LineProblem, LineLoweredOntoTheSeabedSettlesWithoutTouchdownSpikes) {
   EXPECT_LT(deviation_coarse, 0.02 * static_tension);
   EXPECT_LT(deviation_medium, 0.5 * deviation_coarse);
   EXPECT_LT(balance_defect(coarse), 1e-2 * std::abs(coarse.work.back()));
+}
+
+// The same lowering with the unilateral constraint (held nodes, touchdown events, IDA restarts) against
+// the penalty contact (Newmark h = 0.025 s): fairlead and anchor tensions agree within 1 % of the static
+// tension at every second, and the same nodes end on the seabed.
+TEST(LineProblem, ConstraintAndPenaltyContactAgreeWhileLowering) {
+  const double t_end = 150.0;
+  LineProblem penalty = oc4_problem(20, oc4_penalty(), lowering_motion(t_end), lowering_type());
+  LineProblem constraint = oc4_problem(20, Seabed::constraint(SeabedPlane::flat(200.0)), lowering_motion(t_end),
+                                       lowering_type());
+  const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(penalty.size());
+  const LineRun reference = run_newmark(penalty, penalty.solve_static().q, v0, 0.025, t_end);
+  const StaticResult initial = constraint.solve_static();
+  EXPECT_EQ(constraint.line(0).contacts().count(), 0);
+  IdaSettings settings;
+  settings.rtol = 1e-6;
+  settings.atol_q = {1e-5};  // m
+  settings.atol_v = {1e-5};  // m/s
+  IdaIntegrator ida(constraint, settings);
+  ida.initialise(0.0, initial.q, v0);
+  double fairlead_difference = 0.0, anchor_difference = 0.0;
+  Eigen::VectorXd r(constraint.size());
+  for (int k = 1; k <= static_cast<int>(t_end); ++k) {
+    ida.advance_to(k);
+    ASSERT_EQ(constraint.residual(ida.time(), ida.q(), ida.v(), ida.a(), r), Status::ok);
+    const LineEvaluation& ev = constraint.evaluation(0);
+    const size_t kr = 40 * static_cast<size_t>(k);
+    fairlead_difference = std::max(fairlead_difference, std::abs(ev.fairlead_tension() - reference.fairlead_tension[kr]));
+    anchor_difference = std::max(anchor_difference, std::abs(ev.anchor_tension() - reference.tension[kr][0]));
+  }
+  const double static_tension = reference.fairlead_tension.back();
+  const SolverStatistics& st = ida.statistics();
+  std::printf("[ contact  ] lowering, constraint (IDA rtol 1e-6) against penalty (Newmark 0.025 s): largest tension "
+              "difference %.2f kN at the fairlead, %.2f kN at the anchor; %d nodes held; IDA %ld steps, %ld error "
+              "test failures, %ld Newton failures, %.3f s\n",
+              fairlead_difference / 1e3, anchor_difference / 1e3, constraint.line(0).contacts().count(), st.steps,
+              st.error_test_failures, st.newton_failures, st.wall_time);
+  EXPECT_LT(fairlead_difference, 0.01 * static_tension);
+  EXPECT_LT(anchor_difference, 0.01 * static_tension);
+  EXPECT_EQ(constraint.line(0).contacts().count(), penalty.line(0).nodes_in_contact(reference.q, oc4_fairlead));
+  const std::vector<bool> algebraic = constraint.algebraic_rows();
+  EXPECT_EQ(std::count(algebraic.begin(), algebraic.end(), true), constraint.line(0).contacts().count());
+}
+
+// The constraint problem's events: one per free node, positive in a consistent state (held nodes pushed
+// by the seabed, free nodes above it); a lift-off event releases a node and asks for a restart.
+TEST(LineProblem, ConstraintEventsThroughTheProblem) {
+  LineProblem problem = oc4_problem(20, Seabed::constraint(SeabedPlane::flat(200.0)));
+  const StaticResult rest = problem.solve_static();
+  EXPECT_EQ(problem.num_events(), 19);
+  const int held = problem.line(0).contacts().count();
+  EXPECT_EQ(held, 6);
+  Eigen::VectorXd g(problem.num_events());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(problem.size());
+  ASSERT_EQ(problem.events(0.0, rest.q, zero, zero, g), Status::ok);
+  EXPECT_GT(g.minCoeff(), 0.0);
+  Eigen::VectorXd q = rest.q, v = zero;
+  EXPECT_EQ(problem.handle_events(0.0, {held - 1}, {-1}, q, v), EventAction::reinitialise);
+  EXPECT_EQ(problem.line(0).contacts().count(), held - 1);
+  EXPECT_EQ(problem.handle_events(0.0, {10}, {+1}, q, v), EventAction::continue_integration);
 }
 
 // Harmonic surge of the fairlead, 10 m amplitude, 50 s period (ramped in over the first period), on the
