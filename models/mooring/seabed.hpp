@@ -7,7 +7,7 @@
 //       F_n = F_e phi(b v_n),   F_e = k l_i eps softplus(delta / eps)                       N, along n
 //     with softplus(s) = ln(1 + e^s), v_n = n . x' (m/s), b (s/m) the damping coefficient. The elastic
 //     force F_e tends to k l_i delta once delta >> eps and to 0 above the plane, smoothly: no jump in
-//     force or Jacobian at touchdown. The damping is that of Hunt & Crossley (1975), proportional to
+//     force or Jacobian at touchdown. The damping is of the Hunt & Crossley (1975) kind, proportional to
 //     the elastic force, so it is gated by the same softplus:
 //       phi(x) = softplus(kappa (1 - lambda x)) / softplus(kappa),  kappa = 4,
 //     lambda = softplus(kappa) / (kappa sigmoid(kappa)) so that phi(0) = 1, phi'(0) = -1: phi ~ 1 - x for

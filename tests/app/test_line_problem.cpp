@@ -95,10 +95,7 @@ TEST(PrescribedMotion, HarmonicHasItsDerivatives) {
     EXPECT_LT((p.velocity - dr).norm(), 1e-7) << t;
     EXPECT_LT((p.acceleration - ddr).norm(), 1e-7) << t;
   }
-  EXPECT_LT((ramped.at(40.0).position - plain.at(40.0).position + std::sin(0.3 + w * 40.0) * amplitude -
-             std::sin(w * 40.0) * amplitude)
-                .norm(),
-            1e-12);  // after the ramp: the plain motion with phase 0
+  EXPECT_LT((ramped.at(40.0).position - (mean + std::sin(w * 40.0) * amplitude)).norm(), 1e-12);  // after the ramp
   EXPECT_THROW(PrescribedMotion::harmonic(mean, amplitude, 0.0), std::invalid_argument);
 }
 
