@@ -79,24 +79,15 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     out.wetted_volume = T(0.0);
     const Vec3<T> a = m.point_position(s.end_a);
     const Vec3<T> b = m.point_position(s.end_b);
-    const Vec3<T> mid = (a + b) / 2.0;
-    const T eta = sea_->elevation(mid.x(), mid.y(), t);
-    const T ha = a.z() - eta;  // height of each end above the surface
-    const T hb = b.z() - eta;
-    // A strip with an end exactly on the surface counts as wet (with zero volume there), so that the
-    // derivative of the wetted volume is not lost when the surface passes a strip boundary.
-    if (value_of(ha) > 0.0 && value_of(hb) > 0.0) return out;
+    const Wetting<T> w = wetting(a, b, t);
+    if (!w.wet) return out;
     out.wet = true;
-    T fraction(1.0);
-    Vec3<T> low = a, high = b;
-    if (value_of(ha) > value_of(hb)) std::swap(low, high);
-    const T h_low = value_of(ha) > value_of(hb) ? hb : ha;
-    const T h_high = value_of(ha) > value_of(hb) ? ha : hb;
-    const bool crosses = value_of(h_high) > 0.0 && value_of(h_low) <= 0.0;
-    if (crosses) {
-      fraction = -h_low / (h_high - h_low);
-      high = low + (high - low) * fraction;  // where the axis meets the surface
-    }
+    // The wetted part runs from the lower end to where the axis meets the surface (or over the whole strip).
+    const T fraction = w.crosses ? (w.a_is_low ? w.crossing : T(1.0) - w.crossing) : T(1.0);
+    const Vec3<T> crossing = a + (b - a) * w.crossing;
+    const Vec3<T> low = w.a_is_low ? a : b;
+    const Vec3<T> high = w.crosses ? crossing : (w.a_is_low ? b : a);
+    const bool crosses = w.crosses;
     out.point = (low + high) / 2.0;
     out.wetted_volume = s.volume * fraction;
     const Vec3<T> e = m.direction(s.axis);
@@ -138,6 +129,77 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     return e * axial;
   }
 
+  // Which part of a strip from a to b (world points) is below the incident surface.
+  template <class T>
+  struct Wetting {
+    bool wet = false;      // some of the strip at or below the surface
+    bool crosses = false;  // the surface cuts the strip
+    bool a_is_low = true;  // end a is the submerged one (when crossing), or the lower one
+    T crossing = T(0.0);   // where the axis meets the surface, as a fraction of the way from a to b
+  };
+
+  // h(p) = z - eta(x, y, t): height of a point above the incident surface (m).
+  template <class T>
+  T height_above_surface(const Vec3<T>& p, double t) const {
+    return p.z() - sea_->elevation(p.x(), p.y(), t);
+  }
+
+  // Wet, dry or cut: each end's height is taken above the surface at that end's own (x, y), so neighbouring
+  // strips agree about their shared end, and the cut is the root of h(a + s (b - a)) = 0, so the wetted
+  // volume is continuous as the surface passes from one strip to the next. A strip far from the surface is
+  // classified from the elevation at its middle: |eta(end) - eta(middle)| <= max|grad eta| times the
+  // horizontal half-length.
+  template <class T>
+  Wetting<T> wetting(const Vec3<T>& a, const Vec3<T>& b, double t) const {
+    Wetting<T> w;
+    const double margin = slope_bound_ * 0.5 * std::hypot(value_of(b.x() - a.x()), value_of(b.y() - a.y())) + 1e-12;
+    const double eta_mid = value_of(sea_->elevation(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()), t));
+    const double za = value_of(a.z()), zb = value_of(b.z());
+    if (std::max(za, zb) - eta_mid < -margin) {
+      w.wet = true;
+      w.a_is_low = za <= zb;
+      return w;
+    }
+    if (std::min(za, zb) - eta_mid > margin) return w;
+    const double ha = value_of(height_above_surface(a, t)), hb = value_of(height_above_surface(b, t));
+    if (ha > 0.0 && hb > 0.0) return w;
+    w.wet = true;
+    w.a_is_low = ha <= hb;
+    if ((ha > 0.0) == (hb > 0.0) || std::max(ha, hb) <= 0.0) return w;
+    w.crosses = true;
+    w.crossing = surface_crossing(a, b, ha, hb, t);
+    return w;
+  }
+
+  // The root s of h(a + s (b - a)) = 0 between ends of heights ha, hb of opposite sign: Illinois regula falsi
+  // in double to rounding, then one Newton step in T, s - h_T(s) / h_s(s), which gives the value unchanged and
+  // the exact derivative of the root by the implicit-function theorem.
+  template <class T>
+  T surface_crossing(const Vec3<T>& a, const Vec3<T>& b, double ha, double hb, double t) const {
+    const Vector3 av = values_of(a), bv = values_of(b);
+    const auto h = [&](double s) { return height_above_surface<double>(av + (bv - av) * s, t); };
+    double s0 = 0.0, s1 = 1.0, h0 = ha, h1 = hb, s = ha / (ha - hb);
+    for (int k = 0; k < 60; ++k) {
+      const double hs = h(s);
+      if (std::abs(hs) <= 1e-14 * (1.0 + (bv - av).norm()) || s1 - s0 <= 1e-15) break;
+      if ((hs > 0.0) == (h0 > 0.0)) {
+        s0 = s;
+        h0 = hs;
+        h1 *= 0.5;  // Illinois: halve the retained end's value so the bracket shrinks from both sides
+      } else {
+        s1 = s;
+        h1 = hs;
+        h0 *= 0.5;
+      }
+      s = s0 - h0 * (s1 - s0) / (h1 - h0);
+    }
+    using D1 = Dual<1>;
+    const Vec3<D1> along = av.cast<D1>() + (bv - av).cast<D1>() * D1::variable(s, 0);
+    const double slope = height_above_surface<D1>(along, t).d[0];
+    const Vec3<T> point = a + (b - a) * s;
+    return T(s) - height_above_surface<T>(point, t) / slope;
+  }
+
   // Displaced volume below the surface at time t (m^3).
   double submerged_volume(double t, const BodyMotion<double>& m) const;
 
@@ -152,6 +214,7 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
   }
 
   std::shared_ptr<const SeaState> sea_;
+  double slope_bound_ = 0.0;  // max |grad eta| <= sum_j k_j a_j
   std::vector<Member> members_;
   std::vector<Strip> strips_;
   std::vector<Face> faces_;

@@ -28,10 +28,14 @@ TEST(IntegratorAgreement, IdaAndNewmarkAgreeOnAShortOc4Run) {
   EXPECT_GT(s.reference_amplitude[0], 0.1);  // surge moves (m)
 }
 
+// Observed order 2.00 +- 0.05 on the coupled model (it was 1.3 in pitch while the wetted volume jumped as the
+// surface passed strip boundaries).
 TEST(IntegratorAgreement, NewmarkIsSecondOrderOnOc4) {
-  const ConvergenceStudy s = run_convergence_study(short_run(), {{"newmark", 0.1}, {"newmark", 0.05}}, {"ida", 1e-10});
-  const double order = std::log2(s.runs[0].motion_error / s.runs[1].motion_error);
-  EXPECT_NEAR(order, 2.0, 0.1);
+  const ConvergenceStudy s = run_convergence_study(short_run(), {{"newmark", 0.05}, {"newmark", 0.025}}, {"ida", 1e-10});
+  for (int dof : {0, 2, 4}) {
+    const double order = std::log2(s.runs[0].error_max[dof] / s.runs[1].error_max[dof]);
+    EXPECT_NEAR(order, 2.0, 0.05) << s.signals[dof];
+  }
 }
 
 }  // namespace

@@ -273,3 +273,33 @@ TEST(HeavePlate, FixedPlateInWavesIsPressureIntegralPlusEquation3) {
 
 }  // namespace
 }  // namespace floatdyn
+
+namespace floatdyn {
+namespace {
+
+// The hydrostatic force keeps its slope when the surface passes from one strip to the next, also for an
+// inclined, surface-piercing brace in waves: each end's height is taken above the surface at that end and the
+// cut solves z = eta(x, y) along the axis. (Taking eta at each strip's middle made the two strips disagree
+// about their shared end: over a band of heave offsets neither strip's wetted volume changed, the heave
+// stiffness vanished there, and Newmark lost its second order in pitch on OC4.) The slope of F_z against the
+// heave offset stays within 10 % of rho g A / sin(angle), the brace's waterplane area, for small waves.
+TEST(MemberLoads, HydrostaticStiffnessIsContinuousAcrossStripBoundaries) {
+  const Member brace = cylinder("brace", {3.25, 0, -16.2}, {22.868, 0, 9.13}, 1.6, 1.0, 0.63, 1.0);
+  const MemberLoads loads(sea(200.0, 1025.0, 1.0, 9.0, true), {brace});
+  const double t = 7.3, dz = 1e-3;
+  const double sin_angle = 25.33 / std::hypot(19.618, 25.33);
+  const double stiffness = 1025.0 * g * pi * 1.6 * 1.6 / 4 / sin_angle;
+  double worst = 0.0, previous = 0.0;
+  for (int i = 0; i <= 3000; ++i) {
+    Vector6 q = Vector6::Zero();
+    q[2] = -1.5 + i * dz;
+    q[4] = 0.02;
+    const double Fz = loads.generalized_force(t, BodyMotion<double>::from_coordinates(q, Vector6::Zero(), Vector6::Zero()))[2];
+    if (i > 0) worst = std::max(worst, std::abs((previous - Fz) / dz / stiffness - 1.0));
+    previous = Fz;
+  }
+  EXPECT_LT(worst, 0.1);
+}
+
+}  // namespace
+}  // namespace floatdyn
