@@ -20,6 +20,7 @@
 #include "integrators/problem.hpp"
 #include "models/mooring/dynamic_line.hpp"
 #include "models/waves/sea_state.hpp"
+#include "src/system/line_assembly.hpp"
 #include "src/system/prescribed_motion.hpp"
 #include "src/system/static_equilibrium.hpp"
 
@@ -51,15 +52,15 @@ class LineProblem final : public SecondOrderProblem {
   std::string coordinate_name(int i) const override;
   std::string last_error() const override { return last_error_; }
 
-  int lines() const { return static_cast<int>(lines_.size()); }
-  const std::string& line_name(int k) const { return lines_[static_cast<size_t>(k)].name; }
-  const DynamicLine& line(int k) const { return lines_[static_cast<size_t>(k)].line; }
-  DynamicLine& line(int k) { return lines_[static_cast<size_t>(k)].line; }
-  const PrescribedMotion& fairlead(int k) const { return lines_[static_cast<size_t>(k)].fairlead; }
-  int offset(int k) const { return offsets_[static_cast<size_t>(k)]; }  // first coordinate of line k
+  int lines() const { return lines_.count(); }
+  const std::string& line_name(int k) const { return lines_.name(k); }
+  const DynamicLine& line(int k) const { return lines_.line(k); }
+  DynamicLine& line(int k) { return lines_.line(k); }
+  const PrescribedMotion& fairlead(int k) const { return fairleads_[static_cast<size_t>(k)]; }
+  int offset(int k) const { return lines_.offset(k); }  // first coordinate of line k
   const SeaState& sea() const { return sea_; }
   // The evaluation of line k made by the last residual, jacobian or events call.
-  const LineEvaluation& evaluation(int k) const { return evaluations_[static_cast<size_t>(k)]; }
+  const LineEvaluation& evaluation(int k) const { return lines_.evaluation(k); }
 
   // Every line on its catenary profile with the fairlead at time t.
   Eigen::VectorXd catenary_positions(double t = 0.0) const;
@@ -68,19 +69,14 @@ class LineProblem final : public SecondOrderProblem {
   StaticResult solve_static(const StaticSettings& settings = {});
 
  private:
-  Eigen::Ref<const Eigen::VectorXd> part(const Eigen::VectorXd& y, int k) const;
   Status evaluate_all(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                       bool jacobian, double c_q, double c_v, double c_a);
 
-  std::vector<DrivenLine> lines_;
+  LineAssembly lines_;
+  std::vector<PrescribedMotion> fairleads_;
   SeaState sea_;
-  std::vector<int> offsets_;
-  std::vector<int> event_offsets_;
   int size_ = 0;
-  int events_ = 0;
   SparsePattern pattern_;
-  std::vector<std::vector<Index>> positions_;  // per line, J value position of each pattern entry
-  std::vector<LineEvaluation> evaluations_;
   std::string last_error_;
 };
 

@@ -1,0 +1,156 @@
+#include "src/system/line_assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace floatdyn {
+
+namespace {
+
+constexpr const char* axes[3] = {"x", "y", "z"};
+
+// Distance (m) within which a node counts as resting on the seabed for the first contact set; and a
+// tolerance that keeps a node that just touches from switching back and forth on rounding.
+constexpr double contact_tolerance = 1e-6;
+
+}  // namespace
+
+LineAssembly::LineAssembly(std::vector<NamedLine> lines, int first_coordinate, int first_event)
+    : lines_(std::move(lines)), size_(0), events_(0) {
+  for (size_t k = 0; k < lines_.size(); ++k) {
+    if (lines_[k].name.empty()) lines_[k].name = "line" + std::to_string(k + 1);
+    offsets_.push_back(first_coordinate + size_);
+    event_offsets_.push_back(first_event + events_);
+    size_ += lines_[k].line.coordinates();
+    events_ += lines_[k].line.num_events();
+  }
+  evaluations_.resize(lines_.size());
+  positions_.resize(lines_.size());
+}
+
+Eigen::Ref<const Eigen::VectorXd> LineAssembly::part(const Eigen::VectorXd& y, int k) const {
+  return y.segment(offset(k), line(k).coordinates());
+}
+
+Eigen::Ref<Eigen::VectorXd> LineAssembly::part(Eigen::VectorXd& y, int k) const {
+  return y.segment(offset(k), line(k).coordinates());
+}
+
+void LineAssembly::add_pattern_entries(std::vector<std::pair<Index, Index>>& entries) const {
+  for (int k = 0; k < count(); ++k)
+    for (const auto& [r, c] : line(k).pattern_entries()) entries.emplace_back(offset(k) + r, offset(k) + c);
+}
+
+void LineAssembly::locate(const SparsePattern& pattern) {
+  for (int k = 0; k < count(); ++k) {
+    std::vector<Index>& positions = positions_[static_cast<size_t>(k)];
+    positions.clear();
+    for (const auto& [r, c] : line(k).pattern_entries()) positions.push_back(pattern.position(offset(k) + r, offset(k) + c));
+  }
+}
+
+void LineAssembly::evaluate(int k, double t, const SeaState& sea, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                            const Eigen::VectorXd& a, const PointMotion<double>& fairlead, bool jacobian,
+                            double c_q, double c_v, double c_a) {
+  LineEvaluation& ev = evaluations_[static_cast<size_t>(k)];
+  if (jacobian)
+    line(k).evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, c_q, c_v, c_a, ev);
+  else
+    line(k).evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, ev);
+}
+
+Status LineAssembly::write_residual(int k, Eigen::VectorXd& r, std::string& error) const {
+  const Eigen::VectorXd& rk = evaluation(k).residual;
+  if (!rk.allFinite()) {
+    error = name(k) + ": the residual is not finite (a zero-length element?)";
+    return Status::recoverable;
+  }
+  r.segment(offset(k), rk.size()) = rk;
+  return Status::ok;
+}
+
+Status LineAssembly::write_jacobian(int k, SparseMatrix& J, std::string& error) const {
+  const std::vector<double>& values = evaluation(k).jacobian;
+  const auto& entries = line(k).pattern_entries();
+  const std::vector<Index>& positions = positions_[static_cast<size_t>(k)];
+  for (size_t e = 0; e < values.size(); ++e) {
+    if (!std::isfinite(values[e])) {
+      error = "the Jacobian entry (" + coordinate_name(offset(k) + entries[e].first) + ", " +
+              coordinate_name(offset(k) + entries[e].second) + ") is not finite";
+      return Status::recoverable;
+    }
+    J.valuePtr()[positions[e]] += values[e];
+  }
+  return Status::ok;
+}
+
+bool LineAssembly::mark_algebraic_rows(std::vector<bool>& rows) const {
+  bool any = false;
+  for (int k = 0; k < count(); ++k) {
+    const std::vector<bool> local = line(k).algebraic_rows();
+    for (size_t i = 0; i < local.size(); ++i) {
+      rows[static_cast<size_t>(offset(k)) + i] = local[i];
+      any = any || local[i];
+    }
+  }
+  return any;
+}
+
+void LineAssembly::events(int k, const Eigen::VectorXd& q, const Vector3& fairlead, Eigen::VectorXd& g) const {
+  const int n = line(k).num_events();
+  if (n == 0) return;
+  line(k).events(evaluation(k), part(q, k), fairlead, g.segment(event_offsets_[static_cast<size_t>(k)], n));
+}
+
+bool LineAssembly::handle_events(const std::vector<int>& which, const std::vector<int>& direction, Eigen::VectorXd& q,
+                                 Eigen::VectorXd& v) {
+  bool changed = false;
+  for (size_t m = 0; m < which.size(); ++m)
+    for (int k = count() - 1; k >= 0; --k) {
+      const int first = event_offsets_[static_cast<size_t>(k)];
+      if (which[m] < first) continue;
+      changed = line(k).handle_event(which[m] - first + 1, direction[m], part(q, k), part(v, k)) || changed;
+      break;
+    }
+  return changed;
+}
+
+std::string LineAssembly::coordinate_name(int i) const {
+  for (int k = count() - 1; k >= 0; --k)
+    if (i >= offset(k) && i < offset(k) + line(k).coordinates()) {
+      const int local = i - offset(k);
+      return name(k) + ".node" + std::to_string(local / 3 + 1) + "." + axes[local % 3];
+    }
+  return {};
+}
+
+void LineAssembly::place_on_catenary(int k, const Vector3& fairlead, double rho, double g, Eigen::VectorXd& q) const {
+  part(q, k) = line(k).initial_positions(fairlead, rho, g);
+}
+
+void LineAssembly::hold_nodes_near_seabed(int k, const Eigen::VectorXd& q, const Vector3& fairlead) {
+  if (line(k).seabed().contact() == SeabedContact::constraint)
+    line(k).hold_nodes_near_seabed(part(q, k), fairlead, contact_tolerance);
+}
+
+bool LineAssembly::update_contacts(int k, const Eigen::VectorXd& q, const Vector3& fairlead) {
+  DynamicLine& l = line(k);
+  if (l.seabed().contact() != SeabedContact::constraint) return false;
+  const LineEvaluation& ev = evaluation(k);
+  double scale = 1.0;
+  for (double f : ev.normal_force) scale = std::max(scale, std::abs(f));
+  bool changed = false;
+  for (int i = 1; i < l.elements(); ++i) {
+    if (l.contacts().held(i) && ev.normal_force[static_cast<size_t>(i)] < -1e-9 * scale) {
+      l.release(i);
+      changed = true;
+    } else if (!l.contacts().held(i) &&
+               l.seabed().plane().distance(l.node_position(i, part(q, k), fairlead)) < -contact_tolerance) {
+      l.hold(i);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace floatdyn

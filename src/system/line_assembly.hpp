@@ -1,0 +1,83 @@
+// The dynamic mooring lines of a problem, placed in its coordinate vector: each line's free-node coordinates
+// from its offset on ("line1.node3.z"), its residual rows and Jacobian blocks (DynamicLine), algebraic rows
+// (constraint contact), event functions and their handling, and the static contact-set update. Used by the
+// prescribed-motion LineProblem and by the CoupledSystem (where the fairleads move with the platform); the
+// caller supplies each fairlead's motion.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "integrators/problem.hpp"
+#include "models/mooring/dynamic_line.hpp"
+#include "models/waves/sea_state.hpp"
+
+namespace floatdyn {
+
+struct NamedLine {
+  std::string name;  // for coordinate names and outputs
+  DynamicLine line;
+};
+
+class LineAssembly {
+ public:
+  LineAssembly() = default;
+  // The lines' coordinates start at first_coordinate, their events at first_event.
+  LineAssembly(std::vector<NamedLine> lines, int first_coordinate, int first_event);
+
+  int count() const { return static_cast<int>(lines_.size()); }
+  int size() const { return size_; }      // coordinates of all lines
+  int events() const { return events_; }  // event functions of all lines
+  const std::string& name(int k) const { return lines_[static_cast<size_t>(k)].name; }
+  const DynamicLine& line(int k) const { return lines_[static_cast<size_t>(k)].line; }
+  DynamicLine& line(int k) { return lines_[static_cast<size_t>(k)].line; }
+  int offset(int k) const { return offsets_[static_cast<size_t>(k)]; }
+  // Index of the first of the last free node's three coordinates (the node next to the fairlead).
+  int last_node(int k) const { return offset(k) + line(k).coordinates() - 3; }
+  const LineEvaluation& evaluation(int k) const { return evaluations_[static_cast<size_t>(k)]; }
+
+  Eigen::Ref<const Eigen::VectorXd> part(const Eigen::VectorXd& y, int k) const;
+  Eigen::Ref<Eigen::VectorXd> part(Eigen::VectorXd& y, int k) const;
+
+  // Every line's own Jacobian entries (global indices); then, once the pattern is built, their positions.
+  void add_pattern_entries(std::vector<std::pair<Index, Index>>& entries) const;
+  void locate(const SparsePattern& pattern);
+
+  // Evaluates line k at (t, q, v, a) with its fairlead's motion (and the Jacobian if asked).
+  void evaluate(int k, double t, const SeaState& sea, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                const Eigen::VectorXd& a, const PointMotion<double>& fairlead, bool jacobian, double c_q,
+                double c_v, double c_a);
+  // Copies line k's residual rows (last evaluation) into r; recoverable if one is not finite.
+  Status write_residual(int k, Eigen::VectorXd& r, std::string& error) const;
+  // Adds line k's Jacobian values (last evaluation) to J; recoverable if one is not finite.
+  Status write_jacobian(int k, SparseMatrix& J, std::string& error) const;
+
+  // Marks the algebraic rows of every line in rows (global size); returns whether there is any.
+  bool mark_algebraic_rows(std::vector<bool>& rows) const;
+  // g (global events) of line k from its last evaluation.
+  void events(int k, const Eigen::VectorXd& q, const Vector3& fairlead, Eigen::VectorXd& g) const;
+  // Dispatches global event indices to their lines; returns whether a contact set changed.
+  bool handle_events(const std::vector<int>& which, const std::vector<int>& direction, Eigen::VectorXd& q,
+                     Eigen::VectorXd& v);
+  // "line1.node3.z", or empty when i is not a line coordinate.
+  std::string coordinate_name(int i) const;
+
+  // Line k on its catenary profile to the fairlead (DynamicLine::initial_positions), into q.
+  void place_on_catenary(int k, const Vector3& fairlead, double rho, double g, Eigen::VectorXd& q) const;
+  // Constraint mode, statics: holds line k's nodes on or below the seabed.
+  void hold_nodes_near_seabed(int k, const Eigen::VectorXd& q, const Vector3& fairlead);
+  // Constraint mode, statics, from the last evaluation of line k: releases held nodes the seabed pulls,
+  // holds free nodes below it; returns whether the set changed.
+  bool update_contacts(int k, const Eigen::VectorXd& q, const Vector3& fairlead);
+
+ private:
+  std::vector<NamedLine> lines_;
+  std::vector<int> offsets_;
+  std::vector<int> event_offsets_;
+  int size_ = 0;
+  int events_ = 0;
+  std::vector<std::vector<Index>> positions_;  // per line, J value position of each pattern entry
+  std::vector<LineEvaluation> evaluations_;
+};
+
+}  // namespace floatdyn
