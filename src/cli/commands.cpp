@@ -22,6 +22,7 @@
 #include "src/system/model_builder.hpp"
 #include "src/system/convergence_study.hpp"
 #include "src/system/decay_study.hpp"
+#include "src/system/line_outputs.hpp"
 #include "src/system/model_check.hpp"
 #include "src/system/rao_study.hpp"
 #include "src/io/result_file.hpp"
@@ -167,47 +168,44 @@ int command_statics(Arguments& args) {
   args.finish();
   auto [model, text] = load_model(model_path, sets);
   BuiltModel built = build_model(model, SeaCondition::still_water);
-  const StaticResult eq = solve_static_equilibrium(*built.system, Eigen::VectorXd::Zero(body_dofs));
-  const Vector6 q = eq.q.head<6>();
-  const Vector6 zero = Vector6::Zero();
-  const BodyMotion<double> motion = BodyMotion<double>::from_coordinates(q, zero, zero);
-  std::vector<CatenarySolution> states;
-  if (built.mooring) states = built.mooring->line_states(motion);
-
+  const Eigen::VectorXd state = built.system->solve_equilibrium(Vector6::Zero());
+  const Vector6 q = state.head<6>();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(state.size());
+  const std::vector<LineOutput> lines = line_outputs(built, 0.0, state, zero, zero);
+  Eigen::VectorXd residual(state.size());
+  built.system->residual(0.0, state, zero, zero, residual);
+  const double residual_norm = residual.cwiseAbs().maxCoeff();
   if (json) {
     JsonWriter w;
     w.begin_object();
     w.key("platform").begin_object().key("offset").array(std::vector<double>(q.data(), q.data() + 6)).end_object();
     w.key("lines").begin_array();
-    for (size_t i = 0; i < states.size(); ++i) {
-      const CatenarySolution& s = states[i];
+    for (const LineOutput& l : lines) {
       w.begin_object()
-          .key("name").string(built.mooring->lines()[i].line.name())
-          .key("fairlead_tension").number(std::hypot(s.fairlead_h, s.fairlead_v))
-          .key("anchor_tension").number(std::hypot(s.anchor_h, s.anchor_v))
-          .key("seabed_length").number(s.seabed_length)
+          .key("name").string(l.name)
+          .key("fairlead_tension").number(l.fairlead_tension)
+          .key("anchor_tension").number(l.anchor_tension)
+          .key("seabed_length").number(l.seabed_length)
           .end_object();
     }
     w.end_array();
-    w.key("residual").number(eq.residual_norm).key("iterations").number(eq.iterations);
+    w.key("residual").number(residual_norm);
     w.end_object();
     std::cout << w.str() << "\n";
     return exit_ok;
   }
   std::ostringstream out;
   out << std::fixed << "static equilibrium of " << (model.name.empty() ? model.file : model.name) << " ("
-      << eq.iterations << " Newton iterations, max |R| = " << std::scientific << std::setprecision(2)
-      << eq.residual_norm << std::fixed << ")\n";
+      << model.mooring.model << " mooring, max |R| = " << std::scientific << std::setprecision(2) << residual_norm
+      << std::fixed << ")\n";
   out << std::setprecision(4) << "platform offset: surge " << q[0] << " m, sway " << q[1] << " m, heave " << q[2]
       << " m, roll " << q[3] * rad_to_deg << " deg, pitch " << q[4] * rad_to_deg << " deg, yaw "
       << q[5] * rad_to_deg << " deg\n";
-  if (!states.empty()) out << "line           fairlead [kN]   anchor [kN]   on seabed [m]\n";
-  for (size_t i = 0; i < states.size(); ++i) {
-    const CatenarySolution& s = states[i];
-    out << "  " << std::left << std::setw(12) << built.mooring->lines()[i].line.name() << std::right
-        << std::setprecision(1) << std::setw(15) << std::hypot(s.fairlead_h, s.fairlead_v) / 1e3 << std::setw(14)
-        << std::hypot(s.anchor_h, s.anchor_v) / 1e3 << std::setw(16) << s.seabed_length << "\n";
-  }
+  if (!lines.empty()) out << "line           fairlead [kN]   anchor [kN]   on seabed [m]\n";
+  for (const LineOutput& l : lines)
+    out << "  " << std::left << std::setw(12) << l.name << std::right << std::setprecision(1) << std::setw(15)
+        << l.fairlead_tension / 1e3 << std::setw(14) << l.anchor_tension / 1e3 << std::setw(16) << l.seabed_length
+        << "\n";
   std::cout << out.str();
   return exit_ok;
 }

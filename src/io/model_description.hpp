@@ -56,10 +56,18 @@ struct EnvironmentDescription {
 
 struct LineTypeDescription {
   std::string name;
-  double diameter = 0.0;           // m, volume-equivalent diameter (buoyancy)
+  double diameter = 0.0;           // m, volume-equivalent diameter (buoyancy, Morison)
   double mass_per_length = 0.0;    // kg/m, in air
   double axial_stiffness = 0.0;    // N, EA
-  double seabed_friction = 0.0;    // CB
+  double seabed_friction = 0.0;    // CB (quasi-static); default of the dynamic friction coefficients
+  // dynamic model only
+  double axial_damping = 0.0;      // N s, BA
+  double added_mass_normal = 1.0;  // Can
+  double added_mass_tangential = 0.0;  // Cat
+  double drag_normal = 1.2;        // Cdn, on d L
+  double drag_tangential = 0.0;    // Cdt, on pi d L
+  double friction_axial = 0.0;     // seabed Coulomb coefficient along the line
+  double friction_transverse = 0.0;  // across the line
 };
 
 struct MooringPointDescription {
@@ -74,13 +82,25 @@ struct MooringLineDescription {
   double length = 0.0;             // m, unstretched
   std::string anchor;              // point name
   std::string fairlead;            // point name
+  int elements = 50;               // dynamic model: truss elements
   int line_type_index = -1;        // resolved by the reader
   int anchor_index = -1;
   int fairlead_index = -1;
 };
 
+// The seabed of the dynamic model: contact "penalty" (smoothed, penetration = the static penetration of a
+// resting line, default its diameter), "constraint" (unilateral, algebraic rows and events: IDA) or "none".
+struct SeabedDescription {
+  std::string contact = "penalty";
+  double penetration = 0.0;        // m; 0: each line type's diameter
+  double damping_ratio = 1.0;      // of a node on the penalty spring
+  double friction_velocity = 0.01; // m/s, regularisation of Coulomb friction
+};
+
 struct MooringDescription {
-  std::string model = "quasi-static";
+  std::string model = "quasi-static";  // quasi-static | dynamic
+  std::string mass = "lumped";         // dynamic: lumped | consistent
+  SeabedDescription seabed;
   std::vector<LineTypeDescription> line_types;
   std::vector<MooringPointDescription> points;
   std::vector<MooringLineDescription> lines;
@@ -117,6 +137,8 @@ struct SimulationDescription {
   bool start_from_equilibrium = true;
   Vector6 initial_offset = Vector6::Zero();    // added to the start position (m, rad)
   Vector6 initial_velocity = Vector6::Zero();  // m/s, rad/s
+  int line_nodes_every = 0;         // write dynamic lines' node positions every k-th output (0: never)
+  bool line_tensions = false;       // write the tension of every element of dynamic lines
 };
 
 // Linear radiation damping per platform coordinate (MODEL §2.6): given directly, or the band average of a

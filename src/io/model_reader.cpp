@@ -336,7 +336,18 @@ std::vector<std::string> names_of(const std::vector<Item>& items) {
 
 MooringDescription read_mooring(const InputNode& node) {
   MooringDescription m;
-  m.model = node.choice("model", {"quasi-static"}, "quasi-static");
+  m.model = node.choice("model", {"quasi-static", "dynamic"}, "quasi-static");
+  const bool dynamic = m.model == "dynamic";
+  if (dynamic) {
+    m.mass = node.choice("mass", {"lumped", "consistent"}, "lumped");
+    if (const auto seabed = node.optional_child("seabed")) {
+      m.seabed.contact = seabed->choice("contact", {"penalty", "constraint", "none"}, "penalty");
+      m.seabed.penetration = seabed->non_negative("penetration", 0.0, "static penetration of a resting line, m");
+      m.seabed.damping_ratio = seabed->non_negative("damping_ratio", 1.0, "damping ratio on the penalty spring");
+      m.seabed.friction_velocity = seabed->positive("friction_velocity", 0.01, "friction regularisation speed, m/s");
+      seabed->reject_unknown_keys();
+    }
+  }
   for (const InputNode& t : node.sequence("line_types")) {
     LineTypeDescription lt;
     lt.name = t.text("name");
@@ -344,6 +355,16 @@ MooringDescription read_mooring(const InputNode& node) {
     lt.mass_per_length = t.positive("mass_per_length", "mass per unit length in air, kg/m");
     lt.axial_stiffness = t.positive("EA", "axial stiffness EA, N");
     lt.seabed_friction = t.non_negative("seabed_friction", 0.0, "seabed friction coefficient CB");
+    if (dynamic) {
+      lt.axial_damping = t.non_negative("axial_damping", 0.0, "axial damping BA, N s");
+      lt.added_mass_normal = t.non_negative("Can", 1.0, "normal added-mass coefficient");
+      lt.added_mass_tangential = t.non_negative("Cat", 0.0, "tangential added-mass coefficient");
+      lt.drag_normal = t.non_negative("Cdn", 1.2, "normal drag coefficient");
+      lt.drag_tangential = t.non_negative("Cdt", 0.0, "tangential drag coefficient");
+      lt.friction_axial = t.non_negative("friction_axial", lt.seabed_friction, "axial seabed friction coefficient");
+      lt.friction_transverse =
+          t.non_negative("friction_transverse", lt.seabed_friction, "transverse seabed friction coefficient");
+    }
     t.reject_unknown_keys();
     if (find_by_name(m.line_types, lt.name) >= 0) t.fail("name", "expected a unique line type name");
     m.line_types.push_back(lt);
@@ -364,6 +385,10 @@ MooringDescription read_mooring(const InputNode& node) {
     line.length = l.positive("length", "unstretched line length, m");
     line.anchor = l.text("anchor");
     line.fairlead = l.text("fairlead");
+    if (dynamic) {
+      line.elements = l.integer("elements", 50);
+      if (line.elements < 2) l.fail("elements", "expected at least 2 truss elements");
+    }
     l.reject_unknown_keys();
     line.line_type_index = find_by_name(m.line_types, line.type);
     if (line.line_type_index < 0)
@@ -448,6 +473,12 @@ SimulationDescription read_simulation(const InputNode& node) {
   }
   if (const auto ida = node.optional_child("ida")) s.ida = read_adaptive(*ida, true);
   if (const auto cvode = node.optional_child("cvode")) s.cvode = read_adaptive(*cvode, false);
+  if (const auto output = node.optional_child("output")) {
+    s.line_nodes_every = output->integer("line_nodes_every", 0);
+    if (s.line_nodes_every < 0) output->fail("line_nodes_every", "expected 0 (never) or a positive count of outputs");
+    s.line_tensions = output->boolean("line_tensions", false);
+    output->reject_unknown_keys();
+  }
   if (const auto init = node.optional_child("initial")) {
     s.start_from_equilibrium = init->boolean("from_equilibrium", true);
     if (init->has("offset")) s.initial_offset = pose(*init, "offset");

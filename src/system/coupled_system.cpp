@@ -2,19 +2,65 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
+
+#include "src/system/static_equilibrium.hpp"
 
 namespace floatdyn {
 
 namespace {
 
 constexpr std::array<const char*, body_dofs> labels = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+constexpr int max_contact_updates = 50;
 
-bool all_finite(const Eigen::VectorXd& x) { return x.allFinite(); }
+LineAssembly assemble(std::vector<AttachedLine>& lines, std::vector<Vector3>& fairleads) {
+  std::vector<NamedLine> named;
+  for (AttachedLine& l : lines) {
+    fairleads.push_back(l.fairlead);
+    named.push_back(std::move(l.line));
+  }
+  return LineAssembly(std::move(named), body_dofs, 0);
+}
+
+BodyMotion<double> body_motion(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+  return BodyMotion<double>::from_coordinates(q.head<6>(), v.head<6>(), a.head<6>());
+}
+
+// x + J x.d along the dual directions: a 3-vector with the derivatives of (value, d/d(position, velocity,
+// acceleration)) composed with the dual motion of the point.
+Vec3<BodyDual> composed(const Vector3& value, const Matrix3& d_position, const Matrix3& d_velocity,
+                        const Matrix3& d_acceleration, const PointMotion<BodyDual>& p) {
+  Vec3<BodyDual> out;
+  for (int i = 0; i < 3; ++i) {
+    out[i] = BodyDual(value[i]);
+    for (int c = 0; c < 3; ++c)
+      out[i].d += d_position(i, c) * p.position[c].d + d_velocity(i, c) * p.velocity[c].d +
+                  d_acceleration(i, c) * p.acceleration[c].d;
+  }
+  return out;
+}
 
 }  // namespace
 
-CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body)
-    : body_(std::move(body)), pattern_(SparsePattern::dense(body_dofs)) {}
+CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_ptr<const SeaState> sea,
+                             std::vector<AttachedLine> lines)
+    : body_(std::move(body)), sea_(std::move(sea)) {
+  if (!lines.empty() && !sea_) throw std::invalid_argument("CoupledSystem: dynamic lines need a sea state");
+  lines_ = assemble(lines, fairleads_);
+  size_ = body_dofs + lines_.size();
+  std::vector<std::pair<Index, Index>> entries;
+  for (Index r = 0; r < body_dofs; ++r)
+    for (Index c = 0; c < body_dofs; ++c) entries.emplace_back(r, c);
+  lines_.add_pattern_entries(entries);
+  for (int k = 0; k < lines_.count(); ++k)
+    for (Index n = lines_.last_node(k); n < lines_.last_node(k) + 3; ++n)
+      for (Index b = 0; b < body_dofs; ++b) {
+        entries.emplace_back(n, b);
+        entries.emplace_back(b, n);
+      }
+  pattern_ = SparsePattern(size_, std::move(entries));
+  lines_.locate(pattern_);
+}
 
 std::vector<bool> CoupledSystem::angle_coordinates() const {
   std::vector<bool> angle(static_cast<size_t>(size()), false);
@@ -26,7 +72,8 @@ const char* CoupledSystem::coordinate_label(int i) { return labels.at(static_cas
 
 std::string CoupledSystem::coordinate_name(int i) const {
   if (i >= 0 && i < body_dofs) return std::string("platform.") + labels[static_cast<size_t>(i)];
-  return SecondOrderProblem::coordinate_name(i);
+  const std::string line = lines_.coordinate_name(i);
+  return line.empty() ? SecondOrderProblem::coordinate_name(i) : line;
 }
 
 Status CoupledSystem::fail(const std::exception& e) {
@@ -34,15 +81,47 @@ Status CoupledSystem::fail(const std::exception& e) {
   return Status::recoverable;
 }
 
-Status CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                               const Eigen::VectorXd& a, Eigen::VectorXd& r) {
+PointMotion<double> CoupledSystem::fairlead_motion(int k, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                                   const Eigen::VectorXd& a) const {
+  return body_motion(q, v, a).point(fairleads_[static_cast<size_t>(k)]);
+}
+
+Status CoupledSystem::evaluate_all_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                         const Eigen::VectorXd& a, bool jacobian, double c_q, double c_v,
+                                         double c_a) {
   try {
-    const Vector6 rb = body_->residual<double>(t, q.head<6>(), v.head<6>(), a.head<6>());
-    r.head<6>() = rb;
+    const BodyMotion<double> m = body_motion(q, v, a);
+    for (int k = 0; k < lines_.count(); ++k)
+      lines_.evaluate(k, t, *sea_, q, v, a, m.point(fairleads_[static_cast<size_t>(k)]), jacobian, c_q, c_v, c_a);
   } catch (const std::exception& e) {
     return fail(e);
   }
-  if (!all_finite(r)) {
+  return Status::ok;
+}
+
+Status CoupledSystem::evaluate_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                     const Eigen::VectorXd& a) {
+  return evaluate_all_lines(t, q, v, a, false, 0.0, 0.0, 0.0);
+}
+
+Status CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                               const Eigen::VectorXd& a, Eigen::VectorXd& r) {
+  Vector6 rb;
+  try {
+    rb = body_->residual<double>(t, q.head<6>(), v.head<6>(), a.head<6>());
+  } catch (const std::exception& e) {
+    return fail(e);
+  }
+  if (lines_.count() > 0) {
+    if (const Status s = evaluate_all_lines(t, q, v, a, false, 0.0, 0.0, 0.0); s != Status::ok) return s;
+    const BodyMotion<double> m = body_motion(q, v, a);
+    for (int k = 0; k < lines_.count(); ++k) {
+      rb -= m.generalized_force(m.point_position(fairleads_[static_cast<size_t>(k)]), lines_.evaluation(k).fairlead_force);
+      if (const Status s = lines_.write_residual(k, r, last_error_); s != Status::ok) return s;
+    }
+  }
+  r.head<6>() = rb;
+  if (!r.allFinite()) {
     last_error_ = "the residual is not finite";
     return Status::recoverable;
   }
@@ -52,6 +131,8 @@ Status CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::
 Status CoupledSystem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                const Eigen::VectorXd& a, double c_q, double c_v, double c_a,
                                SparseMatrix& J) {
+  if (lines_.count() > 0)
+    if (const Status s = evaluate_all_lines(t, q, v, a, true, c_q, c_v, c_a); s != Status::ok) return s;
   Vec6<BodyDual> qd, vd, ad;
   for (int j = 0; j < body_dofs; ++j) {
     qd[j] = BodyDual(q[j]);
@@ -67,6 +148,31 @@ Status CoupledSystem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::
   } catch (const std::exception& e) {
     return fail(e);
   }
+  const BodyMotion<BodyDual> md = BodyMotion<BodyDual>::from_coordinates(qd, vd, ad);
+  const BodyMotion<double> m = body_motion(q, v, a);
+  for (int k = 0; k < lines_.count(); ++k) {
+    const LineEvaluation& ev = lines_.evaluation(k);
+    const Vector3& fairlead = fairleads_[static_cast<size_t>(k)];
+    const PointMotion<BodyDual> p = md.point(fairlead);
+    // Body rows x body columns: the line's force on the body through the fairlead's motion.
+    const Vec3<BodyDual> F = composed(ev.fairlead_force, ev.force_d_fairlead_position, ev.force_d_fairlead_velocity,
+                                      ev.force_d_fairlead_acceleration, p);
+    rd -= md.generalized_force(p.position, F);
+    const Index node = lines_.last_node(k);
+    // Line rows x body columns: the last free node's rows through the fairlead's motion.
+    const Vec3<BodyDual> rows = composed(Vector3::Zero(), ev.rows_d_fairlead_position, ev.rows_d_fairlead_velocity,
+                                         ev.rows_d_fairlead_acceleration, p);
+    // Body rows x the last free node's columns: the force's partials, projected like a force.
+    const Vector3 r_f = m.point_position(fairlead);
+    for (int c = 0; c < 3; ++c) {
+      for (int j = 0; j < body_dofs; ++j) add_to_pattern(J, node + c, j, rows[c].d[j]);
+      const Vector3 dF = c_q * ev.force_d_node_position.col(c) + c_v * ev.force_d_node_velocity.col(c) +
+                         c_a * ev.force_d_node_acceleration.col(c);
+      const Vector6 dQ = m.generalized_force(r_f, dF);
+      for (int i = 0; i < body_dofs; ++i) add_to_pattern(J, i, node + c, -dQ[i]);
+    }
+    if (const Status s = lines_.write_jacobian(k, J, last_error_); s != Status::ok) return s;
+  }
   for (int i = 0; i < body_dofs; ++i)
     for (int j = 0; j < body_dofs; ++j) {
       const double value = rd[i].d[j];
@@ -77,6 +183,53 @@ Status CoupledSystem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::
       add_to_pattern(J, i, j, value);
     }
   return Status::ok;
+}
+
+std::vector<bool> CoupledSystem::algebraic_rows() const {
+  std::vector<bool> rows(static_cast<size_t>(size_), false);
+  return lines_.mark_algebraic_rows(rows) ? rows : std::vector<bool>{};
+}
+
+Status CoupledSystem::events(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                             Eigen::VectorXd& g) {
+  if (lines_.events() == 0) return Status::ok;
+  if (const Status s = evaluate_all_lines(t, q, v, a, false, 0.0, 0.0, 0.0); s != Status::ok) return s;
+  const BodyMotion<double> m = body_motion(q, v, a);
+  for (int k = 0; k < lines_.count(); ++k) lines_.events(k, q, m.point_position(fairleads_[static_cast<size_t>(k)]), g);
+  return Status::ok;
+}
+
+EventAction CoupledSystem::handle_events(double /*t*/, const std::vector<int>& which, const std::vector<int>& direction,
+                                         Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  return lines_.handle_events(which, direction, q, v) ? EventAction::reinitialise : EventAction::continue_integration;
+}
+
+Eigen::VectorXd CoupledSystem::initial_state(const Vector6& q_body) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(size_);
+  q.head<6>() = q_body;
+  const BodyMotion<double> m = BodyMotion<double>::from_coordinates(q_body, Vector6::Zero(), Vector6::Zero());
+  for (int k = 0; k < lines_.count(); ++k) {
+    const Vector3 fairlead = m.point_position(fairleads_[static_cast<size_t>(k)]);
+    lines_.place_on_catenary(k, fairlead, sea_->rho(), sea_->g(), q);
+    lines_.hold_nodes_near_seabed(k, q, fairlead);
+  }
+  return q;
+}
+
+Eigen::VectorXd CoupledSystem::solve_equilibrium(const Vector6& q_body) {
+  Eigen::VectorXd q = initial_state(q_body);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(size_);
+  for (int update = 0; update < max_contact_updates; ++update) {
+    q = solve_static_equilibrium(*this, q).q;
+    if (lines_.count() == 0) return q;
+    evaluate_lines(0.0, q, zero, zero);
+    bool changed = false;
+    for (int k = 0; k < lines_.count(); ++k)
+      changed = lines_.update_contacts(k, q, fairlead_motion(k, q, zero, zero).position) || changed;
+    if (!changed) return q;
+  }
+  throw std::runtime_error("static equilibrium: the seabed contact set did not settle after " +
+                           std::to_string(max_contact_updates) + " updates");
 }
 
 }  // namespace floatdyn

@@ -1,7 +1,15 @@
-// The coupled system as the integrators see it: one SecondOrderProblem whose coordinates are the
-// platform's six (surge, sway, heave, roll, pitch, yaw), with quasi-static mooring and hydrodynamics as
-// loads on the body. The Jacobian J = c_q dR/dq + c_v dR/dv + c_a dR/da is exact: column j is the
-// derivative of R along (c_q e_j, c_v e_j, c_a e_j), one dual-number pass for all six columns.
+// The coupled system as the integrators see it: one SecondOrderProblem whose first six coordinates are the
+// platform's (surge, sway, heave, roll, pitch, yaw), followed by the free-node coordinates of every dynamic
+// mooring line. Hydrodynamics, gravity and quasi-static mooring are loads on the body; a dynamic line's
+// fairlead node is the body's point, so the line adds no unknown for it.
+//
+//   body rows:  R_b = G^T [F_in; M_in] - sum_loads Q - sum_lines G^T [F_k; rho_k x F_k]
+//   line rows:  R_k(t, x_k, x_k', x_k'', fairlead motion from the body)
+//
+// Jacobian, exact: the body block by one dual-number pass seeded with (c_q, c_v, c_a); a line's force on
+// the body F_k(r_f, r_f', r_f'', x_N-1, ...) enters that pass through its partial derivatives composed with
+// the fairlead's dual motion; line rows x body columns = R_r r_f.d + R_rdot r_f'.d + R_rddot r_f''.d; body
+// rows x the last free node's columns from the force's partials; the line blocks from DynamicLine.
 #pragma once
 
 #include <exception>
@@ -11,19 +19,33 @@
 
 #include "integrators/problem.hpp"
 #include "models/structure/rigid_body.hpp"
+#include "models/waves/sea_state.hpp"
+#include "src/system/line_assembly.hpp"
 
 namespace floatdyn {
 
+struct AttachedLine {
+  NamedLine line;
+  Vector3 fairlead;  // m, body frame
+};
+
 class CoupledSystem : public SecondOrderProblem {
  public:
-  explicit CoupledSystem(std::shared_ptr<const RigidBody> body);
+  explicit CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_ptr<const SeaState> sea = nullptr,
+                         std::vector<AttachedLine> lines = {});
 
-  int size() const override { return body_dofs; }
+  int size() const override { return size_; }
   const SparsePattern& pattern() const override { return pattern_; }
   Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                   Eigen::VectorXd& r) override;
   Status jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                   double c_q, double c_v, double c_a, SparseMatrix& J) override;
+  std::vector<bool> algebraic_rows() const override;
+  int num_events() const override { return lines_.events(); }
+  Status events(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                Eigen::VectorXd& g) override;
+  EventAction handle_events(double t, const std::vector<int>& which, const std::vector<int>& direction,
+                            Eigen::VectorXd& q, Eigen::VectorXd& v) override;
   std::string coordinate_name(int i) const override;
   std::string last_error() const override { return last_error_; }
 
@@ -32,10 +54,31 @@ class CoupledSystem : public SecondOrderProblem {
   std::vector<bool> angle_coordinates() const;
   static const char* coordinate_label(int i);  // "surge", ..., "yaw"
 
+  // The dynamic lines (their last evaluation gives tensions and contact forces).
+  const LineAssembly& lines() const { return lines_; }
+  LineAssembly& lines() { return lines_; }
+  // The world motion of line k's fairlead for the platform state (q, v, a).
+  PointMotion<double> fairlead_motion(int k, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                      const Eigen::VectorXd& a) const;
+  // Evaluates every line at (t, q, v, a) (no Jacobian): for outputs after a step.
+  Status evaluate_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
+  // A starting point: the platform at q_body, each line on its catenary to its fairlead, and in constraint
+  // contact mode the nodes near the seabed held.
+  Eigen::VectorXd initial_state(const Vector6& q_body);
+  // Static equilibrium from initial_state(q_body) (Newton with the exact Jacobian, repeated while a constraint
+  // contact set changes). Throws std::runtime_error if it fails.
+  Eigen::VectorXd solve_equilibrium(const Vector6& q_body);
+
  private:
   Status fail(const std::exception& e);
+  Status evaluate_all_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                            bool jacobian, double c_q, double c_v, double c_a);
 
   std::shared_ptr<const RigidBody> body_;
+  std::shared_ptr<const SeaState> sea_;
+  std::vector<Vector3> fairleads_;  // body frame, per line
+  LineAssembly lines_;
+  int size_ = body_dofs;
   SparsePattern pattern_;
   std::string last_error_;
 };

@@ -153,4 +153,14 @@ bool LineAssembly::update_contacts(int k, const Eigen::VectorXd& q, const Vector
   return changed;
 }
 
+void LineAssembly::copy_contacts_from(const LineAssembly& other) {
+  for (int k = 0; k < count() && k < other.count(); ++k)
+    for (int i = 1; i < line(k).elements(); ++i) {
+      if (other.line(k).contacts().held(i))
+        line(k).hold(i);
+      else
+        line(k).release(i);
+    }
+}
+
 }  // namespace floatdyn

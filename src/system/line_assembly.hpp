@@ -69,6 +69,8 @@ class LineAssembly {
   // Constraint mode, statics, from the last evaluation of line k: releases held nodes the seabed pulls,
   // holds free nodes below it; returns whether the set changed.
   bool update_contacts(int k, const Eigen::VectorXd& q, const Vector3& fairlead);
+  // The held nodes of every line as in `other` (the same lines, e.g. the still-water copy of a model).
+  void copy_contacts_from(const LineAssembly& other);
 
  private:
   std::vector<NamedLine> lines_;

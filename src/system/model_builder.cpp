@@ -87,6 +87,51 @@ std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, 
   return std::make_unique<QuasiStaticMooring>(std::move(lines));
 }
 
+LineType line_type_of(const LineTypeDescription& t) {
+  LineType out;
+  out.diameter = t.diameter;
+  out.mass_per_length = t.mass_per_length;
+  out.axial_stiffness = t.axial_stiffness;
+  out.axial_damping = t.axial_damping;
+  out.added_mass_normal = t.added_mass_normal;
+  out.added_mass_tangential = t.added_mass_tangential;
+  out.drag_normal = t.drag_normal;
+  out.drag_tangential = t.drag_tangential;
+  out.friction_axial = t.friction_axial;
+  out.friction_transverse = t.friction_transverse;
+  return out;
+}
+
+Seabed seabed_for(const ModelDescription& model, const LineTypeDescription& type) {
+  const SeabedDescription& s = model.mooring.seabed;
+  const SeabedPlane plane = SeabedPlane::flat(model.environment.depth);
+  if (s.contact == "none") return Seabed{};
+  if (s.contact == "constraint") return Seabed::constraint(plane, s.friction_velocity);
+  const double penetration = s.penetration > 0.0 ? s.penetration : type.diameter;
+  const double w = submerged_weight(type, model.environment.rho, model.environment.g);
+  return Seabed::penalty(plane, SeabedPenalty::for_line(w, type.mass_per_length, penetration, s.damping_ratio),
+                         s.friction_velocity);
+}
+
+std::vector<AttachedLine> make_dynamic_lines(const ModelDescription& model) {
+  const MooringDescription& m = model.mooring;
+  DynamicLineSettings settings;
+  settings.mass = m.mass == "consistent" ? MassModel::consistent : MassModel::lumped;
+  std::vector<AttachedLine> out;
+  for (size_t i = 0; i < m.lines.size(); ++i) {
+    const MooringLineDescription& l = m.lines[i];
+    const LineTypeDescription& type = m.line_types[static_cast<size_t>(l.line_type_index)];
+    const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
+    try {
+      DynamicLine line({{line_type_of(type), l.length, l.elements}}, anchor, seabed_for(model, type), settings);
+      out.push_back({{l.name, std::move(line)}, m.points[static_cast<size_t>(l.fairlead_index)].position});
+    } catch (const std::invalid_argument& e) {
+      throw InputError(model.file, "mooring.lines[" + std::to_string(i) + "]", e.what());
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 double submerged_weight(const LineTypeDescription& type, double rho, double g) {
@@ -109,10 +154,16 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
   out.hydrodynamics = hydro.get();
   out.body->add_load(std::move(hydro));
 
+  std::vector<AttachedLine> dynamic_lines;
   if (!model.mooring.lines.empty()) {
+    // The quasi-static lines also check that each line has an equilibrium at rest, for either model.
     auto mooring = make_mooring(model, model.mooring);
-    out.mooring = mooring.get();
-    out.body->add_load(std::move(mooring));
+    if (model.mooring.model == "dynamic") {
+      dynamic_lines = make_dynamic_lines(model);
+    } else {
+      out.mooring = mooring.get();
+      out.body->add_load(std::move(mooring));
+    }
   }
   if (!model.linear_damping.isZero() || !model.linear_stiffness.isZero())
     out.body->add_load(std::make_unique<LinearLoad>("linear", model.linear_damping, model.linear_stiffness));
@@ -120,7 +171,7 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
     const Matrix6 C = model.hydro.radiation.damping.asDiagonal();
     out.body->add_load(std::make_unique<LinearLoad>("radiation_damping", C, Matrix6::Zero()));
   }
-  out.system = std::make_unique<CoupledSystem>(out.body);
+  out.system = std::make_unique<CoupledSystem>(out.body, out.sea, std::move(dynamic_lines));
   return out;
 }
 

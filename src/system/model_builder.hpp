@@ -21,7 +21,8 @@ struct BuiltModel {
   std::shared_ptr<const SeaState> sea;
   std::shared_ptr<RigidBody> body;
   const MemberLoads* hydrodynamics = nullptr;      // owned by body
-  const QuasiStaticMooring* mooring = nullptr;     // owned by body; null without lines
+  const QuasiStaticMooring* mooring = nullptr;     // owned by body; null without quasi-static lines
+                                                   // (dynamic lines are in system->lines())
   std::unique_ptr<CoupledSystem> system;
 };
 

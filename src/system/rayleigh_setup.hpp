@@ -8,10 +8,12 @@
 
 namespace floatdyn {
 
-// Zero when the model asks for no Rayleigh damping.
-Matrix6 rayleigh_damping_matrix(const ModelDescription& model, const Vector6& equilibrium);
+// Zero when the model asks for no Rayleigh damping. `equilibrium`: the whole state (with dynamic lines'
+// coordinates) or the platform's six coordinates (the lines then on their catenaries); with dynamic lines
+// M + M_a and K are the platform block, the lines' coordinates held fixed.
+Matrix6 rayleigh_damping_matrix(const ModelDescription& model, const Eigen::VectorXd& equilibrium);
 
 // The model with its Rayleigh damping added to platform.linear damping (what the run integrates).
-ModelDescription with_rayleigh_damping(const ModelDescription& model, const Vector6& equilibrium);
+ModelDescription with_rayleigh_damping(const ModelDescription& model, const Eigen::VectorXd& equilibrium);
 
 }  // namespace floatdyn

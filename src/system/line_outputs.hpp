@@ -1,0 +1,29 @@
+// What a model's mooring lines report at a state: tensions at both ends, the length on the seabed and, for
+// dynamic lines, the number of nodes in contact, every element's tension and every node's position. The same
+// for the quasi-static lines (from the catenary at the fairlead's position) and the dynamic ones (from their
+// evaluation at (t, q, v, a)).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "src/system/model_builder.hpp"
+
+namespace floatdyn {
+
+struct LineOutput {
+  std::string name;
+  double fairlead_tension = 0.0;  // N
+  double anchor_tension = 0.0;    // N
+  double seabed_length = 0.0;     // m, unstretched length resting on the seabed
+  int nodes_in_contact = 0;       // dynamic lines
+  std::vector<double> element_tension;  // N, dynamic lines, when details are asked for
+  std::vector<Vector3> nodes;           // m, world, anchor to fairlead, when details are asked for
+};
+
+std::vector<std::string> line_names(const BuiltModel& model);
+
+std::vector<LineOutput> line_outputs(BuiltModel& model, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                     const Eigen::VectorXd& a, bool details = false);
+
+}  // namespace floatdyn

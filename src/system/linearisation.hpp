@@ -1,0 +1,17 @@
+// The platform's linearised mass and stiffness at a static state: M = the platform block of dR/da (rigid body
+// plus Morison added mass), K = the platform block of dR/dq with any dynamic lines condensed out statically,
+// K = K_bb - K_bl K_ll^-1 K_lb (the lines' nodes at equilibrium for each platform displacement: what a slow
+// displacement of the platform feels, as the quasi-static mooring stiffness).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "integrators/problem.hpp"
+#include "models/common/vec.hpp"
+
+namespace floatdyn {
+
+Matrix6 platform_mass(SecondOrderProblem& problem, const Eigen::VectorXd& state);
+Matrix6 platform_stiffness(SecondOrderProblem& problem, const Eigen::VectorXd& state);
+
+}  // namespace floatdyn

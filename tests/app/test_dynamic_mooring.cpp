@@ -1,0 +1,105 @@
+// The platform coupled to dynamic mooring lines (issue 4): the exact Jacobian of the whole problem against
+// central differences, the static equilibrium against the quasi-static model, and the paper's finding that
+// the quasi-static model overestimates the tension amplitude in waves (MODEL §4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "src/io/model_reader.hpp"
+#include "src/system/line_outputs.hpp"
+#include "src/system/model_builder.hpp"
+#include "src/system/rao_study.hpp"
+#include "tests/support/finite_difference.hpp"
+
+namespace floatdyn {
+namespace {
+
+const std::string oc4 = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi-regular.yaml";
+
+ModelDescription model(const std::vector<std::string>& sets) {
+  YamlReader reader = YamlReader::from_file(oc4);
+  for (const std::string& s : sets) reader.set(s);
+  return read_model(reader);
+}
+
+std::vector<std::string> dynamic(int elements) {
+  std::vector<std::string> sets = {"mooring.model=dynamic"};
+  for (int i = 0; i < 3; ++i) sets.push_back("mooring.lines[" + std::to_string(i) + "].elements=" + std::to_string(elements));
+  return sets;
+}
+
+// J = c_q dR/dq + c_v dR/dv + c_a dR/da with lines in waves: body and line blocks and both couplings.
+TEST(DynamicMooring, CoupledJacobianMatchesFiniteDifferences) {
+  BuiltModel m = build_model(model(dynamic(8)));
+  CoupledSystem& p = *m.system;
+  Vector6 body;
+  body << 1.5, -0.4, 0.3, 0.02, 0.03, -0.01;
+  const Eigen::VectorXd q = p.initial_state(body);
+  const Eigen::Index n = q.size();
+  Eigen::VectorXd v = 0.05 * Eigen::VectorXd::Random(n), a = 0.02 * Eigen::VectorXd::Random(n);
+  v.head<6>() << 0.4, 0.1, -0.2, 0.01, -0.02, 0.005;
+  const double t = 41.0;
+  const double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int which = 0; which < 3; ++which) {
+    SparseMatrix J = p.pattern().make_matrix();
+    ASSERT_EQ(p.jacobian(t, q, v, a, c[which][0], c[which][1], c[which][2], J), Status::ok) << p.last_error();
+    const auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      Eigen::VectorXd qq = q, vv = v, aa = a, r(n);
+      (which == 0 ? qq : which == 1 ? vv : aa) = x;
+      EXPECT_EQ(p.residual(t, qq, vv, aa, r), Status::ok);
+      return r;
+    };
+    const Eigen::VectorXd x = which == 0 ? q : which == 1 ? v : a;
+    // Steps: 1e-7 relative for positions (hundreds of m); 1e-5 for the small velocities and accelerations,
+    // whose derivatives are small next to forces of 1e6 N and moments of 4e7 N m (rounding of the residual).
+    const Eigen::MatrixXd fd = testing::central_difference(f, x, which == 0 ? 1e-7 : 1e-5);
+    const Eigen::MatrixXd exact(J);
+    // Block by block, each relative to its own size, so a small coupling block is checked too.
+    const Eigen::Index l = n - 6;
+    EXPECT_LT(testing::relative_difference(exact.topLeftCorner(6, 6), fd.topLeftCorner(6, 6)), 1e-6) << which;
+    EXPECT_LT(testing::relative_difference(exact.topRightCorner(6, l), fd.topRightCorner(6, l)), 1e-6) << which;
+    EXPECT_LT(testing::relative_difference(exact.bottomLeftCorner(l, 6), fd.bottomLeftCorner(l, 6)), 1e-6) << which;
+    EXPECT_LT(testing::relative_difference(exact.bottomRightCorner(l, l), fd.bottomRightCorner(l, l)), 1e-6) << which;
+  }
+}
+
+TEST(DynamicMooring, StaticEquilibriumAgreesWithTheQuasiStaticModel) {
+  BuiltModel qs = build_model(model({}), SeaCondition::still_water);
+  BuiltModel dyn = build_model(model(dynamic(50)), SeaCondition::still_water);
+  const Eigen::VectorXd a = qs.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd b = dyn.system->solve_equilibrium(Vector6::Zero());
+  EXPECT_NEAR(a[2], b[2], 1e-3);  // heave (m)
+  const std::vector<LineOutput> la = line_outputs(qs, 0.0, a, Eigen::VectorXd::Zero(a.size()), Eigen::VectorXd::Zero(a.size()));
+  const std::vector<LineOutput> lb = line_outputs(dyn, 0.0, b, Eigen::VectorXd::Zero(b.size()), Eigen::VectorXd::Zero(b.size()));
+  ASSERT_EQ(la.size(), lb.size());
+  for (size_t i = 0; i < la.size(); ++i) {
+    EXPECT_NEAR(lb[i].fairlead_tension / la[i].fairlead_tension, 1.0, 1e-2) << la[i].name;
+    EXPECT_NEAR(lb[i].anchor_tension / la[i].anchor_tension, 1.0, 1e-2) << la[i].name;
+  }
+}
+
+// MODEL §4: the quasi-static model overestimates the tension RAO, the dynamic one much less (line drag and
+// inertia). Here: the first-harmonic amplitude of the windward line's fairlead tension in a regular wave.
+TEST(DynamicMooring, QuasiStaticModelOverestimatesTheTensionAmplitude) {
+  RaoSettings settings;
+  settings.height = 3.0;
+  settings.ramp_periods = 2;
+  settings.transient_periods = 8;
+  settings.fit_periods = 4;
+  settings.threads = 2;
+  std::vector<std::string> coarse = {"simulation.dt=0.1", "simulation.output_dt=0.5"};
+  std::vector<std::string> dyn = dynamic(20);
+  dyn.insert(dyn.end(), coarse.begin(), coarse.end());
+  const RaoTable a = run_raos(model(coarse), {14.1}, settings);
+  const RaoTable b = run_raos(model(dyn), {14.1}, settings);
+  const size_t line1 = 6;  // after the six platform coordinates; line1 is the upwave line at (-837.6, 0)
+  ASSERT_EQ(a.responses[line1], "line1_tension");
+  const double quasi_static = a.points[0].amplitude[line1], dynamic_model = b.points[0].amplitude[line1];
+  EXPECT_GT(quasi_static, 1.1 * dynamic_model) << "quasi-static " << quasi_static << " N/m, dynamic " << dynamic_model;
+  // The platform's surge hardly depends on the mooring model in this wave.
+  EXPECT_NEAR(b.points[0].amplitude[0] / a.points[0].amplitude[0], 1.0, 0.1);
+}
+
+}  // namespace
+}  // namespace floatdyn
