@@ -36,7 +36,8 @@ struct CvodeSettings {
   int max_nonlinear_iterations = 3;  // Newton iterations per step attempt (CVODE's default)
   double nonlinear_convergence = 0.1;  // Newton stops when its error estimate is below this fraction of the
                                        // local error tolerance (CVodeSetNonlinConvCoef; CVODE's default 0.1)
-  double acceleration_tolerance = 1e-12;  // Newton on R(t, q, v, a) = 0: |da_i| <= tol (1 + |a_i|)
+  double acceleration_tolerance = 1e-10;  // Newton on R(t, q, v, a) = 0: |da_i| <= tol (1 + |a_i|); tighter
+                                          // stalls on rounding for lines of hundreds of nodes
   int max_acceleration_iterations = 10;
 
   // Throws std::invalid_argument naming the offending setting; n is the problem's size.

@@ -126,6 +126,18 @@ struct AdaptiveDescription {
   double nonlinear_convergence = 0.0;    // Newton stop as a fraction of the error tolerance; 0: SUNDIALS' default
 };
 
+// The prescribed-motion mode: the platform does not move by itself; it translates as given and the dynamic
+// lines' fairleads follow (like MoorDyn's driver). type none | harmonic | table.
+struct PrescribedMotionDescription {
+  std::string type = "none";
+  Vector3 amplitude = Vector3::Zero();  // m, harmonic: offset A sin(2 pi t / T + phase)
+  double period = 0.0;                  // s
+  double phase = 0.0;                   // rad
+  double ramp_time = 0.0;               // s
+  std::vector<double> times;            // s, table
+  std::vector<Vector3> offsets;         // m, table: platform offset at each time (cubic spline between)
+};
+
 struct SimulationDescription {
   std::string integrator = "newmark";  // newmark | hht | ida | cvode
   double dt = 0.05;                 // s; for ida and cvode the first step (0: their estimate)
@@ -137,6 +149,7 @@ struct SimulationDescription {
   bool start_from_equilibrium = true;
   Vector6 initial_offset = Vector6::Zero();    // added to the start position (m, rad)
   Vector6 initial_velocity = Vector6::Zero();  // m/s, rad/s
+  PrescribedMotionDescription prescribed;
   int line_nodes_every = 0;         // write dynamic lines' node positions every k-th output (0: never)
   bool line_tensions = false;       // write the tension of every element of dynamic lines
 };

@@ -436,6 +436,30 @@ AdaptiveDescription read_adaptive(const InputNode& node, bool ida) {
   return a;
 }
 
+PrescribedMotionDescription read_prescribed(const InputNode& node) {
+  PrescribedMotionDescription p;
+  p.type = node.choice("type", {"harmonic", "table"});
+  if (p.type == "harmonic") {
+    p.amplitude = node.vector3("amplitude");
+    p.period = node.positive("period", "period of the prescribed motion, s");
+    p.phase = node.number("phase", 0.0) * degree;
+    p.ramp_time = node.non_negative("ramp_time", 0.0, "ramp-in time, s");
+  } else {
+    const std::string file = relative_to_model(node, node.text("file"));
+    for (const NumericRow& row : read_numeric_rows(file, "four numbers 't x y z' (s, m, m, m)")) {
+      if (row.values.size() != 4)
+        throw InputError(file + ":" + std::to_string(row.line), "", "expected four numbers 't x y z' (s, m, m, m)");
+      if (!p.times.empty() && !(row.values[0] > p.times.back()))
+        throw InputError(file + ":" + std::to_string(row.line), "", "expected increasing times");
+      p.times.push_back(row.values[0]);
+      p.offsets.emplace_back(row.values[1], row.values[2], row.values[3]);
+    }
+    if (p.times.size() < 2) node.fail("file", "expected at least two rows 't x y z' in " + file);
+  }
+  node.reject_unknown_keys();
+  return p;
+}
+
 SimulationDescription read_simulation(const InputNode& node) {
   SimulationDescription s;
   s.integrator = node.choice("integrator", {"newmark", "hht", "ida", "cvode"}, "newmark");
@@ -473,6 +497,7 @@ SimulationDescription read_simulation(const InputNode& node) {
   }
   if (const auto ida = node.optional_child("ida")) s.ida = read_adaptive(*ida, true);
   if (const auto cvode = node.optional_child("cvode")) s.cvode = read_adaptive(*cvode, false);
+  if (const auto motion = node.optional_child("prescribed_motion")) s.prescribed = read_prescribed(*motion);
   if (const auto output = node.optional_child("output")) {
     s.line_nodes_every = output->integer("line_nodes_every", 0);
     if (s.line_nodes_every < 0) output->fail("line_nodes_every", "expected 0 (never) or a positive count of outputs");
@@ -524,6 +549,12 @@ ModelDescription read_model(YamlReader& reader) {
   }
   if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring);
   model.simulation = read_simulation(root.child("simulation"));
+  if (model.simulation.prescribed.type != "none" && model.mooring.model != "dynamic")
+    throw InputError(model.file, "simulation.prescribed_motion",
+                     "expected mooring.model: dynamic (a prescribed motion drives dynamic lines)");
+  if (model.simulation.prescribed.type == "table" && model.simulation.prescribed.times.back() < model.simulation.duration)
+    throw InputError(model.file, "simulation.prescribed_motion.file",
+                     "expected the motion table to cover simulation.duration");
   root.reject_unknown_keys();
   reader.reject_unknown_keys();
   return model;

@@ -34,10 +34,20 @@ std::vector<LineOutput> line_outputs(BuiltModel& model, double t, const Eigen::V
   if (system.evaluate_lines(t, q, v, a) != Status::ok)
     throw std::runtime_error("mooring outputs: the lines cannot be evaluated at t = " + std::to_string(t) + " s: " +
                              system.last_error());
+  std::vector<Vector3> fairleads;
+  for (int k = 0; k < lines.count(); ++k) fairleads.push_back(system.fairlead_motion(k, q, v, a).position);
+  const std::vector<LineOutput> dynamic = dynamic_line_outputs(lines, q, fairleads, details);
+  out.insert(out.end(), dynamic.begin(), dynamic.end());
+  return out;
+}
+
+std::vector<LineOutput> dynamic_line_outputs(const LineAssembly& lines, const Eigen::VectorXd& q,
+                                             const std::vector<Vector3>& fairleads, bool details) {
+  std::vector<LineOutput> out;
   for (int k = 0; k < lines.count(); ++k) {
     const DynamicLine& line = lines.line(k);
     const LineEvaluation& ev = lines.evaluation(k);
-    const Vector3 fairlead = system.fairlead_motion(k, q, v, a).position;
+    const Vector3& fairlead = fairleads[static_cast<size_t>(k)];
     LineOutput o;
     o.name = lines.name(k);
     o.fairlead_tension = ev.fairlead_tension();

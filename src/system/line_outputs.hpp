@@ -26,4 +26,9 @@ std::vector<std::string> line_names(const BuiltModel& model);
 std::vector<LineOutput> line_outputs(BuiltModel& model, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                      const Eigen::VectorXd& a, bool details = false);
 
+// The outputs of dynamic lines from their last evaluation (LineAssembly::evaluate), with each fairlead's world
+// position.
+std::vector<LineOutput> dynamic_line_outputs(const LineAssembly& lines, const Eigen::VectorXd& q,
+                                             const std::vector<Vector3>& fairleads, bool details);
+
 }  // namespace floatdyn

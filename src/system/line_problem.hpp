@@ -61,6 +61,7 @@ class LineProblem final : public SecondOrderProblem {
   const SeaState& sea() const { return sea_; }
   // The evaluation of line k made by the last residual, jacobian or events call.
   const LineEvaluation& evaluation(int k) const { return lines_.evaluation(k); }
+  const LineAssembly& assembly() const { return lines_; }
 
   // Every line on its catenary profile with the fairlead at time t.
   Eigen::VectorXd catenary_positions(double t = 0.0) const;

@@ -113,7 +113,9 @@ Seabed seabed_for(const ModelDescription& model, const LineTypeDescription& type
                          s.friction_velocity);
 }
 
-std::vector<AttachedLine> make_dynamic_lines(const ModelDescription& model) {
+}  // namespace
+
+std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
   const MooringDescription& m = model.mooring;
   DynamicLineSettings settings;
   settings.mass = m.mass == "consistent" ? MassModel::consistent : MassModel::lumped;
@@ -131,8 +133,6 @@ std::vector<AttachedLine> make_dynamic_lines(const ModelDescription& model) {
   }
   return out;
 }
-
-}  // namespace
 
 double submerged_weight(const LineTypeDescription& type, double rho, double g) {
   const double area = std::numbers::pi * type.diameter * type.diameter / 4.0;
@@ -159,7 +159,7 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
     // The quasi-static lines also check that each line has an equilibrium at rest, for either model.
     auto mooring = make_mooring(model, model.mooring);
     if (model.mooring.model == "dynamic") {
-      dynamic_lines = make_dynamic_lines(model);
+      dynamic_lines = build_dynamic_lines(model);
     } else {
       out.mooring = mooring.get();
       out.body->add_load(std::move(mooring));

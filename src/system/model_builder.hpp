@@ -33,4 +33,7 @@ double submerged_weight(const LineTypeDescription& type, double rho, double g);
 // line that no catenary equilibrium allows at the platform's rest position.
 BuiltModel build_model(const ModelDescription& model, SeaCondition condition = SeaCondition::as_described);
 
+// The model's mooring lines as dynamic lines (mooring.model dynamic), each with its fairlead body point.
+std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model);
+
 }  // namespace floatdyn

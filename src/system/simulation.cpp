@@ -1,13 +1,14 @@
 #include "src/system/simulation.hpp"
 
 #include <chrono>
+#include <functional>
 #include <cmath>
-#include <ctime>
 
-#include "floatdyn_version.hpp"
-#include "src/io/result_file.hpp"
 #include "src/system/integrator_factory.hpp"
 #include "src/system/line_outputs.hpp"
+#include "src/system/line_problem.hpp"
+#include "src/system/prescribed_motion.hpp"
+#include "src/system/run_recorder.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/rayleigh_setup.hpp"
 #include "src/system/static_equilibrium.hpp"
@@ -22,137 +23,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return buffer;
-}
-
-// The result file's layout and one row of it.
-class RunRecorder {
- public:
-  RunRecorder(BuiltModel& model, const std::string& path, const RunOptions& options,
-              const ModelDescription& description)
-      : model_(model), simulation_(description.simulation), names_(line_names(model)) {
-    if (path.empty()) return;
-    file_ = std::make_unique<ResultFile>(path);
-    file_->set_root_attribute("floatdyn_version", version_string);
-    file_->set_root_attribute("command_line", options.command_line);
-    file_->set_root_attribute("model", options.model_text);
-    file_->set_root_attribute("model_file", description.file);
-    file_->set_root_attribute("model_name", description.name);
-    file_->set_root_attribute("created", utc_now());
-    file_->set_root_attribute("integrator", description.simulation.integrator);
-    file_->set_root_attribute("mooring_model", description.mooring.model);
-    file_->set_root_attribute("coordinates", "surge, sway, heave (m), roll, pitch, yaw (rad): Tait-Bryan angles, "
-                                             "R = Rz(yaw) Ry(pitch) Rx(roll), of the platform reference point");
-    time_ = file_->declare({"time", 1, "s", "simulated time"});
-    position_ = file_->declare({"platform/position", 6, "m, m, m, rad, rad, rad",
-                                "surge, sway, heave, roll, pitch, yaw"});
-    velocity_ = file_->declare({"platform/velocity", 6, "m/s, m/s, m/s, rad/s, rad/s, rad/s",
-                                "time derivatives of platform/position"});
-    acceleration_ = file_->declare({"platform/acceleration", 6, "m/s^2, m/s^2, m/s^2, rad/s^2, rad/s^2, rad/s^2",
-                                    "second time derivatives of platform/position"});
-    elevation_ = file_->declare({"waves/elevation", 1, "m", "incident wave elevation at the origin (x = y = 0)"});
-    const LineAssembly& dynamic = model.system->lines();
-    const size_t quasi_static = names_.size() - static_cast<size_t>(dynamic.count());
-    for (size_t i = 0; i < names_.size(); ++i) {
-      const std::string base = "mooring/" + names_[i] + "/";
-      LineColumns c;
-      c.fairlead = file_->declare({base + "fairlead_tension", 1, "N", "line tension at the fairlead"});
-      c.anchor = file_->declare({base + "anchor_tension", 1, "N", "line tension at the anchor"});
-      c.seabed = file_->declare({base + "seabed_length", 1, "m", "unstretched length resting on the seabed"});
-      if (i >= quasi_static) {
-        const DynamicLine& line = dynamic.line(static_cast<int>(i - quasi_static));
-        c.contacts = file_->declare({base + "nodes_in_contact", 1, "-", "nodes touching or held on the seabed"});
-        if (simulation_.line_tensions)
-          c.tensions = file_->declare({base + "element_tension", line.elements(), "N",
-                                       "tension of each element, anchor to fairlead"});
-        if (simulation_.line_nodes_every > 0) {
-          c.nodes_width = 3 * line.nodes();
-          c.nodes = file_->declare({base + "node_positions", c.nodes_width, "m",
-                                    "x, y, z of each node, anchor to fairlead, every " +
-                                        std::to_string(simulation_.line_nodes_every) + "-th output (others NaN)"});
-        }
-      }
-      columns_.push_back(c);
-    }
-    file_->start();
-  }
-
-  double elevation(double t) const { return model_.sea->elevation(0.0, 0.0, t); }
-
-  // Records one output instant; returns the fairlead tensions for the summary.
-  std::vector<double> record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
-    const bool details = file_ && (simulation_.line_tensions || simulation_.line_nodes_every > 0);
-    const std::vector<LineOutput> lines = line_outputs(model_, t, q, v, a, details);
-    std::vector<double> tensions;
-    for (const LineOutput& l : lines) tensions.push_back(l.fairlead_tension);
-    if (!file_) return tensions;
-    const double eta = elevation(t);
-    file_->append(time_, &t);
-    file_->append(position_, q.data());
-    file_->append(velocity_, v.data());
-    file_->append(acceleration_, a.data());
-    file_->append(elevation_, &eta);
-    const bool nodes_now = simulation_.line_nodes_every > 0 && rows_ % simulation_.line_nodes_every == 0;
-    for (size_t i = 0; i < lines.size(); ++i) {
-      const LineColumns& c = columns_[i];
-      const double contacts = lines[i].nodes_in_contact;
-      file_->append(c.fairlead, &lines[i].fairlead_tension);
-      file_->append(c.anchor, &lines[i].anchor_tension);
-      file_->append(c.seabed, &lines[i].seabed_length);
-      if (c.contacts >= 0) file_->append(c.contacts, &contacts);
-      if (c.tensions >= 0) file_->append(c.tensions, lines[i].element_tension.data());
-      if (c.nodes >= 0) {
-        std::vector<double> row(static_cast<size_t>(c.nodes_width), std::nan(""));
-        if (nodes_now)
-          for (size_t n = 0; n < lines[i].nodes.size(); ++n)
-            for (int d = 0; d < 3; ++d) row[3 * n + static_cast<size_t>(d)] = lines[i].nodes[n][d];
-        file_->append(c.nodes, row.data());
-      }
-    }
-    file_->end_row();
-    ++rows_;
-    return tensions;
-  }
-
-  const std::vector<std::string>& names() const { return names_; }
-
-  void finish(const RunSummary& summary) {
-    if (!file_) return;
-    const SolverStatistics& s = summary.statistics;
-    file_->finish({{"solver/steps", double(s.steps)},
-                   {"solver/residual_evaluations", double(s.residual_evaluations)},
-                   {"solver/jacobian_evaluations", double(s.jacobian_evaluations)},
-                   {"solver/linear_solves", double(s.linear_solves)},
-                   {"solver/factorizations", double(s.factorizations)},
-                   {"solver/newton_iterations", double(s.newton_iterations)},
-                   {"solver/newton_failures", double(s.newton_failures)},
-                   {"solver/error_test_failures", double(s.error_test_failures)},
-                   {"solver/integrator_wall_time", s.wall_time},
-                   {"solver/run_wall_time", summary.wall_time}},
-                  {{"solver/integrator", summary.integrator}});
-  }
-
-  void fail(const std::string& reason) {
-    if (file_) file_->fail(reason);
-  }
-
- private:
-  struct LineColumns {
-    int fairlead = -1, anchor = -1, seabed = -1, contacts = -1, tensions = -1, nodes = -1;
-    int nodes_width = 0;
-  };
-  BuiltModel& model_;
-  const SimulationDescription& simulation_;
-  std::vector<std::string> names_;
-  std::unique_ptr<ResultFile> file_;
-  int time_ = -1, position_ = -1, velocity_ = -1, acceleration_ = -1, elevation_ = -1;
-  std::vector<LineColumns> columns_;
-  long rows_ = 0;
-};
 
 // Running extremes and mean of a signal over the analysis window.
 class SignalStatistics {
@@ -174,15 +44,117 @@ class SignalStatistics {
   double min_ = INFINITY, max_ = -INFINITY;
 };
 
-}  // namespace
+// One output instant of a run.
+struct Frame {
+  Vector6 q, v, a;  // platform
+  double elevation = 0.0;
+  std::vector<LineOutput> lines;
+};
 
-RunSummary run_simulation(const ModelDescription& model, const RunOptions& options) {
-  const Clock::time_point start = Clock::now();
-  const SimulationDescription& sim = model.simulation;
+// The output loop shared by coupled and prescribed-motion runs: integrate to each output instant, record the
+// frame, keep the statistics and, on request, the series.
+void integrate_and_record(const SimulationDescription& sim, const RunOptions& options, TimeIntegrator& integrator,
+                          RunRecorder& recorder, const std::function<Frame(double)>& frame, RunSummary& summary) {
+  std::vector<SignalStatistics> motion(body_dofs);
+  std::vector<SignalStatistics> tension(recorder.lines().size());
+  for (const RecordedLine& l : recorder.lines()) summary.series.line_names.push_back(l.name);
+  const auto observe = [&](double t) {
+    const Frame f = frame(t);
+    recorder.record(t, f.q, f.v, f.a, f.elevation, f.lines);
+    ++summary.output_rows;
+    for (size_t i = 0; i < f.lines.size(); ++i) tension[i].add(f.lines[i].fairlead_tension);
+    if (t >= summary.analysis_start - 1e-9)
+      for (int i = 0; i < body_dofs; ++i) motion[static_cast<size_t>(i)].add(f.q[i]);
+    if (!options.keep_series) return;
+    RunSeries& s = summary.series;
+    s.time.push_back(t);
+    s.position.push_back(f.q);
+    s.elevation.push_back(f.elevation);
+    s.fairlead_tension.resize(f.lines.size());
+    for (size_t i = 0; i < f.lines.size(); ++i) s.fairlead_tension[i].push_back(f.lines[i].fairlead_tension);
+  };
+  observe(0.0);
+  const long outputs = std::lround(sim.duration / sim.output_dt);
+  const Clock::time_point integration_start = Clock::now();
+  try {
+    for (long k = 1; k <= outputs; ++k) {
+      const double t = static_cast<double>(k) * sim.output_dt;
+      integrator.advance_to(t);
+      observe(t);
+      if (options.on_progress) options.on_progress({t, sim.duration, seconds_since(integration_start)});
+    }
+  } catch (const IntegrationError& e) {
+    recorder.fail(e.what());
+    throw;
+  }
+  for (int i = 0; i < body_dofs; ++i)
+    summary.motions[CoupledSystem::coordinate_label(i)] = motion[static_cast<size_t>(i)].summary();
+  for (size_t i = 0; i < tension.size(); ++i) summary.fairlead_tension[recorder.lines()[i].name] = tension[i].summary();
+  summary.statistics = integrator.statistics();
+}
+
+RunSummary start_summary(const SimulationDescription& sim) {
   RunSummary summary;
   summary.integrator = sim.integrator;
   summary.duration = sim.duration;
   summary.analysis_start = sim.duration / 2.0;
+  return summary;
+}
+
+// The platform's prescribed offset as a point motion of its reference point.
+PrescribedMotion platform_motion(const PrescribedMotionDescription& p, const Vector3& at) {
+  if (p.type == "harmonic") return PrescribedMotion::harmonic(at, p.amplitude, p.period, p.phase, p.ramp_time);
+  std::vector<Vector3> positions;
+  for (const Vector3& offset : p.offsets) positions.push_back(at + offset);
+  return PrescribedMotion::table(p.times, positions);
+}
+
+// Dynamic lines whose fairleads follow the platform's prescribed translation (the prescribed-motion mode).
+RunSummary run_prescribed(const ModelDescription& model, const RunOptions& options) {
+  const Clock::time_point start = Clock::now();
+  const SimulationDescription& sim = model.simulation;
+  RunSummary summary = start_summary(sim);
+  const BuiltModel built = build_model(model, SeaCondition::as_described);
+  std::vector<DrivenLine> driven;
+  for (AttachedLine& l : build_dynamic_lines(model))
+    driven.push_back({l.line.name, std::move(l.line.line), platform_motion(sim.prescribed, l.fairlead)});
+  LineProblem problem(std::move(driven), *built.sea);
+  const Eigen::VectorXd q0 = problem.solve_static().q;
+  std::unique_ptr<TimeIntegrator> integrator =
+      make_integrator(sim, problem, std::vector<bool>(static_cast<size_t>(problem.size()), false));
+  integrator->initialise(0.0, q0, Eigen::VectorXd::Zero(q0.size()));
+
+  std::vector<RecordedLine> recorded;
+  for (int k = 0; k < problem.lines(); ++k) recorded.push_back({problem.line_name(k), &problem.line(k)});
+  RunRecorder recorder(options.output_path, options, model, recorded);
+  const PrescribedMotion platform = platform_motion(sim.prescribed, Vector3::Zero());
+  Eigen::VectorXd scratch(problem.size());
+  const auto frame = [&](double t) {
+    Frame f;
+    const PointMotion<double> p = platform.at(t);
+    f.q << p.position, Vector3::Zero();
+    f.v << p.velocity, Vector3::Zero();
+    f.a << p.acceleration, Vector3::Zero();
+    f.elevation = built.sea->elevation(0.0, 0.0, t);
+    problem.residual(t, integrator->q(), integrator->v(), integrator->a(), scratch);  // refreshes the evaluations
+    std::vector<Vector3> fairleads;
+    for (int k = 0; k < problem.lines(); ++k) fairleads.push_back(problem.fairlead(k).at(t).position);
+    f.lines = dynamic_line_outputs(problem.assembly(), integrator->q(), fairleads, recorder.wants_line_details());
+    return f;
+  };
+  integrate_and_record(sim, options, *integrator, recorder, frame, summary);
+  summary.wall_time = seconds_since(start);
+  recorder.finish(summary);
+  return summary;
+}
+
+}  // namespace
+
+RunSummary run_simulation(const ModelDescription& model, const RunOptions& options) {
+  const SimulationDescription& sim = model.simulation;
+  if (sim.prescribed.type != "none") return run_prescribed(model, options);
+  const Clock::time_point start = Clock::now();
+  RunSummary summary = start_summary(sim);
 
   BuiltModel still = build_model(model, SeaCondition::still_water);
   Eigen::VectorXd q0 = still.system->initial_state(Vector6::Zero());
@@ -198,44 +170,23 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
   std::unique_ptr<TimeIntegrator> integrator = make_integrator(sim, *built.system, built.system->angle_coordinates());
   integrator->initialise(0.0, q0, v0);
 
-  RunRecorder recorder(built, options.output_path, options, model);
-  std::vector<SignalStatistics> motion(body_dofs);
-  std::vector<SignalStatistics> tension(recorder.names().size());
-  const auto observe = [&](double t) {
-    const std::vector<double> tensions = recorder.record(t, integrator->q(), integrator->v(), integrator->a());
-    ++summary.output_rows;
-    for (size_t i = 0; i < tensions.size(); ++i) tension[i].add(tensions[i]);
-    if (t >= summary.analysis_start - 1e-9)
-      for (int i = 0; i < body_dofs; ++i) motion[static_cast<size_t>(i)].add(integrator->q()[i]);
-    if (!options.keep_series) return;
-    RunSeries& s = summary.series;
-    s.time.push_back(t);
-    s.position.push_back(integrator->q().head<6>());
-    s.elevation.push_back(recorder.elevation(t));
-    s.fairlead_tension.resize(tensions.size());
-    for (size_t i = 0; i < tensions.size(); ++i) s.fairlead_tension[i].push_back(tensions[i]);
+  std::vector<RecordedLine> recorded;
+  if (built.mooring)
+    for (const MooredLine& l : built.mooring->lines()) recorded.push_back({l.line.name(), nullptr});
+  const LineAssembly& dynamic = built.system->lines();
+  for (int k = 0; k < dynamic.count(); ++k) recorded.push_back({dynamic.name(k), &dynamic.line(k)});
+  RunRecorder recorder(options.output_path, options, model, recorded);
+  const auto frame = [&](double t) {
+    Frame f;
+    const Eigen::VectorXd &q = integrator->q(), &v = integrator->v(), &a = integrator->a();
+    f.q = q.head<6>();
+    f.v = v.head<6>();
+    f.a = a.head<6>();
+    f.elevation = built.sea->elevation(0.0, 0.0, t);
+    f.lines = line_outputs(built, t, q, v, a, recorder.wants_line_details());
+    return f;
   };
-  summary.series.line_names = recorder.names();
-
-  observe(0.0);
-  const long outputs = std::lround(sim.duration / sim.output_dt);
-  const Clock::time_point integration_start = Clock::now();
-  try {
-    for (long k = 1; k <= outputs; ++k) {
-      const double t = static_cast<double>(k) * sim.output_dt;
-      integrator->advance_to(t);
-      observe(t);
-      if (options.on_progress) options.on_progress({t, sim.duration, seconds_since(integration_start)});
-    }
-  } catch (const IntegrationError& e) {
-    recorder.fail(e.what());
-    throw;
-  }
-
-  for (int i = 0; i < body_dofs; ++i)
-    summary.motions[CoupledSystem::coordinate_label(i)] = motion[static_cast<size_t>(i)].summary();
-  for (size_t i = 0; i < tension.size(); ++i) summary.fairlead_tension[recorder.names()[i]] = tension[i].summary();
-  summary.statistics = integrator->statistics();
+  integrate_and_record(sim, options, *integrator, recorder, frame, summary);
   summary.wall_time = seconds_since(start);
   recorder.finish(summary);
   return summary;

@@ -1,0 +1,115 @@
+#include "src/system/run_recorder.hpp"
+
+#include <cmath>
+#include <ctime>
+
+#include "floatdyn_version.hpp"
+
+namespace floatdyn {
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return buffer;
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, const ModelDescription& description,
+                         std::vector<RecordedLine> lines)
+    : simulation_(description.simulation), lines_(std::move(lines)) {
+  if (path.empty()) return;
+  file_ = std::make_unique<ResultFile>(path);
+  file_->set_root_attribute("floatdyn_version", version_string);
+  file_->set_root_attribute("command_line", options.command_line);
+  file_->set_root_attribute("model", options.model_text);
+  file_->set_root_attribute("model_file", description.file);
+  file_->set_root_attribute("model_name", description.name);
+  file_->set_root_attribute("created", utc_now());
+  file_->set_root_attribute("integrator", description.simulation.integrator);
+  file_->set_root_attribute("mooring_model", description.mooring.model);
+  file_->set_root_attribute("coordinates", "surge, sway, heave (m), roll, pitch, yaw (rad): Tait-Bryan angles, "
+                                           "R = Rz(yaw) Ry(pitch) Rx(roll), of the platform reference point");
+  time_ = file_->declare({"time", 1, "s", "simulated time"});
+  position_ = file_->declare({"platform/position", 6, "m, m, m, rad, rad, rad", "surge, sway, heave, roll, pitch, yaw"});
+  velocity_ = file_->declare({"platform/velocity", 6, "m/s, m/s, m/s, rad/s, rad/s, rad/s",
+                              "time derivatives of platform/position"});
+  acceleration_ = file_->declare({"platform/acceleration", 6, "m/s^2, m/s^2, m/s^2, rad/s^2, rad/s^2, rad/s^2",
+                                  "second time derivatives of platform/position"});
+  elevation_ = file_->declare({"waves/elevation", 1, "m", "incident wave elevation at the origin (x = y = 0)"});
+  for (const RecordedLine& line : lines_) {
+    const std::string base = "mooring/" + line.name + "/";
+    LineColumns c;
+    c.fairlead = file_->declare({base + "fairlead_tension", 1, "N", "line tension at the fairlead"});
+    c.anchor = file_->declare({base + "anchor_tension", 1, "N", "line tension at the anchor"});
+    c.seabed = file_->declare({base + "seabed_length", 1, "m", "unstretched length resting on the seabed"});
+    if (line.dynamic) {
+      c.contacts = file_->declare({base + "nodes_in_contact", 1, "-", "nodes touching or held on the seabed"});
+      if (simulation_.line_tensions)
+        c.tensions = file_->declare({base + "element_tension", line.dynamic->elements(), "N",
+                                     "tension of each element, anchor to fairlead"});
+      if (simulation_.line_nodes_every > 0) {
+        c.nodes_width = 3 * line.dynamic->nodes();
+        c.nodes = file_->declare({base + "node_positions", c.nodes_width, "m",
+                                  "x, y, z of each node, anchor to fairlead, every " +
+                                      std::to_string(simulation_.line_nodes_every) + "-th output (others NaN)"});
+      }
+    }
+    columns_.push_back(c);
+  }
+  file_->start();
+}
+
+void RunRecorder::record(double t, const Vector6& q, const Vector6& v, const Vector6& a, double elevation,
+                         const std::vector<LineOutput>& lines) {
+  if (!file_) return;
+  file_->append(time_, &t);
+  file_->append(position_, q.data());
+  file_->append(velocity_, v.data());
+  file_->append(acceleration_, a.data());
+  file_->append(elevation_, &elevation);
+  const bool nodes_now = simulation_.line_nodes_every > 0 && rows_ % simulation_.line_nodes_every == 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const LineColumns& c = columns_[i];
+    const double contacts = lines[i].nodes_in_contact;
+    file_->append(c.fairlead, &lines[i].fairlead_tension);
+    file_->append(c.anchor, &lines[i].anchor_tension);
+    file_->append(c.seabed, &lines[i].seabed_length);
+    if (c.contacts >= 0) file_->append(c.contacts, &contacts);
+    if (c.tensions >= 0) file_->append(c.tensions, lines[i].element_tension.data());
+    if (c.nodes >= 0) {
+      std::vector<double> row(static_cast<size_t>(c.nodes_width), std::nan(""));
+      if (nodes_now)
+        for (size_t n = 0; n < lines[i].nodes.size(); ++n)
+          for (int d = 0; d < 3; ++d) row[3 * n + static_cast<size_t>(d)] = lines[i].nodes[n][d];
+      file_->append(c.nodes, row.data());
+    }
+  }
+  file_->end_row();
+  ++rows_;
+}
+
+void RunRecorder::finish(const RunSummary& summary) {
+  if (!file_) return;
+  const SolverStatistics& s = summary.statistics;
+  file_->finish({{"solver/steps", double(s.steps)},
+                 {"solver/residual_evaluations", double(s.residual_evaluations)},
+                 {"solver/jacobian_evaluations", double(s.jacobian_evaluations)},
+                 {"solver/linear_solves", double(s.linear_solves)},
+                 {"solver/factorizations", double(s.factorizations)},
+                 {"solver/newton_iterations", double(s.newton_iterations)},
+                 {"solver/newton_failures", double(s.newton_failures)},
+                 {"solver/error_test_failures", double(s.error_test_failures)},
+                 {"solver/integrator_wall_time", s.wall_time},
+                 {"solver/run_wall_time", summary.wall_time}},
+                {{"solver/integrator", summary.integrator}});
+}
+
+void RunRecorder::fail(const std::string& reason) {
+  if (file_) file_->fail(reason);
+}
+
+}  // namespace floatdyn

@@ -1,0 +1,51 @@
+// The HDF5 layout of a run and one row of it: time, platform motion, wave elevation at the origin, and per
+// mooring line its tensions, length on the seabed and (dynamic lines) contact count, element tensions and node
+// positions on request. Root attributes: the effective model text, command line, version, creation time.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/mooring/dynamic_line.hpp"
+#include "src/io/model_description.hpp"
+#include "src/io/result_file.hpp"
+#include "src/system/line_outputs.hpp"
+#include "src/system/simulation.hpp"
+
+namespace floatdyn {
+
+struct RecordedLine {
+  std::string name;
+  const DynamicLine* dynamic = nullptr;  // null for a quasi-static line
+};
+
+class RunRecorder {
+ public:
+  // No file when path is empty (the recorder then only tracks rows).
+  RunRecorder(const std::string& path, const RunOptions& options, const ModelDescription& description,
+              std::vector<RecordedLine> lines);
+
+  // Whether the file wants element tensions and node positions (LineOutput details).
+  bool wants_line_details() const { return file_ && (simulation_.line_tensions || simulation_.line_nodes_every > 0); }
+  const std::vector<RecordedLine>& lines() const { return lines_; }
+
+  void record(double t, const Vector6& q, const Vector6& v, const Vector6& a, double elevation,
+              const std::vector<LineOutput>& lines);
+  void finish(const RunSummary& summary);
+  void fail(const std::string& reason);
+
+ private:
+  struct LineColumns {
+    int fairlead = -1, anchor = -1, seabed = -1, contacts = -1, tensions = -1, nodes = -1;
+    int nodes_width = 0;
+  };
+  SimulationDescription simulation_;
+  std::vector<RecordedLine> lines_;
+  std::unique_ptr<ResultFile> file_;
+  int time_ = -1, position_ = -1, velocity_ = -1, acceleration_ = -1, elevation_ = -1;
+  std::vector<LineColumns> columns_;
+  long rows_ = 0;
+};
+
+}  // namespace floatdyn

@@ -1,0 +1,70 @@
+// The prescribed-motion mode (issue 4): the platform translates as given and the dynamic line follows. Driven
+// slowly, the line's fairlead tension is the elastic catenary's at the instantaneous fairlead position (the
+// quasi-static limit); the run writes tensions and node positions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "src/io/hdf5_file.hpp"
+#include "src/io/model_reader.hpp"
+#include "src/system/model_builder.hpp"
+#include "src/system/simulation.hpp"
+
+namespace floatdyn {
+namespace {
+
+const std::string surge_case = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-line-surge.yaml";
+
+ModelDescription model(const std::vector<std::string>& sets) {
+  YamlReader reader = YamlReader::from_file(surge_case);
+  for (const std::string& s : sets) reader.set(s);
+  return read_model(reader);
+}
+
+TEST(PrescribedMotion, SlowSurgeFollowsTheQuasiStaticCatenary) {
+  // A quarter of a 2000 s period, ramped in over 300 s: the fairlead moves 0 -> 10 m slowly and smoothly enough
+  // for inertia and drag to vanish.
+  const ModelDescription slow = model({"simulation.prescribed_motion={type: harmonic, amplitude: [10, 0, 0], period: 2000, ramp_time: 300}",
+                                       "simulation.duration=500", "simulation.dt=0.5", "simulation.output_dt=50"});
+  RunOptions options;
+  options.keep_series = true;
+  const RunSummary run = run_simulation(slow, options);
+  ASSERT_EQ(run.series.fairlead_tension.size(), 1u);
+  ModelDescription quasi_static = slow;
+  quasi_static.mooring.model = "quasi-static";
+  quasi_static.simulation.prescribed.type = "none";
+  const BuiltModel qs = build_model(quasi_static, SeaCondition::still_water);
+  for (size_t i = 0; i < run.series.time.size(); ++i) {
+    const Vector6 pose = run.series.position[i];
+    const CatenarySolution c =
+        qs.mooring->line_states(BodyMotion<double>::from_coordinates(pose, Vector6::Zero(), Vector6::Zero()))[0];
+    const double expected = std::hypot(c.fairlead_h, c.fairlead_v);
+    EXPECT_NEAR(run.series.fairlead_tension[0][i] / expected, 1.0, 2e-3) << "t = " << run.series.time[i];
+  }
+  EXPECT_NEAR(run.series.position.back()[0], 10.0 * std::sin(2 * std::numbers::pi * 500 / 2000), 1e-9);
+}
+
+TEST(PrescribedMotion, RunWritesTensionsAndNodePositions) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "floatdyn-prescribed.h5";
+  RunOptions options;
+  options.output_path = file.string();
+  run_simulation(model({"simulation.duration=20", "simulation.output={line_nodes_every: 4, line_tensions: true}",
+                        "mooring.lines[0].elements=10"}),
+                 options);
+  std::vector<hsize_t> dims;
+  read_dataset(file.string(), "mooring/line1/fairlead_tension", &dims);
+  EXPECT_EQ(dims.at(0), 41u);
+  const std::vector<double> nodes = read_dataset(file.string(), "mooring/line1/node_positions", &dims);
+  EXPECT_EQ(dims, (std::vector<hsize_t>{41, 33}));
+  EXPECT_NEAR(nodes[0], -837.6, 1e-9);       // row 0: the anchor first
+  EXPECT_TRUE(std::isnan(nodes[33]));         // row 1 is not one of every 4th
+  read_dataset(file.string(), "mooring/line1/element_tension", &dims);
+  EXPECT_EQ(dims, (std::vector<hsize_t>{41, 10}));
+  EXPECT_GE(read_dataset(file.string(), "mooring/line1/nodes_in_contact").at(0), 1.0);
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace floatdyn
