@@ -95,6 +95,9 @@ struct SeabedDescription {
   double penetration = 0.0;        // m; 0: each line type's diameter
   double damping_ratio = 1.0;      // of a node on the penalty spring
   double friction_velocity = 0.01; // m/s, regularisation of Coulomb friction
+  bool sloped = false;             // a plane through `point` with unit `normal` instead of z = -depth
+  Vector3 point = Vector3::Zero();
+  Vector3 normal = Vector3::UnitZ();
 };
 
 struct MooringDescription {

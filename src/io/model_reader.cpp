@@ -345,6 +345,15 @@ MooringDescription read_mooring(const InputNode& node) {
       m.seabed.penetration = seabed->non_negative("penetration", 0.0, "static penetration of a resting line, m");
       m.seabed.damping_ratio = seabed->non_negative("damping_ratio", 1.0, "damping ratio on the penalty spring");
       m.seabed.friction_velocity = seabed->positive("friction_velocity", 0.01, "friction regularisation speed, m/s");
+      if (const auto plane = seabed->optional_child("plane")) {
+        m.seabed.sloped = true;
+        m.seabed.point = plane->vector3("point");
+        m.seabed.normal = plane->vector3("normal");
+        if (!(m.seabed.normal.norm() > 0.0) || !(m.seabed.normal.z() > 0.0))
+          plane->fail("normal", "expected a normal pointing up into the water (z > 0)");
+        m.seabed.normal.normalize();
+        plane->reject_unknown_keys();
+      }
       seabed->reject_unknown_keys();
     }
   }

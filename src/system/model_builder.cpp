@@ -104,7 +104,8 @@ LineType line_type_of(const LineTypeDescription& t) {
 
 Seabed seabed_for(const ModelDescription& model, const LineTypeDescription& type) {
   const SeabedDescription& s = model.mooring.seabed;
-  const SeabedPlane plane = SeabedPlane::flat(model.environment.depth);
+  const SeabedPlane plane =
+      s.sloped ? SeabedPlane::sloped(s.point, s.normal) : SeabedPlane::flat(model.environment.depth);
   if (s.contact == "none") return Seabed{};
   if (s.contact == "constraint") return Seabed::constraint(plane, s.friction_velocity);
   const double penetration = s.penetration > 0.0 ? s.penetration : type.diameter;
