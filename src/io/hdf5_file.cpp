@@ -288,4 +288,23 @@ std::string read_string_attribute(const std::string& file, const std::string& ob
   return hdf5::Attribute::open(object, name).read_string();
 }
 
+namespace {
+
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->emplace_back(name);
+  return 0;
+}
+
+}  // namespace
+
+std::vector<std::string> group_members(const std::string& file, const std::string& group_path) {
+  const hdf5::File h5 = hdf5::open_for_reading(file);
+  std::vector<std::string> names;
+  if (H5Lexists(h5.id(), group_path.c_str(), H5P_DEFAULT) <= 0) return names;
+  const hdf5::Object group = hdf5::Object::open(h5, group_path);
+  hsize_t index = 0;
+  H5Literate(group.id(), H5_INDEX_NAME, H5_ITER_INC, &index, collect_name, &names);
+  return names;
+}
+
 }  // namespace floatdyn

@@ -140,5 +140,7 @@ std::vector<double> read_dataset(const std::string& file, const std::string& pat
 // A string attribute (variable or fixed length) of the object at object_path ("/" for the root).
 std::string read_string_attribute(const std::string& file, const std::string& object_path,
                                   const std::string& name);
+// The names of the members of a group ("mooring" -> line1, line2, ...), in name order; empty if absent.
+std::vector<std::string> group_members(const std::string& file, const std::string& group_path);
 
 }  // namespace floatdyn

@@ -86,3 +86,23 @@ TEST(HarmonicFit, AmplitudesAndPhasesOfASignalWithHarmonics) {
 
 }  // namespace
 }  // namespace floatdyn
+
+#include "src/analysis/spectral_summary.hpp"
+
+namespace floatdyn {
+namespace {
+
+// A sine of amplitude A at f0 on a bin: variance A^2 / 2, the peak at f0, Tm01 = 1 / f0.
+TEST(SpectralSummary, SineHasItsVarianceAndPeak) {
+  const double A = 1.5, f0 = 0.1, dt = 0.25;
+  std::vector<double> x;
+  for (int k = 0; k < 8192; ++k) x.push_back(A * std::sin(2 * pi * f0 * k * dt + 0.3));
+  const SpectralSummary s = summarise(welch_psd(x, dt, 1024));
+  EXPECT_NEAR(s.m0 / (A * A / 2), 1.0, 1e-2);
+  EXPECT_NEAR(s.peak_frequency, f0, 1.0 / (1024 * dt) / 2);
+  EXPECT_NEAR(s.mean_period, 1.0 / f0, 2e-2 / f0);
+  EXPECT_NEAR(s.significant, 4 * std::sqrt(s.m0), 1e-12);
+}
+
+}  // namespace
+}  // namespace floatdyn

@@ -146,6 +146,23 @@ TEST_F(Cli, RunWritesASelfDescribingFile) {
   EXPECT_NE(model.find("main_column"), std::string::npos);
 }
 
+// The spectrum of a regular-wave run: the wave's variance (H/2)^2 / 2 and its peak at the wave period.
+TEST_F(Cli, SpectrumOfARegularWaveRun) {
+  const fs::path out = dir_ / "regular.h5";
+  ASSERT_EQ(run("run " + cases + "oc4-semi-regular.yaml -o " + out.string() +
+                " --quiet --set simulation.duration=282 --set simulation.output_dt=0.5 --set simulation.dt=0.1")
+                .status,
+            0);
+  const Result r = run("spectrum " + out.string() + " --from 40 --segment 120 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const size_t wave = r.out.find("\"wave_elevation\"");
+  ASSERT_NE(wave, std::string::npos);
+  const std::string part = r.out.substr(wave);
+  EXPECT_NEAR(json_number(part, "m0") / (1.5 * 1.5 / 2), 1.0, 3e-2);
+  EXPECT_NEAR(json_number(part, "peak_period") / 14.1, 1.0, 3e-2);
+  EXPECT_NE(r.out.find("\"line1_tension\""), std::string::npos);
+}
+
 TEST_F(Cli, AKilledRunLeavesAReadableFile) {
   const fs::path out = dir_ / "killed.h5";
   const pid_t child = fork();
