@@ -24,6 +24,7 @@
 #include "src/system/model_builder.hpp"
 #include "src/system/convergence_study.hpp"
 #include "src/system/decay_study.hpp"
+#include "src/system/equivalent_drag.hpp"
 #include "src/system/line_outputs.hpp"
 #include "src/system/model_check.hpp"
 #include "src/system/rao_study.hpp"
@@ -48,7 +49,7 @@ const char* usage_text =
     "      time-domain simulation; results appended to FILE.h5 during the run (default: MODEL's name .h5)\n"
     "  statics MODEL [--set key.path=value ...] [--json]\n"
     "      static equilibrium in still water: platform offset and line tensions\n"
-    "  check MODEL [--set key.path=value ...] [--json]\n"
+    "  check MODEL [--current U] [--set key.path=value ...] [--json]\n"
     "      mass, hydrostatics, mooring stiffness, added mass and natural-period estimates at equilibrium\n"
     "  decay MODEL (--dof surge|sway|heave|roll|pitch|yaw | --all) [--amplitude A] [--duration S] [--json]\n"
     "      free decay from the equilibrium offset by A (m or deg, default 1): natural period, damping ratio\n"
@@ -219,10 +220,12 @@ std::vector<double> diagonal(const Matrix6& M) { return {M(0, 0), M(1, 1), M(2, 
 int command_check(Arguments& args) {
   const std::vector<std::string> sets = args.repeated("--set");
   const bool json = args.flag("--json");
+  const double current = args.has("--current") ? args.positive("--current", "current speed at the surface, m/s") : 0.0;
   const std::string model_path = args.positional("MODEL");
   args.finish();
   auto [model, text] = load_model(model_path, sets);
   const ModelCheck c = check_model(model);
+  const EquivalentDrag drag = current > 0.0 ? equivalent_drag(model, current) : EquivalentDrag{};
   if (json) {
     JsonWriter w;
     w.begin_object();
@@ -237,6 +240,12 @@ int command_check(Arguments& args) {
     w.key("natural_periods").array(std::vector<double>(c.natural_periods.data(), c.natural_periods.data() + 6));
     w.key("radiation_damping").array(std::vector<double>(c.radiation_damping.data(), c.radiation_damping.data() + 6));
     w.key("rayleigh_damping_diagonal").array(diagonal(c.rayleigh_damping));
+    if (current > 0.0) {
+      w.key("equivalent_drag").begin_object().key("current").number(drag.current);
+      w.key("projected_area").number(drag.projected_area).key("platform_cd").number(drag.platform_cd);
+      w.key("line_force").number(drag.line_force).key("mooring_cd").number(drag.mooring_cd);
+      w.key("quasi_static_cd").number(drag.quasi_static_cd).end_object();
+    }
     w.end_object();
     std::cout << w.str() << "\n";
     return exit_ok;
@@ -267,6 +276,10 @@ int command_check(Arguments& args) {
     for (int i = 0; i < 6; ++i) out << " " << c.rayleigh_damping(i, i);
     out << "\n";
   }
+  if (current > 0.0)
+    out << "equivalent drag (MODEL Eq. 9-11) in a current of " << drag.current << " m/s: S = " << drag.projected_area
+        << " m^2, C_d^D = " << drag.platform_cd << ", F_D,lines = " << drag.line_force << " N, C_D^Mooring = "
+        << drag.mooring_cd << ", C_d^Q = " << drag.quasi_static_cd << "\n";
   for (const LineCheck& l : c.lines)
     out << "line " << l.name << ": fairlead " << l.fairlead_tension / 1e3 << " kN, anchor " << l.anchor_tension / 1e3
         << " kN, " << l.seabed_length << " m on the seabed\n";
