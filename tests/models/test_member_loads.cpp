@@ -303,3 +303,51 @@ TEST(MemberLoads, HydrostaticStiffnessIsContinuousAcrossStripBoundaries) {
 
 }  // namespace
 }  // namespace floatdyn
+
+namespace floatdyn {
+namespace {
+
+// Axial Froude-Krylov ("DynPre") on a fixed inclined brace in Airy waves equals the dynamic pressure integrated
+// over its two end faces (Gauss quadrature over each disk; the lateral surface has no axial component).
+TEST(MemberLoads, AxialFroudeKrylovOnAnInclinedBraceIsTheEndFacePressure) {
+  const double rho = 1025.0, h = 200.0, T = 8.0, H = 2.0, D = 1.6;
+  const double w = 2 * pi / T, k = wave_number(w, h, g), a = H / 2;
+  const Vector3 A(3.0, 1.0, -16.0), B(15.0, 4.0, -5.0);
+  Member brace = cylinder("brace", A, B, D, 0.0, 0.0, 0.25);  // no added mass, no drag
+  const MemberLoads loads(sea(h, rho, H, T, false), {brace});
+  const Vector3 e = (B - A).normalized();
+  // Airy dynamic pressure at (x, z) for eta = a cos(k x - w t).
+  const auto p = [&](const Vector3& r, double t) {
+    return rho * g * a * std::cosh(k * (r.z() + h)) / std::cosh(k * h) * std::cos(k * r.x() - w * t);
+  };
+  // Two unit vectors across the axis.
+  const Vector3 u = e.cross(Vector3::UnitY()).normalized(), v = e.cross(u);
+  const auto disk = [&](const Vector3& centre, double t) {  // integral of p over the disk, polar Gauss-Legendre
+    const double nodes[4] = {-0.8611363116, -0.3399810436, 0.3399810436, 0.8611363116};
+    const double weights[4] = {0.3478548451, 0.6521451549, 0.6521451549, 0.3478548451};
+    double sum = 0.0;
+    const int angles = 32;
+    for (int i = 0; i < 4; ++i) {
+      const double r = 0.5 * (nodes[i] + 1.0) * D / 2;
+      for (int j = 0; j < angles; ++j) {
+        const double phi = 2 * pi * j / angles;
+        sum += weights[i] * 0.5 * (D / 2) * r * (2 * pi / angles) * p(centre + r * (std::cos(phi) * u + std::sin(phi) * v), t);
+      }
+    }
+    return sum;
+  };
+  double worst = 0.0, scale = 0.0;
+  for (int i = 0; i < 12; ++i) {
+    const double t = T * i / 12.0;
+    const Vector6 Q = loads.generalized_force(t, at_rest());
+    const double V = pi * D * D / 4 * (B - A).norm();
+    const double axial = Q.head<3>().dot(e) - rho * g * V * e.z();  // minus the buoyancy's axial part
+    const double expected = disk(A, t) - disk(B, t);
+    worst = std::max(worst, std::abs(axial - expected));
+    scale = std::max(scale, std::abs(expected));
+  }
+  EXPECT_LT(worst / scale, 5e-3);
+}
+
+}  // namespace
+}  // namespace floatdyn
