@@ -16,6 +16,27 @@ MemberLoads::MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member
   }
 }
 
+MemberLoads::Components MemberLoads::components(double t, const BodyMotion<double>& m) const {
+  Components c;
+  for (const Strip& s : strips_) {
+    const StripLoad<double> load = strip_load(s, t, m);
+    if (!load.wet) continue;
+    c.buoyancy += m.generalized_force(load.point, load.buoyancy) +
+                  m.generalized_wrench(Vector3::Zero(), load.waterplane_moment);
+    c.froude_krylov += m.generalized_force(load.point, load.froude_krylov);
+    c.added_mass += m.generalized_force(load.point, load.added_mass);
+    c.drag += m.generalized_force(load.point, load.drag);
+  }
+  for (const Face& f : faces_) {
+    const PointMotion<double> p = m.point(f.centre);
+    if (!(p.position.z() < sea_->elevation(p.position.x(), p.position.y(), t))) continue;
+    const FaceLoad<double> load = face_load(f, p, m.direction(f.axis), t);
+    c.added_mass += m.generalized_force(p.position, load.added_mass);
+    c.drag += m.generalized_force(p.position, load.drag);
+  }
+  return c;
+}
+
 double MemberLoads::submerged_volume(double t, const BodyMotion<double>& m) const {
   double volume = 0.0;
   for (const Strip& s : strips_) volume += strip_load(s, t, m).wetted_volume;

@@ -66,7 +66,7 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     for (const Face& f : faces_) {
       const PointMotion<T> p = m.point(f.centre);
       if (!(value_of(p.position.z()) < value_of(sea_->elevation(p.position.x(), p.position.y(), t)))) continue;
-      Q += m.generalized_force(p.position, face_force(f, p, m.direction(f.axis), t));
+      Q += m.generalized_force(p.position, face_load(f, p, m.direction(f.axis), t).force());
     }
     return Q;
   }
@@ -118,15 +118,20 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
 
   // Axial added mass and drag on a wetted face (N, world frame).
   template <class T>
-  Vec3<T> face_force(const Face& f, const PointMotion<T>& p, const Vec3<T>& e, double t) const {
+  struct FaceLoad {
+    Vec3<T> added_mass;
+    Vec3<T> drag;
+    Vec3<T> force() const { return added_mass + drag; }
+  };
+  template <class T>
+  FaceLoad<T> face_load(const Face& f, const PointMotion<T>& p, const Vec3<T>& e, double t) const {
     using std::abs;
     const FlowAt<T> flow = sea_->flow(p.position, t);
     const T rho = T(sea_->rho());
     const T relative_velocity = e.dot(flow.velocity - p.velocity);
     const T relative_acceleration = e.dot(flow.acceleration - p.acceleration);
-    const T axial = rho * f.added_mass_volume * relative_acceleration +
-                    0.5 * rho * f.drag_area * abs(relative_velocity) * relative_velocity;
-    return e * axial;
+    return {e * (rho * f.added_mass_volume * relative_acceleration),
+            e * (0.5 * rho * f.drag_area * abs(relative_velocity) * relative_velocity)};
   }
 
   // Which part of a strip from a to b (world points) is below the incident surface.
@@ -199,6 +204,15 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     const Vec3<T> point = a + (b - a) * s;
     return T(s) - height_above_surface<T>(point, t) / slope;
   }
+
+  // The generalised force split by term (the paper's Fig. 9 in kind), at time t for the body motion m.
+  struct Components {
+    Vector6 buoyancy = Vector6::Zero();       // with the waterplane moments of surface-piercing strips
+    Vector6 froude_krylov = Vector6::Zero();  // normal and axial
+    Vector6 added_mass = Vector6::Zero();     // strips (transverse) and faces (axial)
+    Vector6 drag = Vector6::Zero();           // strips (transverse) and faces (axial)
+  };
+  Components components(double t, const BodyMotion<double>& m) const;
 
   // Displaced volume below the surface at time t (m^3).
   double submerged_volume(double t, const BodyMotion<double>& m) const;

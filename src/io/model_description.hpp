@@ -155,6 +155,7 @@ struct SimulationDescription {
   PrescribedMotionDescription prescribed;
   int line_nodes_every = 0;         // write dynamic lines' node positions every k-th output (0: never)
   bool line_tensions = false;       // write the tension of every element of dynamic lines
+  bool force_components = false;    // write the platform's hydrodynamic force by term and the mooring force
 };
 
 // Linear radiation damping per platform coordinate (MODEL §2.6): given directly, or the band average of a

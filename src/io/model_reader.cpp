@@ -511,6 +511,7 @@ SimulationDescription read_simulation(const InputNode& node) {
     s.line_nodes_every = output->integer("line_nodes_every", 0);
     if (s.line_nodes_every < 0) output->fail("line_nodes_every", "expected 0 (never) or a positive count of outputs");
     s.line_tensions = output->boolean("line_tensions", false);
+    s.force_components = output->boolean("force_components", false);
     output->reject_unknown_keys();
   }
   if (const auto init = node.optional_child("initial")) {

@@ -60,12 +60,23 @@ RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, con
     }
     columns_.push_back(c);
   }
+  if (simulation_.force_components)
+    for (const std::string& name : force_names())
+      forces_.push_back(file_->declare({"platform/force/" + name, 6, "N, N, N, N m, N m, N m",
+                                        "generalised force on the platform: world force, then E^T times the moment "
+                                        "about the reference point (the moment itself for small angles)"}));
   file_->start();
 }
 
+const std::vector<std::string>& RunRecorder::force_names() {
+  static const std::vector<std::string> names = {"buoyancy", "froude_krylov", "added_mass", "drag", "mooring"};
+  return names;
+}
+
 void RunRecorder::record(double t, const Vector6& q, const Vector6& v, const Vector6& a, double elevation,
-                         const std::vector<LineOutput>& lines) {
+                         const std::vector<LineOutput>& lines, const std::vector<Vector6>& forces) {
   if (!file_) return;
+  for (size_t i = 0; i < forces_.size() && i < forces.size(); ++i) file_->append(forces_[i], forces[i].data());
   file_->append(time_, &t);
   file_->append(position_, q.data());
   file_->append(velocity_, v.data());

@@ -30,8 +30,12 @@ class RunRecorder {
   bool wants_line_details() const { return file_ && (simulation_.line_tensions || simulation_.line_nodes_every > 0); }
   const std::vector<RecordedLine>& lines() const { return lines_; }
 
+  // The names of the force components recorded (output.force_components), in the order record expects them.
+  static const std::vector<std::string>& force_names();
+  bool wants_forces() const { return !forces_.empty(); }
+
   void record(double t, const Vector6& q, const Vector6& v, const Vector6& a, double elevation,
-              const std::vector<LineOutput>& lines);
+              const std::vector<LineOutput>& lines, const std::vector<Vector6>& forces = {});
   void finish(const RunSummary& summary);
   void fail(const std::string& reason);
 
@@ -45,6 +49,7 @@ class RunRecorder {
   std::unique_ptr<ResultFile> file_;
   int time_ = -1, position_ = -1, velocity_ = -1, acceleration_ = -1, elevation_ = -1;
   std::vector<LineColumns> columns_;
+  std::vector<int> forces_;
   long rows_ = 0;
 };
 

@@ -49,6 +49,7 @@ struct Frame {
   Vector6 q, v, a;  // platform
   double elevation = 0.0;
   std::vector<LineOutput> lines;
+  std::vector<Vector6> forces;  // RunRecorder::force_names(), when recorded
 };
 
 // The output loop shared by coupled and prescribed-motion runs: integrate to each output instant, record the
@@ -60,7 +61,7 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   for (const RecordedLine& l : recorder.lines()) summary.series.line_names.push_back(l.name);
   const auto observe = [&](double t) {
     const Frame f = frame(t);
-    recorder.record(t, f.q, f.v, f.a, f.elevation, f.lines);
+    recorder.record(t, f.q, f.v, f.a, f.elevation, f.lines, f.forces);
     ++summary.output_rows;
     for (size_t i = 0; i < f.lines.size(); ++i) tension[i].add(f.lines[i].fairlead_tension);
     if (t >= summary.analysis_start - 1e-9)
@@ -91,6 +92,21 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
     summary.motions[CoupledSystem::coordinate_label(i)] = motion[static_cast<size_t>(i)].summary();
   for (size_t i = 0; i < tension.size(); ++i) summary.fairlead_tension[recorder.lines()[i].name] = tension[i].summary();
   summary.statistics = integrator.statistics();
+}
+
+// The platform's hydrodynamic force by term and the mooring force, in RunRecorder::force_names() order; the
+// dynamic lines' last evaluation (from line_outputs) gives theirs.
+std::vector<Vector6> platform_forces(BuiltModel& built, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                     const Eigen::VectorXd& a) {
+  const BodyMotion<double> m = BodyMotion<double>::from_coordinates(q.head<6>(), v.head<6>(), a.head<6>());
+  const MemberLoads::Components c = built.hydrodynamics->components(t, m);
+  Vector6 mooring = built.mooring ? built.mooring->generalized_force(t, m) : Vector6::Zero();
+  const LineAssembly& lines = built.system->lines();
+  for (int k = 0; k < lines.count(); ++k) {
+    const Vector3 r = built.system->fairlead_motion(k, q, v, a).position;
+    mooring += m.generalized_force(r, lines.evaluation(k).fairlead_force);
+  }
+  return {c.buoyancy, c.froude_krylov, c.added_mass, c.drag, mooring};
 }
 
 RunSummary start_summary(const SimulationDescription& sim) {
@@ -184,6 +200,7 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
     f.a = a.head<6>();
     f.elevation = built.sea->elevation(0.0, 0.0, t);
     f.lines = line_outputs(built, t, q, v, a, recorder.wants_line_details());
+    if (recorder.wants_forces()) f.forces = platform_forces(built, t, q, v, a);
     return f;
   };
   integrate_and_record(sim, options, *integrator, recorder, frame, summary);

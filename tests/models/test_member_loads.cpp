@@ -351,3 +351,32 @@ TEST(MemberLoads, AxialFroudeKrylovOnAnInclinedBraceIsTheEndFacePressure) {
 
 }  // namespace
 }  // namespace floatdyn
+
+namespace floatdyn {
+namespace {
+
+// The force split by term (for the paper's Fig. 9) adds up to the total load, for a moving body in waves.
+TEST(MemberLoads, ComponentsAddUpToTheLoad) {
+  Member plate = cylinder("column", {10, 0, -20}, {10, 0, 12}, 12.0, 1.0, 0.6, 1.3);
+  plate.stations = {0, 6, 6, 32};
+  plate.diameters = {24, 24, 12, 12};
+  plate.added_mass.assign(4, 1.0);
+  plate.drag.assign(4, 0.6);
+  plate.end_added_mass.assign(4, 0.0);
+  plate.end_drag.assign(4, 0.0);
+  plate.heave_plate = HeavePlate{std::nullopt, 4.8};
+  const MemberLoads loads(sea(200.0, 1025.0, 3.0, 9.0, true), {plate, cylinder("brace", {3, 1, -16}, {22, 4, 9}, 1.6, 1.0, 0.63, 0.9)});
+  Vector6 q, v, a;
+  q << 1.3, -0.4, 0.35, 0.03, -0.05, 0.1;
+  v << 0.4, 0.2, -0.3, 0.01, -0.02, 0.03;
+  a << -0.2, 0.1, 0.15, -0.004, 0.006, 0.002;
+  const BodyMotion<double> m = BodyMotion<double>::from_coordinates(q, v, a);
+  const MemberLoads::Components c = loads.components(4.2, m);
+  const Vector6 total = loads.generalized_force(4.2, m);
+  EXPECT_LT((c.buoyancy + c.froude_krylov + c.added_mass + c.drag - total).norm(), 1e-9 * total.norm());
+  EXPECT_GT(c.drag.norm(), 0.0);
+  EXPECT_GT(c.added_mass.norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace floatdyn
