@@ -275,7 +275,7 @@ void check_catenary_line(const CatenaryLine& line) {
 }
 
 CatenarySolution solve_catenary(const CatenaryLine& line, double span, double height,
-                                const CatenarySolution* guess) {
+                                const CatenarySolution* guess, SlackLine slack) {
   check_catenary_line(line);
   check_geometry(line, span, height);
   const double tolerance = relative_tolerance * line.length;
@@ -287,7 +287,7 @@ CatenarySolution solve_catenary(const CatenaryLine& line, double span, double he
   const double hanging = hanging_length(line, height);
   if (hanging < length) {
     const double slack_span = length - hanging;
-    require(span >= slack_span - tolerance, "line of length ", length,
+    require(span >= slack_span - tolerance || slack == SlackLine::piles, "line of length ", length,
             " m is longer than span + height allows (span ", span, " m, height ", height,
             " m, hanging length ", hanging, " m): it would lie on the seabed beyond the anchor");
     if (span <= slack_span + tolerance) {

@@ -48,9 +48,11 @@ void check_catenary_line(const CatenaryLine& line);
 // (optional) is a previous solution to warm-start from (cold restart if that fails).
 // Throws CatenaryError when the inputs are invalid, when the line cannot reach the fairlead within
 // catenary_max_strain, or when it is longer than the span plus the hanging length (slack beyond the
-// anchor).
+// anchor) -- unless `piled` is SlackLine::piles: then the excess lies piled on the seabed, which is what a
+// chain does when a platform moves towards its anchor: H = 0, V = w h_s, the H = 0 solution continued.
+enum class SlackLine { error, piles };
 CatenarySolution solve_catenary(const CatenaryLine& line, double span, double height,
-                                const CatenarySolution* guess = nullptr);
+                                const CatenarySolution* guess = nullptr, SlackLine slack = SlackLine::error);
 
 // d(H, V)/d(span, height) at a solution, by the implicit function theorem (inverse of the analytic
 // Jacobian of (x, z) with respect to (H, V)): [[dH/dx, dH/dz], [dV/dx, dV/dz]], in N/m.

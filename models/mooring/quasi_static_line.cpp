@@ -16,7 +16,7 @@ CatenarySolution QuasiStaticLine::solve(const Vector3& fairlead) const {
   const double span = std::sqrt(d[0] * d[0] + d[1] * d[1]);
   const CatenarySolution* guess = last_solution_ ? &*last_solution_ : nullptr;
   try {
-    last_solution_ = solve_catenary(line_, span, d[2], guess);
+    last_solution_ = solve_catenary(line_, span, d[2], guess, SlackLine::piles);
   } catch (const CatenaryError& e) {
     throw CatenaryError("mooring line '" + name_ + "': " + e.what());
   }

@@ -78,7 +78,10 @@ std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, 
                        "expected an anchor between the seabed (z = -depth) and below its fairlead");
     QuasiStaticLine qs(l.name, line, anchor);
     try {
-      (void)qs.solve(fairlead);  // the platform's rest position: the line must have an equilibrium there
+      // At the platform's rest position the line must have a catenary equilibrium (a line piled on the
+      // seabed there is taken for an input mistake; during a run the pile is allowed).
+      const Vector3 d = fairlead - anchor;
+      (void)solve_catenary(line, std::hypot(d.x(), d.y()), d.z());
     } catch (const CatenaryError& e) {
       throw InputError(model.file, path + ".length", std::string("no catenary equilibrium at rest: ") + e.what());
     }

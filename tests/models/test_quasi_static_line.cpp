@@ -136,3 +136,32 @@ TEST(QuasiStaticLine, ErrorsNameTheLine) {
 
 }  // namespace
 }  // namespace floatdyn
+
+namespace floatdyn {
+namespace {
+
+// A fairlead moved towards its anchor past the slack limit: the excess chain piles on the seabed, H = 0 and
+// V = w h_s with h_s the stretched hanging length (z = h_s + w h_s^2 / (2 EA)), continuous with the just-slack
+// state; solve_catenary itself still refuses it (an input error at rest).
+TEST(QuasiStaticLine, ExcessLengthPilesOnTheSeabed) {
+  const CatenaryLine line = oc4_line();
+  const QuasiStaticLine q("line 1", line, oc4_anchor);
+  const double height = 186.0;
+  const double hs = 2 * height / (1 + std::sqrt(1 + 2 * line.weight * height / line.axial_stiffness));
+  const double slack_span = line.length - hs;
+  const Vector3 towards = Vector3(oc4_anchor.x(), oc4_anchor.y(), 0).normalized();
+  const auto fairlead_at = [&](double span) {
+    return Vector3(oc4_anchor.x() - span * towards.x(), oc4_anchor.y() - span * towards.y(), oc4_anchor.z() + height);
+  };
+  const CatenarySolution piled = q.solve(fairlead_at(0.8 * slack_span));
+  EXPECT_EQ(piled.fairlead_h, 0.0);
+  EXPECT_NEAR(piled.fairlead_v, line.weight * hs, 1e-9 * line.weight * hs);
+  EXPECT_NEAR(piled.seabed_length, line.length - hs, 1e-9 * line.length);
+  const CatenarySolution just = q.solve(fairlead_at(slack_span * (1 + 1e-9)));
+  EXPECT_NEAR(just.fairlead_v, piled.fairlead_v, 1e-6 * piled.fairlead_v);
+  EXPECT_LT(just.fairlead_h, 1e-3 * piled.fairlead_v);
+  EXPECT_THROW(solve_catenary(line, 0.8 * slack_span, height), CatenaryError);
+}
+
+}  // namespace
+}  // namespace floatdyn
