@@ -51,9 +51,10 @@ const char* usage_text =
     "      static equilibrium in still water: platform offset and line tensions\n"
     "  check MODEL [--current U] [--set key.path=value ...] [--json]\n"
     "      mass, hydrostatics, mooring stiffness, added mass and natural-period estimates at equilibrium\n"
-    "  decay MODEL (--dof surge|sway|heave|roll|pitch|yaw | --all) [--amplitude A] [--duration S] [--json]\n"
+    "  decay MODEL (--dof surge|sway|heave|roll|pitch|yaw | --all) [--amplitude A | A1,...,A6] [--duration S]\n"
+    "        [--json]\n"
     "      free decay from the equilibrium offset by A (m or deg, default 1): natural period, damping ratio\n"
-    "  rao MODEL --periods 1.6:0.1:3.0 --height H [-o FILE.h5] [--heading DEG] [--json]\n"
+    "  rao MODEL --periods 1.6:0.1:3.0 --height H [-o FILE.h5] [--heading DEG] [--transient N] [--fit N] [--json]\n"
     "      regular-wave runs (in parallel): amplitude per unit wave amplitude and phase of motions and tensions\n"
     "  study convergence MODEL --integrators newmark,hht,ida,cvode [--dt 0.4,0.2,...] [--rtol 1e-3,...]\n"
     "        [--reference ida:1e-11] [-o study.h5]\n"
@@ -105,6 +106,13 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// Tensions print in kN at full scale and in N at model scale, so a 5 N tank line does not read 0.0 kN.
+struct ForceUnit {
+  const char* name;
+  double scale;  // N per unit
+};
+ForceUnit force_unit(double largest_force) { return largest_force >= 1e3 ? ForceUnit{"kN", 1e3} : ForceUnit{"N", 1.0}; }
+
 void print_run_summary(const ModelDescription& model, const RunSummary& s, const std::string& output) {
   std::ostringstream out;
   out << std::fixed;
@@ -128,10 +136,13 @@ void print_run_summary(const ModelDescription& model, const RunSummary& s, const
   row("heave", "[m]", 1.0);
   row("pitch", "[deg]", rad_to_deg);
   if (!s.fairlead_tension.empty()) {
-    out << "fairlead tension [kN]           min         max\n";
+    double largest = 0.0;
+    for (const auto& [name, t] : s.fairlead_tension) largest = std::max(largest, t.max);
+    const ForceUnit unit = force_unit(largest);
+    out << "fairlead tension [" << unit.name << "]" << (unit.scale > 1 ? "" : " ") << "            min         max\n";
     for (const auto& [name, t] : s.fairlead_tension)
-      out << "  " << std::left << std::setw(13) << name << std::right << std::setprecision(1) << std::setw(17)
-          << t.min / 1e3 << std::setw(12) << t.max / 1e3 << "\n";
+      out << "  " << std::left << std::setw(13) << name << std::right << std::setprecision(unit.scale > 1 ? 1 : 4)
+          << std::setw(17) << t.min / unit.scale << std::setw(12) << t.max / unit.scale << "\n";
   }
   const SolverStatistics& st = s.statistics;
   out << std::setprecision(2) << "wall time " << s.wall_time << " s ("
@@ -206,11 +217,15 @@ int command_statics(Arguments& args) {
   out << std::setprecision(4) << "platform offset: surge " << q[0] << " m, sway " << q[1] << " m, heave " << q[2]
       << " m, roll " << q[3] * rad_to_deg << " deg, pitch " << q[4] * rad_to_deg << " deg, yaw "
       << q[5] * rad_to_deg << " deg\n";
-  if (!lines.empty()) out << "line           fairlead [kN]   anchor [kN]   on seabed [m]\n";
+  double largest = 0.0;
+  for (const LineOutput& l : lines) largest = std::max(largest, l.fairlead_tension);
+  const ForceUnit unit = force_unit(largest);
+  const std::string kn = unit.scale > 1 ? "[kN]" : "[N] ";
+  if (!lines.empty()) out << "line           fairlead " << kn << "   anchor " << kn << "   on seabed [m]\n";
   for (const LineOutput& l : lines)
-    out << "  " << std::left << std::setw(12) << l.name << std::right << std::setprecision(1) << std::setw(15)
-        << l.fairlead_tension / 1e3 << std::setw(14) << l.anchor_tension / 1e3 << std::setw(16) << l.seabed_length
-        << "\n";
+    out << "  " << std::left << std::setw(12) << l.name << std::right << std::setprecision(unit.scale > 1 ? 1 : 4)
+        << std::setw(15) << l.fairlead_tension / unit.scale << std::setw(14) << l.anchor_tension / unit.scale
+        << std::setprecision(1) << std::setw(16) << l.seabed_length << "\n";
   std::cout << out.str();
   return exit_ok;
 }
@@ -280,9 +295,11 @@ int command_check(Arguments& args) {
     out << "equivalent drag (MODEL Eq. 9-11) in a current of " << drag.current << " m/s: S = " << drag.projected_area
         << " m^2, C_d^D = " << drag.platform_cd << ", F_D,lines = " << drag.line_force << " N, C_D^Mooring = "
         << drag.mooring_cd << ", C_d^Q = " << drag.quasi_static_cd << "\n";
-  for (const LineCheck& l : c.lines)
-    out << "line " << l.name << ": fairlead " << l.fairlead_tension / 1e3 << " kN, anchor " << l.anchor_tension / 1e3
-        << " kN, " << l.seabed_length << " m on the seabed\n";
+  for (const LineCheck& l : c.lines) {
+    const ForceUnit unit = force_unit(l.fairlead_tension);
+    out << "line " << l.name << ": fairlead " << l.fairlead_tension / unit.scale << " " << unit.name << ", anchor "
+        << l.anchor_tension / unit.scale << " " << unit.name << ", " << l.seabed_length << " m on the seabed\n";
+  }
   std::cout << out.str();
   return exit_ok;
 }
@@ -293,11 +310,27 @@ int dof_index(const std::string& name) {
   throw InputError("command line", "--dof", "expected surge, sway, heave, roll, pitch or yaw, got \"" + name + "\"");
 }
 
+std::vector<double> parse_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(x > 0.0))
+      throw InputError("command line", option, "expected a comma list of positive numbers, got \"" + text + "\"");
+    out.push_back(x);
+  }
+  return out;
+}
+
 int command_decay(Arguments& args) {
   const std::vector<std::string> sets = args.repeated("--set");
   const bool all = args.flag("--all");
   const std::string dof = args.option("--dof", "");
-  const double amplitude = args.has("--amplitude") ? args.positive("--amplitude", "initial offset, m or deg") : 1.0;
+  // One amplitude for every DOF, or six (surge, sway, heave in m; roll, pitch, yaw in deg).
+  const std::vector<double> amplitudes = parse_list(args.option("--amplitude", "1"), "--amplitude");
+  if (amplitudes.size() != 1 && amplitudes.size() != 6)
+    throw InputError("command line", "--amplitude", "expected one amplitude or six (m, m, m, deg, deg, deg)");
   const double duration = args.has("--duration") ? args.positive("--duration", "simulated time, s") : 0.0;
   const bool json = args.flag("--json");
   const std::string model_path = args.positional("MODEL");
@@ -307,6 +340,7 @@ int command_decay(Arguments& args) {
   std::vector<DecayRequest> requests;
   for (int i = 0; i < body_dofs; ++i) {
     if (!all && i != dof_index(dof)) continue;
+    const double amplitude = amplitudes[amplitudes.size() == 6 ? static_cast<size_t>(i) : 0];
     requests.push_back({i, i < 3 ? amplitude : amplitude / rad_to_deg, duration});
   }
   const std::vector<DecayResult> results = run_decays(model, requests);
@@ -402,6 +436,8 @@ int command_rao(Arguments& args) {
   const std::vector<double> periods = parse_periods(args.option("--periods", ""));
   settings.height = args.positive("--height", "wave height, m");
   settings.heading = args.has("--heading") ? args.number("--heading", "wave heading, deg") / rad_to_deg : 0.0;
+  if (args.has("--transient")) settings.transient_periods = static_cast<int>(args.positive("--transient", "periods discarded after the ramp"));
+  if (args.has("--fit")) settings.fit_periods = static_cast<int>(args.positive("--fit", "periods fitted"));
   const std::string output = args.option("-o", "");
   const bool json = args.flag("--json");
   const std::string model_path = args.positional("MODEL");
@@ -443,18 +479,6 @@ int command_rao(Arguments& args) {
   return exit_ok;
 }
 
-std::vector<double> parse_list(const std::string& text, const std::string& option) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(x > 0.0))
-      throw InputError("command line", option, "expected a comma list of positive numbers, got \"" + text + "\"");
-    out.push_back(x);
-  }
-  return out;
-}
 
 const std::vector<std::string> study_integrators = {"newmark", "hht", "ida", "cvode"};
 
