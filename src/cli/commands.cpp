@@ -40,6 +40,7 @@ constexpr int exit_ok = 0;
 constexpr int exit_failure = 1;
 constexpr int exit_bad_input = 2;
 constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+const char* const dof_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 const char* usage_text =
     "usage: floatdyn <command> [options]\n"
@@ -253,6 +254,17 @@ int command_check(Arguments& args) {
     w.key("mooring_stiffness_diagonal").array(diagonal(c.mooring_stiffness));
     w.key("total_stiffness_diagonal").array(diagonal(c.total_stiffness));
     w.key("natural_periods").array(std::vector<double>(c.natural_periods.data(), c.natural_periods.data() + 6));
+    w.key("coupled_modes").begin_array();
+    for (const CoupledMode& m : c.coupled_modes)
+      w.begin_object()
+          .key("period")
+          .number(m.period)
+          .key("dominant_dof")
+          .string(dof_names[m.dominant_dof])
+          .key("shape")
+          .array(std::vector<double>(m.shape.data(), m.shape.data() + 6))
+          .end_object();
+    w.end_array();
     w.key("radiation_damping").array(std::vector<double>(c.radiation_damping.data(), c.radiation_damping.data() + 6));
     w.key("rayleigh_damping_diagonal").array(diagonal(c.rayleigh_damping));
     if (current > 0.0) {
@@ -282,6 +294,13 @@ int command_check(Arguments& args) {
         << c.natural_periods[i] << "\n";
   out << "(K in N/m for surge, sway, heave and N m/rad for roll, pitch, yaw; T = 2 pi sqrt((M + A)_ii / K_ii), "
          "uncoupled)\n";
+  out << "coupled rigid-body modes of K phi = w^2 (M + A) phi (shape: m and rad per unit of the dominant DOF):\n";
+  for (const CoupledMode& m : c.coupled_modes) {
+    out << "  " << std::left << std::setw(7) << names[m.dominant_dof] << std::right << std::setw(11) << m.period
+        << " s  shape";
+    for (int i = 0; i < 6; ++i) out << std::setw(12) << m.shape[i] + 0.0;
+    out << "\n";
+  }
   for (int i = 0; i < 6; ++i)
     if (c.radiation_damping[i] != 0.0)
       out << "radiation damping " << names[i] << ": " << c.radiation_damping[i] << (i < 3 ? " kg/s" : " N m s/rad")

@@ -1,7 +1,10 @@
 #include "src/system/model_check.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <numbers>
+
+#include <Eigen/Eigenvalues>
 
 #include "src/system/line_outputs.hpp"
 #include "src/system/linearisation.hpp"
@@ -22,6 +25,27 @@ Matrix6 load_stiffness(const BodyLoad& load, const Vector6& q) {
   Matrix6 K;
   for (int i = 0; i < 6; ++i) K.row(i) = -Q[i].d.transpose();
   return K;
+}
+
+// Eigenmodes of (M + A)^-1 K (K is not exactly symmetric: the mooring and hydrostatic moments of a displaced
+// body are not), real parts, sorted by dominant DOF.
+std::vector<CoupledMode> coupled_modes(const Matrix6& M, const Matrix6& K) {
+  Eigen::EigenSolver<Matrix6> solver(M.inverse() * K);
+  std::vector<CoupledMode> modes;
+  for (int k = 0; k < 6; ++k) {
+    CoupledMode m;
+    const double w2 = solver.eigenvalues()[k].real();
+    m.period = w2 > 0.0 ? 2.0 * std::numbers::pi / std::sqrt(w2) : 0.0;
+    const Vector6 phi = solver.eigenvectors().col(k).real();
+    Vector6 energy;
+    for (int i = 0; i < 6; ++i) energy[i] = phi[i] * M(i, i) * phi[i];
+    energy.maxCoeff(&m.dominant_dof);
+    m.shape = phi / phi[m.dominant_dof];
+    modes.push_back(m);
+  }
+  std::stable_sort(modes.begin(), modes.end(),
+                   [](const CoupledMode& a, const CoupledMode& b) { return a.dominant_dof < b.dominant_dof; });
+  return modes;
 }
 
 }  // namespace
@@ -52,6 +76,7 @@ ModelCheck check_model(const ModelDescription& model) {
     const double K = c.total_stiffness(i, i);
     c.natural_periods[i] = K > 0.0 ? 2.0 * std::numbers::pi * std::sqrt(c.mass_matrix(i, i) / K) : 0.0;
   }
+  c.coupled_modes = coupled_modes(c.mass_matrix, c.total_stiffness);
   c.radiation_damping = model.hydro.radiation.damping;
   c.radiation_source = model.hydro.radiation.source;
   c.rayleigh_damping = rayleigh_damping_matrix(model, state);

@@ -1,6 +1,7 @@
 // What `floatdyn check` reports about a model at its static equilibrium in still water: mass properties,
 // displaced volume and hydrostatic stiffness, the linearised mooring stiffness, the rigid-body mass with
-// Morison added mass, and the uncoupled natural periods T_i = 2 pi sqrt((M + A)_ii / K_ii).
+// Morison added mass, the uncoupled natural periods T_i = 2 pi sqrt((M + A)_ii / K_ii) and the coupled rigid-body
+// modes of K phi = w^2 (M + A) phi.
 #pragma once
 
 #include <string>
@@ -18,6 +19,13 @@ struct LineCheck {
   double seabed_length = 0.0;     // m
 };
 
+// One undamped rigid-body mode of K phi = w^2 (M + A) phi at equilibrium.
+struct CoupledMode {
+  double period = 0.0;     // s, 2 pi / w (0 if w^2 <= 0: statically unstable)
+  int dominant_dof = 0;    // the DOF with the largest share of the mode's kinetic energy phi_i (M + A)_ii phi_i
+  Vector6 shape = Vector6::Zero();  // phi, scaled so that its dominant component is 1
+};
+
 struct ModelCheck {
   double mass = 0.0;                          // kg, all rigid masses
   Vector3 centre_of_gravity = Vector3::Zero(); // m
@@ -30,6 +38,7 @@ struct ModelCheck {
   Matrix6 mooring_stiffness = Matrix6::Zero();      // -dQ_mooring/dq
   Matrix6 total_stiffness = Matrix6::Zero();        // dR/dq
   Vector6 natural_periods = Vector6::Zero();        // s, uncoupled estimates (0 where K_ii <= 0)
+  std::vector<CoupledMode> coupled_modes;           // six, in the order of their dominant DOF
   Vector6 radiation_damping = Vector6::Zero();      // kg/s, N m s/rad (hydro.radiation_damping)
   std::vector<std::string> radiation_source;        // "given", "band average of <file>", or empty
   Matrix6 rayleigh_damping = Matrix6::Zero();       // hydro.rayleigh_damping at equilibrium

@@ -31,7 +31,7 @@ platform:
       rB: [0.57736, 0, 0.24]
       stations: [0, 6, 6, 32]
       d: [0.48, 0.48, 0.24, 0.24]
-      Ca: 1.0
+      Ca: [0.174, 0.174, 1.0, 1.0]   # heave plate: oblate-spheroid value, see oc4-semi.yaml
       Cd: [0.68, 0.68, 0.61, 0.61]
       CaEnd: [1.2732395, 0, 0, 0]
       CdEnd: [9.6, 0, 0, 0]

@@ -25,8 +25,8 @@ platform:
       cog: [0, 0, -13.46]
       inertia: [6.827e9, 6.827e9, 1.226e10]
   members:
-    # Ca = 1 transversely on every member (the usual Morison value for a circular cylinder; [HD] uses
-    # potential flow for added mass instead). Cd from [HD].
+    # Ca = 1 transversely on every slender member (the 2-D value for a circular cylinder; [HD] uses potential
+    # flow for added mass instead), except the heave plates (base columns), see there. Cd from [HD].
     - name: main_column     # D 6.5 m, z -20 to +10 [R14]
       rA: [0, 0, -20]
       rB: [0, 0, 10]
@@ -40,7 +40,13 @@ platform:
       rB: [28.868, 0, 12]
       stations: [0, 6, 6, 32]
       d: [24, 24, 12, 12]
-      Ca: 1.0
+      # Transverse Ca 0.174 on the base column (heave plate, 6 m tall, 24 m across): the 2-D value 1 holds for
+      # long cylinders, not for this squat disk. 0.174 is the closed-form potential-flow coefficient of an oblate
+      # spheroid of the same aspect ratio (c/a = 6/24) moving edgewise, k = alpha0 / (2 - alpha0) with alpha0 =
+      # a b c int_0^inf dl / ((a^2 + l) Delta(l)) (Lamb, Hydrodynamics, 1932, §373), applied to the column's own
+      # volume. With Ca = 1 there the surge period was 125.5 s against the reference 107 s [R14] (the base
+      # columns alone then add 8.3e6 kg of surge added mass); with 0.174 it is 109.8 s (docs/validation.md).
+      Ca: [0.174, 0.174, 1.0, 1.0]
       Cd: [0.68, 0.68, 0.61, 0.61]
       # Axial added mass of the heave plate: the thin-disk value rho D^3 / 3 (MODEL §7), i.e. CaEnd = 4/pi on the
       # hemisphere-volume convention of the bottom face; the top annulus carries none (the disk value is for the
