@@ -65,13 +65,23 @@ DecayAnalysis analyse_decay(const std::vector<double>& t, const std::vector<doub
     saa += A * A;
     saz += A * z;
   }
+  // Both coefficients are physical only when non-negative (a damper and a drag): when the unconstrained
+  // solution has one negative, the best fit with that one held at zero is taken (the two-parameter
+  // non-negative least squares). Few cycles, or damping that is neither linear nor quadratic, can do it.
   const double m = static_cast<double>(n - 1);
   const double det = m * saa - sa * sa;
+  out.linear_damping_ratio = sz / m;
+  out.quadratic_coefficient = 0.0;
   if (n >= 3 && std::abs(det) > 1e-300) {
-    out.quadratic_coefficient = (m * saz - sa * sz) / det;
-    out.linear_damping_ratio = (sz - out.quadratic_coefficient * sa) / m;
-  } else {
-    out.linear_damping_ratio = sz / m;
+    const double c2 = (m * saz - sa * sz) / det;
+    const double z1 = (sz - c2 * sa) / m;
+    if (c2 >= 0.0 && z1 >= 0.0) {
+      out.quadratic_coefficient = c2;
+      out.linear_damping_ratio = z1;
+    } else if (z1 < 0.0 && saz > 0.0) {
+      out.quadratic_coefficient = saz / saa;
+      out.linear_damping_ratio = 0.0;
+    }
   }
   return out;
 }

@@ -8,7 +8,7 @@
 //   - the linear-plus-quadratic fit: with linear damping ratio zeta_1 and quadratic drag, the equivalent
 //     damping ratio of a cycle grows linearly with its amplitude, zeta_i = zeta_1 + c_2 A_i, A_i = (x_i + x_{i+1})/2
 //     (for F_d = b_2 |x'| x', c_2 = 4 b_2 / (3 pi m) in units of 1/length; Faltinsen 1990 / the usual "p-q"
-//     decay analysis): least squares over all peaks.
+//     decay analysis): least squares over all peaks, with both coefficients kept non-negative.
 #pragma once
 
 #include <vector>

@@ -216,11 +216,19 @@ Eigen::VectorXd CoupledSystem::initial_state(const Vector6& q_body) {
   return q;
 }
 
-Eigen::VectorXd CoupledSystem::solve_equilibrium(const Vector6& q_body) {
+Eigen::VectorXd CoupledSystem::solve_equilibrium(const Vector6& q_body) { return equilibrium_from(q_body, 0); }
+
+Eigen::VectorXd CoupledSystem::solve_lines_equilibrium(const Vector6& q_body) {
+  return equilibrium_from(q_body, body_dofs);
+}
+
+Eigen::VectorXd CoupledSystem::equilibrium_from(const Vector6& q_body, int held_leading) {
   Eigen::VectorXd q = initial_state(q_body);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(size_);
+  StaticSettings settings;
+  settings.held_leading = held_leading;
   for (int update = 0; update < max_contact_updates; ++update) {
-    q = solve_static_equilibrium(*this, q).q;
+    q = solve_static_equilibrium(*this, q, settings).q;
     if (lines_.count() == 0) return q;
     evaluate_lines(0.0, q, zero, zero);
     bool changed = false;

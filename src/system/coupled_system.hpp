@@ -68,9 +68,13 @@ class CoupledSystem : public SecondOrderProblem {
   // Static equilibrium from initial_state(q_body) (Newton with the exact Jacobian, repeated while a constraint
   // contact set changes). Throws std::runtime_error if it fails.
   Eigen::VectorXd solve_equilibrium(const Vector6& q_body);
+  // The lines' static equilibrium with the platform held at q_body (as a model held at its offset before a
+  // free-decay release): the lines settle to the offset fairleads instead of being stretched by it.
+  Eigen::VectorXd solve_lines_equilibrium(const Vector6& q_body);
 
  private:
   Status fail(const std::exception& e);
+  Eigen::VectorXd equilibrium_from(const Vector6& q_body, int held_leading);
   Status evaluate_all_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                             bool jacobian, double c_q, double c_v, double c_a);
 

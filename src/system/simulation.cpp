@@ -177,6 +177,10 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
   if (sim.start_from_equilibrium) q0 = still.system->solve_equilibrium(Vector6::Zero());
   const Eigen::VectorXd equilibrium = q0;
   q0.head<6>() += sim.initial_offset;
+  // A platform released from an offset (free decay) starts with its dynamic lines settled to the offset
+  // fairleads, as a tank model held at its offset; otherwise the first elements would carry the whole offset.
+  if (sim.start_from_equilibrium && !sim.initial_offset.isZero() && still.system->lines().count() > 0)
+    q0 = still.system->solve_lines_equilibrium(q0.head<6>());
   Eigen::VectorXd v0 = Eigen::VectorXd::Zero(q0.size());
   v0.head<6>() = sim.initial_velocity;
   summary.start_position = q0.head<6>();

@@ -15,12 +15,21 @@ struct Evaluation {
   bool ok = false;
 };
 
-Evaluation evaluate(SecondOrderProblem& p, double t, const Eigen::VectorXd& q) {
+// R(t, q, 0, 0), with the rows of held coordinates set to zero (they are satisfied by construction).
+Evaluation evaluate(SecondOrderProblem& p, double t, const Eigen::VectorXd& q, int held) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
   Evaluation e;
   e.r.resize(q.size());
   e.ok = p.residual(t, q, zero, zero, e.r) == Status::ok && e.r.allFinite();
+  e.r.head(held).setZero();
   return e;
+}
+
+// Rows of held coordinates become identity rows, so Newton leaves those coordinates where they are.
+void hold_rows(SparseMatrix& J, int held) {
+  for (Eigen::Index k = 0; k < J.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(J, k); it; ++it)
+      if (it.row() < held) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
 }
 
 [[noreturn]] void fail(SecondOrderProblem& p, const std::string& why, int iterations, const Eigen::VectorXd& r) {
@@ -46,7 +55,8 @@ StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::
   KluSolver solver(problem.pattern());
   SparseMatrix J = problem.pattern().make_matrix();
 
-  Evaluation current = evaluate(problem, settings.time, result.q);
+  const int held = settings.held_leading;
+  Evaluation current = evaluate(problem, settings.time, result.q, held);
   if (!current.ok) fail(problem, "the residual cannot be evaluated at the initial guess", 0, current.r);
   // Row scales from the first Jacobian's diagonal keep force and moment rows comparable in the line search.
   Eigen::VectorXd row_scale = Eigen::VectorXd::Ones(n);
@@ -54,6 +64,7 @@ StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::
     std::fill(J.valuePtr(), J.valuePtr() + J.nonZeros(), 0.0);
     if (problem.jacobian(settings.time, result.q, zero, zero, 1.0, 0.0, 0.0, J) != Status::ok)
       fail(problem, "the Jacobian cannot be evaluated", it, current.r);
+    hold_rows(J, held);
     if (it == 1)
       for (Eigen::Index i = 0; i < n; ++i) row_scale[i] = 1.0 / std::max(std::abs(J.coeff(i, i)), 1e-300);
     try {
@@ -72,7 +83,7 @@ StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::
     double lambda = 1.0;
     Evaluation trial;
     for (int k = 0; k < 30; ++k, lambda *= 0.5) {
-      trial = evaluate(problem, settings.time, result.q + lambda * step);
+      trial = evaluate(problem, settings.time, result.q + lambda * step, held);
       if (trial.ok && trial.r.cwiseProduct(row_scale).norm() <= (1.0 - 1e-4 * lambda) * norm0) break;
     }
     if (!trial.ok) fail(problem, "the line search left the model's domain", it, current.r);

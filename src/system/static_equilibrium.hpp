@@ -1,6 +1,7 @@
 // Static equilibrium of a SecondOrderProblem: R(t, q, 0, 0) = 0 solved for q by Newton-Raphson with the
 // problem's exact Jacobian dR/dq (c_q = 1, c_v = c_a = 0), a sparse LU (KLU) and a backtracking line search
-// on the residual norm scaled by the row scales (so forces and moments are compared fairly).
+// on the residual norm scaled by the row scales (so forces and moments are compared fairly). Leading
+// coordinates can be held fixed (the equilibrium of the rest with them prescribed).
 #pragma once
 
 #include <string>
@@ -16,6 +17,8 @@ struct StaticSettings {
   double tolerance = 1e-10;       // |dq_i| <= tol (1 + |q_i|)
   int max_iterations = 100;
   double max_step = 10.0;         // largest change of any coordinate in one iteration (m or rad scaled)
+  int held_leading = 0;           // the first n coordinates are held where q_guess puts them (their rows are
+                                  // replaced by q_i = q_guess_i): e.g. the platform, to settle only the lines
 };
 
 struct StaticResult {

@@ -58,6 +58,32 @@ TEST(DecayAnalysis, LinearPlusQuadraticDamping) {
   EXPECT_GT(d.damping_ratio, z1);  // the first, large cycles feel the quadratic drag
 }
 
+// Cubic damping x'' + b x'^3 + w^2 x = 0: the equivalent ratio grows like A^2, so a straight line through
+// (A_i, zeta_i) crosses zero at a negative intercept; the fit keeps zeta_1 >= 0 and puts it all in the
+// quadratic term (the best non-negative fit).
+TEST(DecayAnalysis, LinearPlusQuadraticFitStaysNonNegative) {
+  const double w = 2 * pi / 5.0, b = 2.0;
+  std::vector<double> t, x;
+  double q = 1.0, v = 0.0;
+  const double h = 1e-3;
+  const auto acc = [&](double qq, double vv) { return -b * vv * vv * vv - w * w * qq; };
+  for (int i = 0; i <= 60000; ++i) {
+    if (i % 10 == 0) {
+      t.push_back(i * h);
+      x.push_back(q);
+    }
+    const double k1q = v, k1v = acc(q, v);
+    const double k2q = v + h / 2 * k1v, k2v = acc(q + h / 2 * k1q, v + h / 2 * k1v);
+    const double k3q = v + h / 2 * k2v, k3v = acc(q + h / 2 * k2q, v + h / 2 * k2v);
+    const double k4q = v + h * k3v, k4v = acc(q + h * k3q, v + h * k3v);
+    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  const DecayAnalysis d = analyse_decay(t, x, 0.0);
+  EXPECT_EQ(d.linear_damping_ratio, 0.0);
+  EXPECT_GT(d.quadratic_coefficient, 0.0);
+}
+
 TEST(DecayAnalysis, RejectsRecordsWithoutCycles) {
   std::vector<double> t, x;
   for (int i = 0; i < 100; ++i) {

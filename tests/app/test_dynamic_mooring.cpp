@@ -10,6 +10,7 @@
 #include "src/system/line_outputs.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/rao_study.hpp"
+#include "src/system/simulation.hpp"
 #include "tests/support/finite_difference.hpp"
 
 namespace floatdyn {
@@ -76,6 +77,42 @@ TEST(DynamicMooring, StaticEquilibriumAgreesWithTheQuasiStaticModel) {
   for (size_t i = 0; i < la.size(); ++i) {
     EXPECT_NEAR(lb[i].fairlead_tension / la[i].fairlead_tension, 1.0, 1e-2) << la[i].name;
     EXPECT_NEAR(lb[i].anchor_tension / la[i].anchor_tension, 1.0, 1e-2) << la[i].name;
+  }
+}
+
+// A free decay from an offset: the dynamic lines settle to the offset fairleads with the platform held there,
+// so they start with the catenary tensions of the offset pose (the quasi-static model's, independently), not
+// with the whole offset as stretch in their first elements; and the released run does not whip them.
+TEST(DynamicMooring, DecayStartsWithTheLinesSettledAtTheOffset) {
+  const std::string still = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi.yaml";
+  const auto still_model = [&](const std::vector<std::string>& sets) {
+    YamlReader reader = YamlReader::from_file(still);
+    for (const std::string& s : sets) reader.set(s);
+    return read_model(reader);
+  };
+  BuiltModel qs = build_model(still_model({}), SeaCondition::still_water);
+  BuiltModel dyn = build_model(still_model(dynamic(50)), SeaCondition::still_water);
+  Vector6 offset = dyn.system->solve_equilibrium(Vector6::Zero()).head<6>();
+  offset[0] += 10.0;  // m of surge
+  const Eigen::VectorXd b = dyn.system->solve_lines_equilibrium(offset);
+  EXPECT_EQ(b.head<6>(), offset);
+  Eigen::VectorXd a = qs.system->initial_state(offset);
+  const std::vector<LineOutput> la = line_outputs(qs, 0.0, a, Eigen::VectorXd::Zero(a.size()), Eigen::VectorXd::Zero(a.size()));
+  const std::vector<LineOutput> lb = line_outputs(dyn, 0.0, b, Eigen::VectorXd::Zero(b.size()), Eigen::VectorXd::Zero(b.size()));
+  ASSERT_EQ(la.size(), lb.size());
+  for (size_t i = 0; i < la.size(); ++i)
+    EXPECT_NEAR(lb[i].fairlead_tension / la[i].fairlead_tension, 1.0, 1e-2) << la[i].name;
+
+  // Released: over the first 0.25 s (the platform moves by millimetres) the tensions stay at the settled
+  // values. (Before the lines were settled, a 10 m offset was all in the first elements: tens of MN.)
+  std::vector<std::string> sets = dynamic(50);
+  sets.insert(sets.end(), {"simulation.duration=0.25", "simulation.dt=0.05", "simulation.output_dt=0.05",
+                           "simulation.initial={from_equilibrium: true, offset: [10, 0, 0, 0, 0, 0]}"});
+  const RunSummary run = run_simulation(still_model(sets), RunOptions{});
+  for (const LineOutput& l : lb) {
+    const SignalSummary& t = run.fairlead_tension.at(l.name);
+    EXPECT_NEAR(t.max / l.fairlead_tension, 1.0, 1e-2) << l.name;
+    EXPECT_NEAR(t.min / l.fairlead_tension, 1.0, 1e-2) << l.name;
   }
 }
 

@@ -5,10 +5,10 @@
 # Run: floatdyn decay case2-2-radiation.yaml --dof sway --amplitude 0.1
 #      floatdyn decay case2-2-radiation.yaml --dof sway --amplitude 0.1 --set hydro.radiation_damping.sway=0
 #      floatdyn run case2-2-radiation.yaml   (the time series of Fig. 7, 0-40 s; the run goes to 60 s)
-# Extends case2-decay.yaml (itself mirai-1to50.yaml with the quasi-static mooring, physical EA and C_d^Q,
+# Extends case2-decay-quasi-static.yaml (itself mirai-1to50.yaml with the quasi-static mooring, physical EA and C_d^Q,
 # see there) rather than mirai-1to50.yaml directly, so that only the radiation damping and the sway release
 # differ here instead of repeating the whole members list.
-extends: case2-decay.yaml
+extends: case2-decay-quasi-static.yaml
 name: MIRAI 1/50 tank model, case 2.2 (free sway decay, quasi-static mooring, radiation damping)
 hydro:
   radiation_damping:

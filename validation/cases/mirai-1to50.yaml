@@ -1,7 +1,7 @@
 # The paper's tank model: 1/50 Froude-scale model of the 2 MW Fukushima MIRAI semi-submersible FOWT
 # (Zhang & Ishihara, "Prediction of dynamic response of semi-submersible floating offshore wind turbine using
 # Morison based theory", MODEL.md §5), still water. Base deck of the paper's cases (Table 3): case1-statics,
-# case2-decay, case2-2-radiation, case3-regular, case4-jonswap extend it.
+# case2-decay (and case2-decay-quasi-static), case2-2-radiation, case3-regular, case4-jonswap extend it.
 #
 # Sources:
 #   [ZI]  the paper: tank and water (§3.2), Fig. 2 dimensions (mm), Table 2 (chain), Table 4 (coefficients),
@@ -155,7 +155,7 @@ mooring:
       #   the no-compression zone with zero stiffness and the first Jacobian is singular ("no pivot in column
       #   706", a touchdown node). The limit is EA < 24 H^3 / (l^2 w^2), about 2e4 N here. At 1e4 N the line
       #   stretches 0.05 % (4 mm) at its 5 N pretension: surge mooring stiffness 47.0 N/m against 51.1 N/m
-      #   for the inextensible chain (floatdyn check, dynamic vs case2-decay.yaml). Restore 7.65e5 when fixed.
+      #   for the inextensible chain (floatdyn check, dynamic vs case2-decay-quasi-static.yaml). Restore 7.65e5 when fixed.
       EA: 1.0e4
       # assumed: seabed friction 0.5: the paper names chain-seabed friction as a source of yaw damping but
       #   gives no coefficient; 0.5 is below DNV's 0.7 (axial) / 1.0 (lateral) for chain on soil, since the
