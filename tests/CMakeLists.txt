@@ -23,3 +23,6 @@ endforeach()
 add_test(NAME notebook_convergence
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/convergence_notebook.sh $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
 set_tests_properties(notebook_convergence PROPERTIES TIMEOUT 600)
+add_test(NAME notebook_paper_cases
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/paper_cases_notebook.sh $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
+set_tests_properties(notebook_paper_cases PROPERTIES TIMEOUT 900)
