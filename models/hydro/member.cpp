@@ -23,6 +23,8 @@ std::string check_sizes(const Member& m) {
   if (!same(m.added_mass)) return "Ca: expected one value per station";
   if (!same(m.drag)) return "Cd: expected one value per station";
   if (!same(m.end_added_mass)) return "CaEnd: expected one value per station";
+  if (!m.end_rotational_added_mass.empty() && !same(m.end_rotational_added_mass))
+    return "CaEndRot: expected one value per station";
   if (!same(m.end_drag)) return "CdEnd: expected one value per station";
   return {};
 }
@@ -68,6 +70,8 @@ std::string validate(const Member& m) {
     if (!(m.added_mass[i] >= 0.0)) return "Ca" + at + ": expected a non-negative coefficient";
     if (!(m.drag[i] >= 0.0)) return "Cd" + at + ": expected a non-negative coefficient";
     if (!(m.end_added_mass[i] >= 0.0)) return "CaEnd" + at + ": expected a non-negative coefficient";
+    if (!m.end_rotational_added_mass.empty() && !(m.end_rotational_added_mass[i] >= 0.0))
+      return "CaEndRot" + at + ": expected a non-negative coefficient";
     if (!(m.end_drag[i] >= 0.0)) return "CdEnd" + at + ": expected a non-negative coefficient";
   }
   if (!(m.max_strip_length > 0.0)) return "dlsMax: expected a positive strip length (m)";
@@ -104,21 +108,28 @@ MemberDiscretisation discretise(const Member& m, int member_index) {
   const double scale = length / (m.stations.back() - s_first);
   const auto at = [&](double s) -> Vector3 { return m.end_a + axis * s; };
 
-  const auto add_face = [&](double s, double d_before, double d_after, double ca_end, double cd_end) {
+  const auto add_face = [&](double s, double d_before, double d_after, double ca_end, double cd_end,
+                            double ca_rot) {
     const double area = pi / 4.0 * std::abs(d_before * d_before - d_after * d_after);
     if (area <= 0.0) return;
     const double added_volume = ca_end * pi / 12.0 * std::abs(std::pow(d_before, 3) - std::pow(d_after, 3));
-    out.faces.push_back({at(s), axis, area, added_volume, cd_end * area, member_index});
+    Face face{at(s), axis, area, added_volume, cd_end * area, member_index};
+    face.added_inertia_volume = ca_rot * pi / 360.0 * std::abs(std::pow(d_before, 5) - std::pow(d_after, 5));
+    face.outer_diameter = std::max(d_before, d_after);
+    out.faces.push_back(face);
+  };
+  const auto ca_rot = [&](size_t i) {
+    return m.end_rotational_added_mass.empty() ? 0.0 : m.end_rotational_added_mass[i];
   };
 
   const size_t n = m.stations.size();
-  add_face(0.0, 0.0, m.diameters.front(), m.end_added_mass.front(), m.end_drag.front());
+  add_face(0.0, 0.0, m.diameters.front(), m.end_added_mass.front(), m.end_drag.front(), ca_rot(0));
   for (size_t i = 0; i + 1 < n; ++i) {
     const double s0 = (m.stations[i] - s_first) * scale;
     const double s1 = (m.stations[i + 1] - s_first) * scale;
     if (s1 <= s0) {  // a step: both stations at one position
       add_face(s0, m.diameters[i], m.diameters[i + 1], std::max(m.end_added_mass[i], m.end_added_mass[i + 1]),
-               std::max(m.end_drag[i], m.end_drag[i + 1]));
+               std::max(m.end_drag[i], m.end_drag[i + 1]), std::max(ca_rot(i), ca_rot(i + 1)));
       continue;
     }
     const int count = std::max(1, static_cast<int>(std::ceil((s1 - s0) / m.max_strip_length - 1e-9)));
@@ -141,7 +152,7 @@ MemberDiscretisation discretise(const Member& m, int member_index) {
       out.strips.push_back(strip);
     }
   }
-  add_face(length, m.diameters.back(), 0.0, m.end_added_mass.back(), m.end_drag.back());
+  add_face(length, m.diameters.back(), 0.0, m.end_added_mass.back(), m.end_drag.back(), ca_rot(n - 1));
   if (m.heave_plate) apply_heave_plate(m, scale, out);
   return out;
 }

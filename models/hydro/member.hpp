@@ -37,6 +37,10 @@ struct Member {
   std::vector<double> drag;             // Cd, transverse, at each station
   std::vector<double> end_added_mass;   // CaEnd, axial, at each station (used where the area changes)
   std::vector<double> end_drag;         // CdEnd, axial, at each station (used where the area changes)
+  // CaEndRot, at each station: the faces' added moment of inertia about their diameters (a disk tilting),
+  // rho CaEndRot pi/360 |d_before^5 - d_after^5|; a thin disk's potential-flow value (16/45) rho (D/2)^5
+  // (Lamb, Hydrodynamics §373) is CaEndRot = 4/pi, the same coefficient as its CaEnd. Default 0 (strip theory).
+  std::vector<double> end_rotational_added_mass;
   double max_strip_length = 1.0;        // m
   // Dynamic pressure along the axis (the axial Froude-Krylov load, "DynPre" of the paper) on this member.
   bool axial_froude_krylov = true;
@@ -68,6 +72,9 @@ struct Face {
   double added_mass_volume;
   double drag_area;       // m^2, CdEnd times area
   int member;
+  // Added moment of inertia about the face's diameters over rho (m^5): CaEndRot pi/360 |d_before^5 - d_after^5|.
+  double added_inertia_volume = 0.0;
+  double outer_diameter = 0.0;  // m, the larger of the two diameters
 };
 
 struct MemberDiscretisation {

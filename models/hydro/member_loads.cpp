@@ -30,8 +30,8 @@ MemberLoads::Components MemberLoads::components(double t, const BodyMotion<doubl
   for (const Face& f : faces_) {
     const PointMotion<double> p = m.point(f.centre);
     if (!(p.position.z() < sea_->elevation(p.position.x(), p.position.y(), t))) continue;
-    const FaceLoad<double> load = face_load(f, p, m.direction(f.axis), t);
-    c.added_mass += m.generalized_force(p.position, load.added_mass);
+    const FaceLoad<double> load = face_load(f, p, m, t);
+    c.added_mass += m.generalized_force(p.position, load.added_mass) + m.generalized_wrench(Vector3::Zero(), load.moment);
     c.drag += m.generalized_force(p.position, load.drag);
   }
   return c;

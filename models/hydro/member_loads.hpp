@@ -66,7 +66,8 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     for (const Face& f : faces_) {
       const PointMotion<T> p = m.point(f.centre);
       if (!(value_of(p.position.z()) < value_of(sea_->elevation(p.position.x(), p.position.y(), t)))) continue;
-      Q += m.generalized_force(p.position, face_load(f, p, m.direction(f.axis), t).force());
+      const FaceLoad<T> load = face_load(f, p, m, t);
+      Q += m.generalized_wrench(load.force(), (p.position - m.position).cross(load.force()) + load.moment);
     }
     return Q;
   }
@@ -116,22 +117,46 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     return out;
   }
 
-  // Axial added mass and drag on a wetted face (N, world frame).
+  // Axial added mass and drag on a wetted face (N, world frame), and the added-inertia moment of a tilting
+  // face (N m, world frame, about the face centre).
   template <class T>
   struct FaceLoad {
     Vec3<T> added_mass;
     Vec3<T> drag;
+    Vec3<T> moment = Vec3<T>::Zero();
     Vec3<T> force() const { return added_mass + drag; }
   };
   template <class T>
-  FaceLoad<T> face_load(const Face& f, const PointMotion<T>& p, const Vec3<T>& e, double t) const {
+  FaceLoad<T> face_load(const Face& f, const PointMotion<T>& p, const BodyMotion<T>& m, double t) const {
     using std::abs;
+    const Vec3<T> e = m.direction(f.axis);
     const FlowAt<T> flow = sea_->flow(p.position, t);
     const T rho = T(sea_->rho());
     const T relative_velocity = e.dot(flow.velocity - p.velocity);
     const T relative_acceleration = e.dot(flow.acceleration - p.acceleration);
-    return {e * (rho * f.added_mass_volume * relative_acceleration),
-            e * (0.5 * rho * f.drag_area * abs(relative_velocity) * relative_velocity)};
+    FaceLoad<T> out{e * (rho * f.added_mass_volume * relative_acceleration),
+                    e * (0.5 * rho * f.drag_area * abs(relative_velocity) * relative_velocity)};
+    if (f.added_inertia_volume > 0.0) out.moment = tilting_moment(f, p, e, m.alpha, t);
+    return out;
+  }
+
+  // M = rho I_v (alpha_f - alpha)_perp: the added inertia resists the face's angular acceleration about its
+  // diameters relative to the fluid's. A normal fluid acceleration varying across the face as a_n0 + g . r acts
+  // like a face tilting at alpha_f = g x e; g is taken by central differences over half the outer radius
+  // (exact for a linear field; waves are long against a heave plate).
+  template <class T>
+  Vec3<T> tilting_moment(const Face& f, const PointMotion<T>& p, const Vec3<T>& e, const Vec3<T>& alpha,
+                         double t) const {
+    const Vec3<T> helper =
+        std::abs(value_of(e.x())) < 0.9 ? Vec3<T>(T(1.0), T(0.0), T(0.0)) : Vec3<T>(T(0.0), T(1.0), T(0.0));
+    const Vec3<T> u1 = e.cross(helper).normalized();
+    const Vec3<T> u2 = e.cross(u1);
+    const double h = 0.25 * f.outer_diameter;
+    const auto normal_acceleration = [&](const Vec3<T>& point) { return e.dot(sea_->flow(point, t).acceleration); };
+    const Vec3<T> g = u1 * ((normal_acceleration(p.position + u1 * h) - normal_acceleration(p.position - u1 * h)) / (2 * h)) +
+                      u2 * ((normal_acceleration(p.position + u2 * h) - normal_acceleration(p.position - u2 * h)) / (2 * h));
+    const Vec3<T> relative = g.cross(e) - alpha;
+    return T(sea_->rho() * f.added_inertia_volume) * (relative - e * e.dot(relative));
   }
 
   // Which part of a strip from a to b (world points) is below the incident surface.

@@ -139,6 +139,7 @@ std::vector<Member> read_member(const InputNode& node, bool global_axial_froude_
   m.drag = station_values(node, "Cd", n, 0.6);
   m.end_added_mass = station_values(node, "CaEnd", n, 0.0);
   m.end_drag = station_values(node, "CdEnd", n, 0.0);
+  m.end_rotational_added_mass = station_values(node, "CaEndRot", n, 0.0);
   m.max_strip_length = node.positive("dlsMax", 1.0, "maximum strip length, m");
   m.heave_plate = read_heave_plate(node);
   m.axial_froude_krylov = axial_froude_krylov(node, m, global_axial_froude_krylov);

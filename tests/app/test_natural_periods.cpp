@@ -1,7 +1,9 @@
 // Natural periods (issue 6): free-decay runs of the shipped OC4 deck against the OC4 Phase II reference
-// (MODEL §6: surge 107 s, heave 17.3 s, pitch 26.8 s), and the time-domain decay periods against the coupled
+// (MODEL §6: surge 107 s, heave 17.3 s, pitch 26.8 s), the heave plates' tilting inertia, and the time-domain decay periods against the coupled
 // rigid-body modes of `floatdyn check` (K phi = w^2 (M + A) phi), two independent routes to the same numbers.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "src/io/model_reader.hpp"
 #include "src/system/decay_study.hpp"
@@ -26,21 +28,26 @@ std::vector<DecayResult> oc4_decays() {
   return results;
 }
 
-TEST(NaturalPeriods, Oc4SurgeAndHeaveWithinFivePercentOfPhaseII) {
+TEST(NaturalPeriods, Oc4SurgeHeaveAndPitchWithinFivePercentOfPhaseII) {
   const std::vector<DecayResult> r = oc4_decays();
   EXPECT_NEAR(r[0].analysis.period / 107.0, 1.0, 0.05) << "surge " << r[0].analysis.period << " s";
   EXPECT_NEAR(r[1].analysis.period / 17.3, 1.0, 0.05) << "heave " << r[1].analysis.period << " s";
+  EXPECT_NEAR(r[2].analysis.period / 26.8, 1.0, 0.05) << "pitch " << r[2].analysis.period << " s";
 }
 
-// Pitch is 5.3 % short of 26.8 s (25.38 s): outside the issue's 5 % band. Strip theory leaves out the rotational
-// added inertia of the heave plates about their diameters ((16/45) rho a^5 each, Lamb §373: 2.7e8 kg m^2 for
-// the three, +0.8 % on the period) and their pressure moment; see docs/validation.md. This test states the
-// known gap as it is, so that a change that moves pitch either way shows up.
-TEST(NaturalPeriods, Oc4PitchIsKnownToBeFiveToSixPercentShortOfPhaseII) {
-  const std::vector<DecayResult> r = oc4_decays();
-  const double shortfall = 1.0 - r[2].analysis.period / 26.8;
-  EXPECT_GT(shortfall, 0.05) << "pitch " << r[2].analysis.period << " s: now inside the 5 % band, update the note";
-  EXPECT_LT(shortfall, 0.06) << "pitch " << r[2].analysis.period << " s";
+// The deck's CaEndRot = 4/pi on the three heave plates (D 24 m) adds Lamb's (16/45) rho (D/2)^5 each to the roll
+// and pitch inertia and nothing else.
+TEST(NaturalPeriods, Oc4HeavePlatesAddLambsTiltingInertia) {
+  YamlReader reader = YamlReader::from_file(oc4);
+  reader.set("platform.members[1].CaEndRot=[0, 0, 0, 0]");
+  const ModelCheck without = check_model(read_model(reader));
+  const ModelCheck with = check_model(oc4_model());
+  const double expected = 3 * 16.0 / 45.0 * 1025.0 * std::pow(12.0, 5);
+  Matrix6 difference = with.mass_matrix - without.mass_matrix;
+  EXPECT_NEAR(difference(3, 3), expected, 1e-6 * expected);
+  EXPECT_NEAR(difference(4, 4), expected, 1e-6 * expected);
+  difference(3, 3) = difference(4, 4) = 0.0;
+  EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-6 * expected);
 }
 
 TEST(NaturalPeriods, Oc4DecayPeriodsAreTheCoupledModePeriods) {

@@ -171,6 +171,7 @@ TEST(MemberLoads, DualJacobianMatchesFiniteDifferences) {
   plate.drag = {0.7, 0.7, 0.6, 0.6};
   plate.end_added_mass = {1.27, 0.3, 0.0, 0.0};
   plate.end_drag = {9.6, 2.0, 0.0, 0.0};
+  plate.end_rotational_added_mass = {1.27, 0.3, 0.0, 0.0};
   const Member brace = cylinder("brace", {3, 1, -16.2}, {22, 4, 9.1}, 1.6, 1.0, 0.63, 0.9);
   const Member pontoon = cylinder("pontoon", {-14, -13, -17}, {-14, 13, -17}, 1.6, 1.0, 0.63, 0.8);
   auto s = sea(200.0, 1025.0, 3.0, 9.0, true);
@@ -283,6 +284,50 @@ namespace {
 // about their shared end: over a band of heave offsets neither strip's wetted volume changed, the heave
 // stiffness vanished there, and Newmark lost its second order in pitch on OC4.) The slope of F_z against the
 // heave offset stays within 10 % of rho g A / sin(angle), the brace's waterplane area, for small waves.
+// A thin disk (D 2 m) deep in still water, tilting: CaEndRot = 4/pi on its bottom face gives Lamb's added
+// moment of inertia (16/45) rho a^5 about its diameters and none about its axis (Lamb, Hydrodynamics §373).
+TEST(MemberLoads, TiltingDiskHasLambsAddedInertia) {
+  const double rho = 1025.0, a_disk = 1.0;
+  Member disk = cylinder("disk", {0, 0, -50}, {0, 0, -49.95}, 2 * a_disk, 0.0, 0.0, 1.0);
+  const MemberLoads plain(sea(200.0, rho, 0.0, 10.0, false), {disk});
+  disk.end_rotational_added_mass = {4 / pi, 0.0};
+  const MemberLoads tilting(sea(200.0, rho, 0.0, 10.0, false), {disk});
+  Vector6 acc;
+  acc << 0, 0, 0, 0.3, -0.2, 0.5;
+  const BodyMotion<double> m = BodyMotion<double>::from_coordinates(Vector6::Zero(), Vector6::Zero(), acc);
+  const Vector6 extra = tilting.generalized_force(0.0, m) - plain.generalized_force(0.0, m);
+  const double I = 16.0 / 45.0 * rho * std::pow(a_disk, 5);
+  EXPECT_NEAR(extra[3], -I * 0.3, 1e-9 * I);
+  EXPECT_NEAR(extra[4], I * 0.2, 1e-9 * I);
+  EXPECT_NEAR(extra[5], 0.0, 1e-9 * I);
+  EXPECT_NEAR(extra.head<3>().norm(), 0.0, 1e-9 * I);
+}
+
+// A fixed horizontal heave plate (D 24 m) under a wave: the fluid's normal acceleration varies across it, which
+// the model takes by central differences over D/4; against the gradient by differences over 1 mm, the moment
+// agrees to (k D/4)^2 / 6, 1 % for T 10 s.
+TEST(MemberLoads, FixedDiskInAWaveFeelsTheAccelerationGradient) {
+  const double rho = 1025.0, D = 24.0;
+  Member disk = cylinder("plate", {0, 0, -20}, {0, 0, -19.9}, D, 0.0, 0.0, 1.0);
+  disk.end_rotational_added_mass = {4 / pi, 0.0};
+  auto s = sea(200.0, rho, 3.0, 10.0, false);
+  const MemberLoads plain(s, {cylinder("plate", {0, 0, -20}, {0, 0, -19.9}, D, 0.0, 0.0, 1.0)});
+  const MemberLoads tilting(s, {disk});
+  const double I = 16.0 / 45.0 * rho * std::pow(D / 2, 5);
+  for (double t : {1.7, 4.1, 7.3}) {
+    const Vector6 extra = tilting.generalized_force(t, at_rest()) - plain.generalized_force(t, at_rest());
+    const Vector3 c(0, 0, -20), e = Vector3::UnitZ();
+    const double h = 1e-3;
+    const auto an = [&](const Vector3& p) { return e.dot(s->flow(p, t).acceleration); };
+    const Vector3 grad((an(c + h * Vector3::UnitX()) - an(c - h * Vector3::UnitX())) / (2 * h),
+                       (an(c + h * Vector3::UnitY()) - an(c - h * Vector3::UnitY())) / (2 * h), 0.0);
+    const Vector3 expected = I * grad.cross(e);
+    EXPECT_NEAR(extra[4], expected.y(), 0.012 * expected.norm() + 1e-6) << "t " << t;
+    EXPECT_NEAR(extra[3], expected.x(), 0.012 * expected.norm() + 1e-6) << "t " << t;
+    EXPECT_GT(expected.norm(), 1e-3 * I);  // the wave does tilt the fluid under the plate
+  }
+}
+
 TEST(MemberLoads, HydrostaticStiffnessIsContinuousAcrossStripBoundaries) {
   const Member brace = cylinder("brace", {3.25, 0, -16.2}, {22.868, 0, 9.13}, 1.6, 1.0, 0.63, 1.0);
   const MemberLoads loads(sea(200.0, 1025.0, 1.0, 9.0, true), {brace});

@@ -34,6 +34,7 @@ platform:
       Ca: [0.174, 0.174, 1.0, 1.0]   # heave plate: oblate-spheroid value, see oc4-semi.yaml
       Cd: [0.68, 0.68, 0.61, 0.61]
       CaEnd: [1.2732395, 0, 0, 0]
+      CaEndRot: [1.2732395, 0, 0, 0]   # Lamb's tilting-disk added inertia, see oc4-semi.yaml
       CdEnd: [9.6, 0, 0, 0]
       dlsMax: 0.02
       heading: [60, 180, 300]

@@ -52,6 +52,10 @@ platform:
       # hemisphere-volume convention of the bottom face; the top annulus carries none (the disk value is for the
       # whole plate). Axial drag 9.6 on the bottom face, as [HD] puts it on the base-column bottom joints.
       CaEnd: [1.2732395, 0, 0, 0]
+      # The same thin disk tilting about its diameters: Lamb's added moment of inertia (16/45) rho (D/2)^5
+      # (Hydrodynamics §373), CaEndRot = 4/pi; strip theory has none (9.3e7 kg m^2 per plate, +0.8 % on the
+      # pitch period).
+      CaEndRot: [1.2732395, 0, 0, 0]
       CdEnd: [9.6, 0, 0, 0]
       dlsMax: 1.0
       heading: [60, 180, 300]
