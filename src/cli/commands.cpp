@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,12 +67,43 @@ const char* usage_text =
     "      one elastic catenary line (W: weight per unit length in water, N/m; CB: seabed friction)\n"
     "  version\n"
     "\n"
+    "\n"
+    "every command that reads a MODEL also takes, for one run without editing the file:\n"
+    "  --set key.path=value      any value of the model file (repeatable)\n"
+    "  --integrator NAME         newmark, hht, ida or cvode (simulation.integrator)\n"
+    "  --mooring MODEL           quasi-static or dynamic (mooring.model)\n"
+    "  --dynpre on|off           the axial Froude-Krylov load of slender members (hydro.axial_froude_krylov)\n"
+    "\n"
     "exit status: 0 success, 1 the computation failed, 2 bad input or usage\n";
 
 std::string joined_command_line(int argc, char** argv) {
   std::string out;
   for (int i = 0; i < argc; ++i) out += (i ? " " : "") + std::string(argv[i]);
   return out;
+}
+
+// The model overrides of the command line: every --set, and the shortcuts for the paper's comparisons
+// (--integrator, --mooring, --dynpre), which become --set values after them.
+std::vector<std::string> model_overrides(Arguments& args) {
+  std::vector<std::string> sets = args.repeated("--set");
+  const auto choice = [&](const std::string& option, const std::vector<std::string>& allowed) {
+    const bool given = args.has(option);
+    const std::string value = args.option(option, "");
+    if (!given) return value;
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError("command line", option, "expected one of " + list + ", got \"" + value + "\"");
+    }
+    return value;
+  };
+  if (const std::string v = choice("--integrator", {"newmark", "hht", "ida", "cvode"}); !v.empty())
+    sets.push_back("simulation.integrator=" + v);
+  if (const std::string v = choice("--mooring", {"quasi-static", "dynamic"}); !v.empty())
+    sets.push_back("mooring.model=" + v);
+  if (const std::string v = choice("--dynpre", {"on", "off"}); !v.empty())
+    sets.push_back(std::string("hydro.axial_froude_krylov=") + (v == "on" ? "true" : "false"));
+  return sets;
 }
 
 // Reads the model with the --set overrides; returns the description and the effective text.
@@ -157,7 +189,7 @@ void print_run_summary(const ModelDescription& model, const RunSummary& s, const
 
 int command_run(Arguments& args) {
   std::string output = args.option("-o", "");
-  const std::vector<std::string> sets = args.repeated("--set");
+  const std::vector<std::string> sets = model_overrides(args);
   const bool quiet = args.flag("--quiet");
   const std::string model_path = args.positional("MODEL");
   args.finish();
@@ -179,7 +211,7 @@ int command_run(Arguments& args) {
 }
 
 int command_statics(Arguments& args) {
-  const std::vector<std::string> sets = args.repeated("--set");
+  const std::vector<std::string> sets = model_overrides(args);
   const bool json = args.flag("--json");
   const std::string model_path = args.positional("MODEL");
   args.finish();
@@ -234,7 +266,7 @@ int command_statics(Arguments& args) {
 std::vector<double> diagonal(const Matrix6& M) { return {M(0, 0), M(1, 1), M(2, 2), M(3, 3), M(4, 4), M(5, 5)}; }
 
 int command_check(Arguments& args) {
-  const std::vector<std::string> sets = args.repeated("--set");
+  const std::vector<std::string> sets = model_overrides(args);
   const bool json = args.flag("--json");
   const double current = args.has("--current") ? args.positive("--current", "current speed at the surface, m/s") : 0.0;
   const std::string model_path = args.positional("MODEL");
@@ -343,7 +375,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 }
 
 int command_decay(Arguments& args) {
-  const std::vector<std::string> sets = args.repeated("--set");
+  const std::vector<std::string> sets = model_overrides(args);
   const bool all = args.flag("--all");
   const std::string dof = args.option("--dof", "");
   // One amplitude for every DOF, or six (surge, sway, heave in m; roll, pitch, yaw in deg).
@@ -450,7 +482,7 @@ void write_rao_file(const std::string& path, const RaoTable& table, const std::s
 }
 
 int command_rao(Arguments& args) {
-  const std::vector<std::string> sets = args.repeated("--set");
+  const std::vector<std::string> sets = model_overrides(args);
   RaoSettings settings;
   const std::vector<double> periods = parse_periods(args.option("--periods", ""));
   settings.height = args.positive("--height", "wave height, m");
@@ -556,7 +588,7 @@ void write_study_file(const std::string& path, const ConvergenceStudy& study, co
 int command_study(Arguments& args) {
   const std::string kind = args.positional("KIND");
   if (kind != "convergence") throw UsageError("unknown study \"" + kind + "\" (known: convergence)");
-  const std::vector<std::string> sets = args.repeated("--set");
+  const std::vector<std::string> sets = model_overrides(args);
   const std::string integrators = args.option("--integrators", "newmark");
   const std::string dts = args.option("--dt", "");
   const std::string rtols = args.option("--rtol", "");

@@ -91,6 +91,26 @@ TEST_F(Cli, StaticsJson) {
   EXPECT_NE(r.out.find("\"offset\":["), std::string::npos);
 }
 
+// --mooring dynamic is mooring.model=dynamic: the OC4 statics with 20-element lines agree with the catenary
+// (the quasi-static default) to 0.5 %, and give the dynamic model's node count away in the contact output;
+// a value that is not a mooring model is a usage error naming the option.
+TEST_F(Cli, MooringAndIntegratorShortcuts) {
+  const Result qs = run("statics " + cases + "oc4-semi.yaml --json");
+  const Result dyn = run("statics " + cases + "oc4-semi.yaml --mooring dynamic --json");
+  ASSERT_EQ(dyn.status, 0) << dyn.err;
+  EXPECT_NE(json_number(dyn.out, "fairlead_tension", 0), json_number(qs.out, "fairlead_tension", 0));
+  EXPECT_NEAR(json_number(dyn.out, "fairlead_tension", 0) / json_number(qs.out, "fairlead_tension", 0), 1.0, 5e-3);
+  const Result human = run("statics " + cases + "oc4-semi.yaml --mooring dynamic");
+  EXPECT_NE(human.out.find("(dynamic mooring"), std::string::npos) << human.out;
+  const Result bad = run("statics " + cases + "oc4-semi.yaml --mooring elastic");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--mooring"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("quasi-static, dynamic"), std::string::npos) << bad.err;
+  const Result badi = run("statics " + cases + "oc4-semi.yaml --integrator euler");
+  EXPECT_EQ(badi.status, 2);
+  EXPECT_NE(badi.err.find("--integrator"), std::string::npos) << badi.err;
+}
+
 // MODEL §6 linear hydrostatic and mooring stiffness of OC4 [Robertson et al. 2014] from `check --json`.
 TEST_F(Cli, CheckReportsTheOc4Stiffness) {
   const Result r = run("check " + cases + "oc4-semi.yaml --json");
