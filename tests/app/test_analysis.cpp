@@ -12,6 +12,29 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
+// The free decay of q'' = acc(q, q') from (q0, 0) over [0, duration] by classical RK4 with h = 1 ms, sampled
+// every `every` steps.
+template <class Acceleration>
+std::pair<std::vector<double>, std::vector<double>> free_decay(Acceleration acc, double q0, double duration, int every) {
+  std::vector<double> t, x;
+  double q = q0, v = 0.0;
+  const double h = 1e-3;
+  const int steps = static_cast<int>(std::lround(duration / h));
+  for (int i = 0; i <= steps; ++i) {
+    if (i % every == 0) {
+      t.push_back(i * h);
+      x.push_back(q);
+    }
+    const double k1q = v, k1v = acc(q, v);
+    const double k2q = v + h / 2 * k1v, k2v = acc(q + h / 2 * k1q, v + h / 2 * k1v);
+    const double k3q = v + h / 2 * k2v, k3v = acc(q + h / 2 * k2q, v + h / 2 * k2v);
+    const double k4q = v + h * k3v, k4v = acc(q + h * k3q, v + h * k3v);
+    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  return {t, x};
+}
+
 // x(t) = x_eq + A e^{-zeta w_n t} cos(w_d t), the free decay of a linear oscillator.
 TEST(DecayAnalysis, LinearOscillatorPeriodAndDampingRatio) {
   const double Tn = 17.3, zeta = 0.04, A = 1.2, x_eq = -0.3;
@@ -35,23 +58,8 @@ TEST(DecayAnalysis, LinearOscillatorPeriodAndDampingRatio) {
 // so zeta_eq = z1 + (4/(3 pi)) b A).
 TEST(DecayAnalysis, LinearPlusQuadraticDamping) {
   const double w = 2 * pi / 20.0, z1 = 0.02, b = 0.05;
-  std::vector<double> t, x;
-  double q = 2.0, v = 0.0;
-  const double h = 1e-3;
-  const auto acc = [&](double qq, double vv) { return -2 * z1 * w * vv - b * std::abs(vv) * vv - w * w * qq; };
-  for (int i = 0; i <= 400000; ++i) {
-    if (i % 20 == 0) {
-      t.push_back(i * h);
-      x.push_back(q);
-    }
-    // classical RK4
-    const double k1q = v, k1v = acc(q, v);
-    const double k2q = v + h / 2 * k1v, k2v = acc(q + h / 2 * k1q, v + h / 2 * k1v);
-    const double k3q = v + h / 2 * k2v, k3v = acc(q + h / 2 * k2q, v + h / 2 * k2v);
-    const double k4q = v + h * k3v, k4v = acc(q + h * k3q, v + h * k3v);
-    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
-    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
+  const auto acc = [&](double q, double v) { return -2 * z1 * w * v - b * std::abs(v) * v - w * w * q; };
+  const auto [t, x] = free_decay(acc, 2.0, 400.0, 20);
   const DecayAnalysis d = analyse_decay(t, x, 0.0);
   EXPECT_NEAR(d.linear_damping_ratio, z1, 2e-3);
   EXPECT_NEAR(d.quadratic_coefficient, 4 * b / (3 * pi), 0.1 * 4 * b / (3 * pi));
@@ -63,22 +71,8 @@ TEST(DecayAnalysis, LinearPlusQuadraticDamping) {
 // quadratic term (the best non-negative fit).
 TEST(DecayAnalysis, LinearPlusQuadraticFitStaysNonNegative) {
   const double w = 2 * pi / 5.0, b = 2.0;
-  std::vector<double> t, x;
-  double q = 1.0, v = 0.0;
-  const double h = 1e-3;
-  const auto acc = [&](double qq, double vv) { return -b * vv * vv * vv - w * w * qq; };
-  for (int i = 0; i <= 60000; ++i) {
-    if (i % 10 == 0) {
-      t.push_back(i * h);
-      x.push_back(q);
-    }
-    const double k1q = v, k1v = acc(q, v);
-    const double k2q = v + h / 2 * k1v, k2v = acc(q + h / 2 * k1q, v + h / 2 * k1v);
-    const double k3q = v + h / 2 * k2v, k3v = acc(q + h / 2 * k2q, v + h / 2 * k2v);
-    const double k4q = v + h * k3v, k4v = acc(q + h * k3q, v + h * k3v);
-    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
-    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
+  const auto acc = [&](double q, double v) { return -b * v * v * v - w * w * q; };
+  const auto [t, x] = free_decay(acc, 1.0, 60.0, 10);
   const DecayAnalysis d = analyse_decay(t, x, 0.0);
   EXPECT_EQ(d.linear_damping_ratio, 0.0);
   EXPECT_GT(d.quadratic_coefficient, 0.0);
