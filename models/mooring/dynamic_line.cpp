@@ -181,9 +181,20 @@ Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double r
   }
   // On the seabed catenary when there is a seabed and a solution.
   if (seabed_.contact() != SeabedContact::none && weight > 0.0 && d.z() > 0.0) {
-    const CatenaryLine equivalent{length, length / compliance, weight / length, 0.0};
+    CatenaryLine equivalent{length, length / compliance, weight / length, 0.0};
     try {
-      const CatenarySolution c = solve_catenary(equivalent, span, d.z());
+      CatenarySolution c = solve_catenary(equivalent, span, d.z());
+      // Every element must start taut: a chord of length l on a curve of radius R is shorter than its arc by
+      // (l/R)^2 / 24, and the catenary's smallest radius is H / w at the touchdown point, so a stiff line
+      // (stretch H / EA below that) would start with slack, zero-stiffness elements there and a singular
+      // first Jacobian. Such a line starts on the catenary of EA_0 = 12 H^3 / (l^2 w^2) (twice the
+      // curvature's shortening in stretch); Newton then tightens it to its own EA.
+      const double longest = *std::max_element(element_length_.begin(), element_length_.end());
+      const double taut_limit = 12.0 * std::pow(c.fairlead_h, 3) / std::pow(longest * equivalent.weight, 2);
+      if (c.fairlead_h > 0.0 && equivalent.axial_stiffness > taut_limit) {
+        equivalent.axial_stiffness = taut_limit;
+        c = solve_catenary(equivalent, span, d.z());
+      }
       std::vector<Eigen::Vector2d> points;
       for (double s : arclength_)
         points.push_back(

@@ -116,6 +116,32 @@ TEST(DynamicMooring, DecayStartsWithTheLinesSettledAtTheOffset) {
   }
 }
 
+// The tank model's chain at its physical EA (7.65e5 N at a 5 N pretension, strain 7e-6): the first guess on
+// the catenary used to leave the elements near touchdown shorter than their length (a chord on the curve),
+// slack with zero stiffness, and the first Jacobian singular. Now the line starts on a more compliant catenary
+// and Newton tightens it; the tensions match the quasi-static catenary's (constraint contact: no penetration;
+// no friction, which acts differently at rest in the two models).
+TEST(DynamicMooring, StiffChainStaticsAgreesWithTheCatenary) {
+  const std::string tank = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/mirai-1to50.yaml";
+  const auto tank_model = [&](const std::string& mooring) {
+    YamlReader reader = YamlReader::from_file(tank);
+    reader.set("mooring.model=" + mooring);
+    reader.set("mooring.line_types[0].EA=7.65e5");
+    reader.set("mooring.line_types[0].seabed_friction=0");
+    if (mooring == "dynamic") reader.set("mooring.seabed={contact: constraint}");
+    return read_model(reader);
+  };
+  BuiltModel qs = build_model(tank_model("quasi-static"), SeaCondition::still_water);
+  BuiltModel dyn = build_model(tank_model("dynamic"), SeaCondition::still_water);
+  const Eigen::VectorXd a = qs.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd b = dyn.system->solve_equilibrium(Vector6::Zero());
+  const std::vector<LineOutput> la = line_outputs(qs, 0.0, a, Eigen::VectorXd::Zero(a.size()), Eigen::VectorXd::Zero(a.size()));
+  const std::vector<LineOutput> lb = line_outputs(dyn, 0.0, b, Eigen::VectorXd::Zero(b.size()), Eigen::VectorXd::Zero(b.size()));
+  ASSERT_EQ(la.size(), 6u);
+  for (size_t i = 0; i < la.size(); ++i)
+    EXPECT_NEAR(lb[i].fairlead_tension / la[i].fairlead_tension, 1.0, 3e-3) << la[i].name;
+}
+
 // MODEL §4: the quasi-static model overestimates the tension RAO, the dynamic one much less (line drag and
 // inertia). Here: the first-harmonic amplitude of the windward line's fairlead tension in a regular wave.
 TEST(DynamicMooring, QuasiStaticModelOverestimatesTheTensionAmplitude) {
