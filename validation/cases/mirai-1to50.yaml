@@ -146,16 +146,16 @@ mooring:
       # EA. Physical value: 0.85e11 d^2 N with d the nominal diameter in m (a common rule of thumb for studless
       #   steel chain) = 0.85e11 x 0.003^2 = 7.65e5 N: the model chain is not elastically Froude-scaled and is
       #   practically inextensible at these ~3 N tensions (strain 4e-6).
-      # assumed (WORKAROUND): EA = 1.0e4 N, about the Froude-scaled stiffness of the full-scale chain this one
-      #   stands for (0.146 kg/m x 50^2 = 365 kg/m, a 135 mm studless chain, EA 0.85e11 x 0.135^2 = 1.55e9 N,
-      #   / 50^3 = 1.24e4 N), because floatdyn's dynamic statics cannot start this chain from equilibrium with
-      #   EA above about 2e4 N: the initial guess puts the nodes on the seabed catenary without stretching
-      #   them, so near the touchdown point (bend radius H/w = 2.6 m, 0.16 m elements) every chord is shorter
-      #   than its element by (l/R)^2/24 = 1.6e-4, more than the elastic stretch T/EA; those elements sit in
-      #   the no-compression zone with zero stiffness and the first Jacobian is singular ("no pivot in column
-      #   706", a touchdown node). The limit is EA < 24 H^3 / (l^2 w^2), about 2e4 N here. At 1e4 N the line
-      #   stretches 0.05 % (4 mm) at its 5 N pretension: surge mooring stiffness 47.0 N/m against 51.1 N/m
-      #   for the inextensible chain (floatdyn check, dynamic vs case2-decay-quasi-static.yaml). Restore 7.65e5 when fixed.
+      # assumed: EA = 1.0e4 N, about the Froude-scaled stiffness of the full-scale chain this one stands for
+      #   (0.146 kg/m x 50^2 = 365 kg/m, a 135 mm studless chain, EA 0.85e11 x 0.135^2 = 1.55e9 N, / 50^3 =
+      #   1.24e4 N). It was first chosen because floatdyn's dynamic statics could not start this chain at its
+      #   physical EA (a singular first Jacobian: the catenary first guess left the elements near touchdown
+      #   slack); that is fixed (the line now starts on a more compliant catenary, test
+      #   DynamicMooring.StiffChainStaticsAgreesWithTheCatenary), and `--set mooring.line_types[0].EA=7.65e5`
+      #   runs: statics 5.000 N per fairlead, surge decay 6.47 s instead of 6.56 s. The tables of
+      #   docs/validation.md were made with 1.0e4; switching to the physical value means re-running
+      #   notebooks/paper_cases.ipynb and updating them. At 1e4 N the line stretches 0.05 % (4 mm) at its 5 N
+      #   pretension: surge mooring stiffness 47.0 N/m against 51.1 N/m for the inextensible chain.
       EA: 1.0e4
       # assumed: seabed friction 0.5: the paper names chain-seabed friction as a source of yaw damping but
       #   gives no coefficient; 0.5 is below DNV's 0.7 (axial) / 1.0 (lateral) for chain on soil, since the
