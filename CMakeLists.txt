@@ -33,15 +33,8 @@ find_package(GTest REQUIRED)
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 
-# Version string stored in every result file: project version plus the git commit when known.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FLOATDYN_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(FLOATDYN_GIT_DESCRIBE)
-  set(FLOATDYN_VERSION_STRING "${PROJECT_VERSION}+${FLOATDYN_GIT_DESCRIBE}")
-else()
-  set(FLOATDYN_VERSION_STRING "${PROJECT_VERSION}")
-endif()
+# The version string stored in every result file (project version plus the git commit) is written at build
+# time by src/write_version.cmake.
 
 add_subdirectory(integrators)
 add_subdirectory(models)
