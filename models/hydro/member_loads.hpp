@@ -67,7 +67,7 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
       const PointMotion<T> p = m.point(f.centre);
       if (!(value_of(p.position.z()) < value_of(sea_->elevation(p.position.x(), p.position.y(), t)))) continue;
       const FaceLoad<T> load = face_load(f, p, m, t);
-      Q += m.generalized_wrench(load.force(), (p.position - m.position).cross(load.force()) + load.moment);
+      Q += m.generalized_force(p.position, load.force()) + m.generalized_wrench(Vec3<T>::Zero(), load.moment);
     }
     return Q;
   }

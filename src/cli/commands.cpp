@@ -316,7 +316,7 @@ int command_check(Arguments& args) {
       << " m^3\n";
   out << "equilibrium (m, deg): " << c.equilibrium.head<3>().transpose() << "  "
       << (c.equilibrium.tail<3>() * rad_to_deg).transpose() << "\n";
-  const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  const char* const* names = dof_names;
   out << "dof      M + A (kg, kg m^2)   K hydrostatic    K gravity        K mooring        K total      T (s)\n";
   for (int i = 0; i < 6; ++i)
     out << std::left << std::setw(8) << names[i] << std::right << std::setw(14) << c.mass_matrix(i, i) + 0.0

@@ -16,13 +16,14 @@
 namespace floatdyn {
 namespace {
 
-const std::string oc4 = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi-regular.yaml";
-
-ModelDescription model(const std::vector<std::string>& sets) {
-  YamlReader reader = YamlReader::from_file(oc4);
+// A deck of validation/cases with --set style overrides.
+ModelDescription deck(const std::string& file, const std::vector<std::string>& sets) {
+  YamlReader reader = YamlReader::from_file(std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/" + file);
   for (const std::string& s : sets) reader.set(s);
   return read_model(reader);
 }
+
+ModelDescription model(const std::vector<std::string>& sets) { return deck("oc4-semi-regular.yaml", sets); }
 
 std::vector<std::string> dynamic(int elements) {
   std::vector<std::string> sets = {"mooring.model=dynamic"};
@@ -84,12 +85,7 @@ TEST(DynamicMooring, StaticEquilibriumAgreesWithTheQuasiStaticModel) {
 // so they start with the catenary tensions of the offset pose (the quasi-static model's, independently), not
 // with the whole offset as stretch in their first elements; and the released run does not whip them.
 TEST(DynamicMooring, DecayStartsWithTheLinesSettledAtTheOffset) {
-  const std::string still = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi.yaml";
-  const auto still_model = [&](const std::vector<std::string>& sets) {
-    YamlReader reader = YamlReader::from_file(still);
-    for (const std::string& s : sets) reader.set(s);
-    return read_model(reader);
-  };
+  const auto still_model = [](const std::vector<std::string>& sets) { return deck("oc4-semi.yaml", sets); };
   BuiltModel qs = build_model(still_model({}), SeaCondition::still_water);
   BuiltModel dyn = build_model(still_model(dynamic(50)), SeaCondition::still_water);
   Vector6 offset = dyn.system->solve_equilibrium(Vector6::Zero()).head<6>();
@@ -122,14 +118,11 @@ TEST(DynamicMooring, DecayStartsWithTheLinesSettledAtTheOffset) {
 // and Newton tightens it; the tensions match the quasi-static catenary's (constraint contact: no penetration;
 // no friction, which acts differently at rest in the two models).
 TEST(DynamicMooring, StiffChainStaticsAgreesWithTheCatenary) {
-  const std::string tank = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/mirai-1to50.yaml";
-  const auto tank_model = [&](const std::string& mooring) {
-    YamlReader reader = YamlReader::from_file(tank);
-    reader.set("mooring.model=" + mooring);
-    reader.set("mooring.line_types[0].EA=7.65e5");
-    reader.set("mooring.line_types[0].seabed_friction=0");
-    if (mooring == "dynamic") reader.set("mooring.seabed={contact: constraint}");
-    return read_model(reader);
+  const auto tank_model = [](const std::string& mooring) {
+    std::vector<std::string> sets = {"mooring.model=" + mooring, "mooring.line_types[0].EA=7.65e5",
+                                     "mooring.line_types[0].seabed_friction=0"};
+    if (mooring == "dynamic") sets.push_back("mooring.seabed={contact: constraint}");
+    return deck("mirai-1to50.yaml", sets);
   };
   BuiltModel qs = build_model(tank_model("quasi-static"), SeaCondition::still_water);
   BuiltModel dyn = build_model(tank_model("dynamic"), SeaCondition::still_water);
