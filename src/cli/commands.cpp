@@ -794,6 +794,13 @@ int run_command_line(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "floatdyn " << command << ": " << e.what() << "\n";
     return exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "floatdyn: out of memory (a count in the model or the command line may be far too large)\n";
+    return exit_failure;
+  } catch (const std::logic_error& e) {
+    // A library's precondition text ("stod", "vector::reserve") is no message for a user.
+    std::cerr << "floatdyn: internal error, please report it with the command and the model: " << e.what() << "\n";
+    return exit_failure;
   } catch (const std::exception& e) {
     std::cerr << "floatdyn: " << e.what() << "\n";
     return exit_failure;

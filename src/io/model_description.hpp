@@ -9,6 +9,7 @@
 #include "models/common/vec.hpp"
 #include "models/hydro/member.hpp"
 #include "models/structure/mass_properties.hpp"
+#include "src/io/input_origins.hpp"
 
 namespace floatdyn {
 
@@ -183,6 +184,7 @@ struct HydroDescription {
 struct ModelDescription {
   std::string name;
   std::string file;                 // where it was read from
+  InputOrigins origins;             // the file, base file or --set that each key path's value came from
   EnvironmentDescription environment;
   HydroDescription hydro;
   std::vector<RigidMass> masses;    // platform, ballast, tower, RNA, ...
@@ -191,6 +193,9 @@ struct ModelDescription {
   Matrix6 linear_stiffness = Matrix6::Zero();
   MooringDescription mooring;
   SimulationDescription simulation;
+
+  // What an error about the value at key_path names: the file (or --set) it came from.
+  std::string source_of(const std::string& key_path) const { return origins.source_of(key_path, file); }
 };
 
 }  // namespace floatdyn

@@ -531,6 +531,7 @@ ModelDescription read_model(YamlReader& reader) {
   const InputNode root = reader.root();
   ModelDescription model;
   model.file = reader.file();
+  model.origins = reader.origins();
   model.name = root.text("name", "");
   model.environment = read_environment(root.child("environment"));
 
@@ -561,10 +562,13 @@ ModelDescription read_model(YamlReader& reader) {
   if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring);
   model.simulation = read_simulation(root.child("simulation"));
   if (model.simulation.prescribed.type != "none" && model.mooring.model != "dynamic")
-    throw InputError(model.file, "simulation.prescribed_motion",
+    throw InputError(model.source_of("simulation.prescribed_motion"), "simulation.prescribed_motion",
                      "expected mooring.model: dynamic (a prescribed motion drives dynamic lines)");
+  if (model.simulation.prescribed.type != "none" && model.mooring.lines.empty())
+    throw InputError(model.source_of("mooring.lines"), "mooring.lines",
+                     "expected at least one line (a prescribed motion drives the lines)");
   if (model.simulation.prescribed.type == "table" && model.simulation.prescribed.times.back() < model.simulation.duration)
-    throw InputError(model.file, "simulation.prescribed_motion.file",
+    throw InputError(model.source_of("simulation.prescribed_motion.file"), "simulation.prescribed_motion.file",
                      "expected the motion table to cover simulation.duration");
   root.reject_unknown_keys();
   reader.reject_unknown_keys();

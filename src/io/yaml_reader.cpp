@@ -13,11 +13,14 @@
 #include <sstream>
 #include <string_view>
 
+#include "src/io/yaml_limits.hpp"
+
 namespace floatdyn {
 
 struct ReadLog {
   std::string file;
   std::map<std::string, std::set<std::string>> asked;  // path of a map -> keys asked for in it
+  InputOrigins origins;                                // path -> the file or --set its value came from
 };
 
 namespace {
@@ -164,9 +167,13 @@ const std::set<std::string>& asked_in(const ReadLog& log, const std::string& pat
   return found == log.asked.end() ? none : found->second;
 }
 
+// The file (or --set assignment) that the value at path came from.
+std::string source_of(const ReadLog& log, const std::string& path) { return log.origins.source_of(path, log.file); }
+
 void reject_unless_asked(const std::string& key, const std::set<std::string>& asked,
                          const std::string& path, const ReadLog& log) {
-  if (asked.count(key) == 0) throw InputError(log.file, join(path, key), unknown_key_message(key, asked));
+  const std::string at = join(path, key);
+  if (asked.count(key) == 0) throw InputError(source_of(log, at), at, unknown_key_message(key, asked));
 }
 
 void reject_unasked_keys_of(const YAML::Node& map, const std::string& path, const ReadLog& log) {
@@ -229,11 +236,13 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file, const st
   return documents.front();
 }
 
-YAML::Node parse_set_value(const std::string& text, const std::string& path) {
+YAML::Node parse_set_value(const std::string& text, const std::string& path, const std::string& source) {
+  check_yaml_text(text, source);
+  check_yaml_structure(text, source);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set", path, "YAML syntax error in the value: " + e.msg);
+    throw InputError(source, path, "YAML syntax error in the value: " + e.msg);
   }
 }
 
@@ -283,39 +292,45 @@ std::string trimmed(const std::string& text) {
 
 std::string described_path(const std::string& path) { return path.empty() ? "the document" : path; }
 
-// Walks steps[i..] below node (at path done) and replaces or adds the last one with value.
-void assign(YAML::Node node, const std::vector<Step>& steps, std::size_t i, const std::string& done,
-            const YAML::Node& value, const std::string& file) {
+// Walks steps[i..] below node (at path done) and replaces or adds the last one with value. Returns the
+// path of the highest node that the assignment added or replaced (a map created on the way, or the last
+// step).
+std::string assign(YAML::Node node, const std::vector<Step>& steps, std::size_t i, const std::string& done,
+                   const YAML::Node& value, const std::string& file, const std::string& source) {
   const Step& step = steps[i];
   const bool last = i + 1 == steps.size();
   const std::string here = step.is_index ? indexed(done, step.index) : join(done, step.key);
   const std::string missing = "not found in " + file;
   if (step.is_index) {
     if (!node.IsSequence())
-      throw InputError("--set", here, missing + " (" + described_path(done) + " is not a sequence)");
+      throw InputError(source, here, missing + " (" + described_path(done) + " is not a sequence)");
     if (step.index >= node.size())
-      throw InputError("--set", here,
+      throw InputError(source, here,
                        missing + " (" + done + " has " + std::to_string(node.size()) + " items)");
-    if (last)
+    if (last) {
       node[step.index] = value;
-    else
-      assign(node[step.index], steps, i + 1, here, value, file);
-    return;
+      return here;
+    }
+    return assign(node[step.index], steps, i + 1, here, value, file, source);
   }
   if (!node.IsMap())
-    throw InputError("--set", here, missing + " (" + described_path(done) + " is not a map)");
+    throw InputError(source, here, missing + " (" + described_path(done) + " is not a map)");
   const YAML::Node& lookup = node;
+  bool created = false;
   if (!lookup[step.key].IsDefined() && !last) {
     // A missing map on the way is created (e.g. --set hydro.axial_froude_krylov=false in a file without a
     // hydro section), unless its name is close to an existing key: then it is a typo.
     const auto candidate = closest(step.key, keys_of(node));
-    if (!did_you_mean(candidate).empty()) throw InputError("--set", here, missing + did_you_mean(candidate));
+    if (!did_you_mean(candidate).empty()) throw InputError(source, here, missing + did_you_mean(candidate));
     node[step.key] = YAML::Node(YAML::NodeType::Map);
+    created = true;
   }
-  if (last)
+  if (last) {
     node[step.key] = value;
-  else
-    assign(node[step.key], steps, i + 1, here, value, file);
+    return here;
+  }
+  const std::string below = assign(node[step.key], steps, i + 1, here, value, file, source);
+  return created ? here : below;
 }
 
 bool all_scalars(const YAML::Node& sequence) {
@@ -368,7 +383,8 @@ InputNode& InputNode::operator=(const InputNode& other) {
 const std::string& InputNode::file() const { return log_->file; }
 
 void InputNode::fail(const std::string& key, const std::string& expected) const {
-  throw InputError(log_->file, join(path_, key), expected);
+  const std::string at = join(path_, key);
+  throw InputError(source_of(*log_, at), at, expected);
 }
 
 YAML::Node InputNode::lookup(const std::string& key) const {
@@ -590,18 +606,39 @@ YamlReader& YamlReader::operator=(const YamlReader& other) {
 
 namespace {
 
-// `over` laid on `base`: maps merge key by key (recursively), anything else in `over` replaces.
-YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+// `over` laid on `base` at path: maps merge key by key (recursively), anything else in `over` replaces.
+// origins (those of base) learn which parts now come from over_source.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over, const std::string& path, InputOrigins& origins,
+                  const std::string& over_source) {
+  if (!base.IsMap() || !over.IsMap()) {
+    origins.replace(path, over_source);
+    return YAML::Clone(over);
+  }
+  // Every key of base keeps its origin before this map becomes over_source's (the merge below recurses
+  // into the keys that both have, which in turn keep their own keys' origins).
+  for (const auto& entry : base) origins.keep(join(path, entry.first.Scalar()));
+  origins.set_own(path, over_source);
   YAML::Node out = YAML::Clone(base);
   for (const auto& entry : over) {
     const std::string key = entry.first.Scalar();
-    out[key] = out[key] ? merged(out[key], entry.second) : YAML::Clone(entry.second);
+    const std::string below = join(path, key);
+    if (out[key]) {
+      out[key] = merged(out[key], entry.second, below, origins, over_source);
+    } else {
+      origins.replace(below, over_source);
+      out[key] = YAML::Clone(entry.second);
+    }
   }
   return out;
 }
 
 constexpr int max_extends_depth = 8;
+
+// What a top-level node that is not a map is, for the message.
+std::string describe_document(const YAML::Node& root) {
+  if (root.IsNull()) return "an empty document (no keys, perhaps only comments)";
+  return describe(root);
+}
 
 }  // namespace
 
@@ -609,17 +646,30 @@ YamlReader YamlReader::from_file(const std::string& path) { return from_file(pat
 
 YamlReader YamlReader::from_file(const std::string& path, int depth) {
   YamlReader reader = read_file(path);
-  const YAML::Node base_name = reader.root_.IsMap() ? reader.root_["extends"] : YAML::Node();
+  if (!reader.root_.IsMap())
+    throw InputError(path, "",
+                     "expected a map of sections at the top level (environment, platform, simulation, ...), got " +
+                         describe_document(reader.root_));
+  const YAML::Node base_name = reader.root_["extends"];
   if (!base_name) return reader;
-  if (!base_name.IsScalar()) throw InputError(path, "extends", "expected the path of a base model file");
+  if (!base_name.IsScalar() || base_name.Scalar().empty())
+    throw InputError(path, "extends", "expected the path of a base model file, got " + describe(base_name));
   if (depth >= max_extends_depth)
-    throw InputError(path, "extends", "expected at most " + std::to_string(max_extends_depth) + " levels of extends (a cycle?)");
+    throw InputError(path, "extends",
+                     "expected at most " + std::to_string(max_extends_depth) + " levels of extends (a cycle?)");
   const std::filesystem::path base_path =
       std::filesystem::path(path).parent_path() / std::filesystem::path(base_name.Scalar());
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(base_path, error))
+    throw InputError(path, "extends",
+                     "expected the path of a base model file, got " + describe(base_name) + " (" +
+                         (std::filesystem::exists(base_path, error) ? "not a regular file: " : "no such file: ") +
+                         base_path.string() + ")");
   const YamlReader base = from_file(base_path.string(), depth + 1);
   YAML::Node own = YAML::Clone(reader.root_);
   own.remove("extends");
-  reader.root_.reset(merged(base.root_, own));
+  reader.log_->origins = base.log_->origins;
+  reader.root_.reset(merged(base.root_, own, "", reader.log_->origins, path));
   return reader;
 }
 
@@ -627,6 +677,10 @@ YamlReader YamlReader::read_file(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     throw InputError(path, "", std::filesystem::exists(path, error) ? "not a regular file" : "no such file");
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > max_yaml_bytes)
+    throw InputError(path, "", "expected a model file of at most " + std::to_string(max_yaml_bytes) +
+                                   " bytes, got " + std::to_string(size));
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   if (in) text << in.rdbuf();
@@ -635,24 +689,30 @@ YamlReader YamlReader::read_file(const std::string& path) {
 }
 
 YamlReader YamlReader::from_string(const std::string& text, const std::string& name) {
+  check_yaml_text(text, name);
+  check_yaml_structure(text, name);
   const YAML::Node root = parse_yaml(text, name, "YAML syntax error");
   check_keys(root, "", name);
-  return YamlReader(text, root, std::make_shared<ReadLog>(ReadLog{name, {}}));
+  return YamlReader(text, root, std::make_shared<ReadLog>(ReadLog{name, {}, InputOrigins(name)}));
 }
 
 const std::string& YamlReader::file() const { return log_->file; }
 
+const InputOrigins& YamlReader::origins() const { return log_->origins; }
+
 InputNode YamlReader::root() const { return InputNode(root_, "", log_); }
 
 void YamlReader::set(const std::string& assignment) {
+  const std::string source = "--set " + echoed(trimmed(assignment));
   const std::size_t equals = assignment.find('=');
   const std::string path = trimmed(assignment.substr(0, equals));
   const auto steps = parse_key_path(path);
   if (equals == std::string::npos || !steps)
-    throw InputError("--set", trimmed(assignment), "expected key.path=value, e.g. simulation.dt=0.05");
-  const YAML::Node value = parse_set_value(assignment.substr(equals + 1), path);
-  check_keys(value, path, "--set");
-  assign(root_, *steps, 0, "", value, log_->file);
+    throw InputError(source, "", "expected key.path=value, e.g. simulation.dt=0.05");
+  const YAML::Node value = parse_set_value(assignment.substr(equals + 1), path, source);
+  check_keys(value, path, source);
+  const std::string added = assign(root_, *steps, 0, "", value, log_->file, source);
+  log_->origins.replace(added, source);
 }
 
 std::string YamlReader::effective_text() const {

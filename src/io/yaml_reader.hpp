@@ -1,6 +1,7 @@
 // Strict reading of YAML input: every value is checked for presence, type and range when it is read,
 // every key that nothing asked for is an error, and every error is an InputError of one line
-// "<file>: <key path>: <expected ..., got ...>".
+// "<source>: <key path>: <expected ..., got ...>", where the source is the file the offending value came
+// from (the model file, a base file it extends, or "--set <assignment>").
 //
 // Sample use:
 //   YamlReader reader = YamlReader::from_file("model.yaml");
@@ -26,6 +27,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "src/io/input_error.hpp"
+#include "src/io/input_origins.hpp"
 
 namespace floatdyn {
 
@@ -110,7 +112,9 @@ class YamlReader {
   YamlReader(const YamlReader& other) = default;
   YamlReader& operator=(const YamlReader& other);  // rebinds, as InputNode's
 
-  // InputError if the file cannot be read or is not valid YAML ("file:line:col: YAML syntax error").
+  // InputError if the file cannot be read, is not valid YAML ("file:line:col: YAML syntax error"), breaks
+  // a limit of yaml_limits.hpp (size, encoding, recursive aliases, depth, node count) or, for a file, has
+  // no map at the top level.
   // A file whose top level has `extends: base.yaml` (relative to the file) is that base with this file's
   // keys laid over it: maps merge key by key, anything else replaces. The merged document is what is
   // read, checked and stored (effective_text).
@@ -119,13 +123,16 @@ class YamlReader {
 
   const std::string& file() const;
   const std::string& text() const { return text_; }  // as read, before any set()
+  // The file (this one, or a base it extends) or --set assignment that each key path's value came from.
+  const InputOrigins& origins() const;
   InputNode root() const;
 
   // "key.path=value", e.g. "simulation.dt=0.05", "platform.members[0].Cd=0.7", "x.y=[1, 2, 3]".
   // Every step of the path must exist, except that the last key may be new in an existing map (it is
   // then added, and reject_unknown_keys will still catch it if nothing reads it), and a missing map on the
   // way is created unless its name is close to an existing key (then it is reported as a typo). The value is parsed
-  // as YAML. InputError with file "--set" for a bad assignment.
+  // as YAML. InputError with file "--set <assignment>" for a bad assignment; errors found later in a value
+  // that set() placed name that source too.
   void set(const std::string& assignment);
   // The document after every set(), as YAML: what a reproduction of the run reads.
   std::string effective_text() const;

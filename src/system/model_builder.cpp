@@ -69,12 +69,12 @@ std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, 
     line.seabed_friction = type.seabed_friction;
     const std::string path = "mooring.lines[" + std::to_string(i) + "]";
     if (!(line.weight > 0.0))
-      throw InputError(model.file, "mooring.line_types." + type.name,
+      throw InputError(model.source_of("mooring.line_types." + type.name), "mooring.line_types." + type.name,
                        "expected a line heavier than the water it displaces (mass_per_length > rho pi d^2 / 4)");
     const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
     const Vector3 fairlead = m.points[static_cast<size_t>(l.fairlead_index)].position;
     if (anchor.z() < -model.environment.depth - 1e-6 || anchor.z() >= fairlead.z())
-      throw InputError(model.file, "mooring.points." + l.anchor,
+      throw InputError(model.source_of("mooring.points." + l.anchor), "mooring.points." + l.anchor,
                        "expected an anchor between the seabed (z = -depth) and below its fairlead");
     QuasiStaticLine qs(l.name, line, anchor);
     try {
@@ -83,7 +83,7 @@ std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, 
       const Vector3 d = fairlead - anchor;
       (void)solve_catenary(line, std::hypot(d.x(), d.y()), d.z());
     } catch (const CatenaryError& e) {
-      throw InputError(model.file, path + ".length", std::string("no catenary equilibrium at rest: ") + e.what());
+      throw InputError(model.source_of(path + ".length"), path + ".length", std::string("no catenary equilibrium at rest: ") + e.what());
     }
     lines.push_back({std::move(qs), fairlead});
   }
@@ -132,7 +132,8 @@ std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
       DynamicLine line({{line_type_of(type), l.length, l.elements}}, anchor, seabed_for(model, type), settings);
       out.push_back({{l.name, std::move(line)}, m.points[static_cast<size_t>(l.fairlead_index)].position});
     } catch (const std::invalid_argument& e) {
-      throw InputError(model.file, "mooring.lines[" + std::to_string(i) + "]", e.what());
+      const std::string path = "mooring.lines[" + std::to_string(i) + "]";
+      throw InputError(model.source_of(path), path, e.what());
     }
   }
   return out;
@@ -148,7 +149,7 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
   try {
     out.sea = make_sea(model.environment, condition);
   } catch (const std::invalid_argument& e) {
-    throw InputError(model.file, "environment.waves", e.what());
+    throw InputError(model.source_of("environment.waves"), "environment.waves", e.what());
   }
   const MassProperties mass = combine(model.masses);
   out.body = std::make_shared<RigidBody>(mass);

@@ -194,6 +194,60 @@ TEST(YamlReader, DuplicateKeyIsAnError) {
             "d.yaml: a.b: duplicate key");
 }
 
+TEST(YamlReader, AliasesOfCompleteNodesAreRead) {
+  const YamlReader reader = YamlReader::from_string("a: &x [1, 2]\nb: *x\nc: {d: *x}\n", "a.yaml");
+  EXPECT_EQ(reader.root().numbers("b"), (std::vector<double>{1, 2}));
+  EXPECT_EQ(reader.root().child("c").numbers("d"), (std::vector<double>{1, 2}));
+}
+
+TEST(YamlReader, RecursiveAliasesAreRefusedWithTheirPlace) {
+  EXPECT_EQ(message_of([] { YamlReader::from_string("x: 1\nloop: &M {a: *M}\n", "m.yaml"); }),
+            "m.yaml:2:14: loop.a: the alias *M refers to a node that contains it (a recursive alias); expected "
+            "aliases of complete nodes");
+  EXPECT_EQ(message_of([] { YamlReader::from_string("loop: &L [1, [2, *L]]\n", "m.yaml"); }),
+            "m.yaml:1:18: loop[1][1]: the alias *L refers to a node that contains it (a recursive alias); expected "
+            "aliases of complete nodes");
+}
+
+TEST(YamlReader, NodeCountAndDepthAreCountedWithAliasesExpanded) {
+  // l0..l4 hold 123461 nodes in all, within max_yaml_nodes (250000); l5 adds ten times 111111.
+  std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 6; ++level) {
+    text += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) text += (i ? ", *l" : "*l") + std::to_string(level - 1);
+    text += "]\n";
+  }
+  const std::size_t fifth = text.find("l5:");
+  EXPECT_NO_THROW(YamlReader::from_string(text.substr(0, fifth), "ok.yaml"));
+  // Nodes before l5: the root map, six keys, 11 + 111 + ... + 111111 in l0..l4; l5's second alias passes 250000.
+  EXPECT_EQ(message_of([&] { YamlReader::from_string(text, "bomb.yaml"); }),
+            "bomb.yaml:6:15: l5[1]: expected at most 250000 nodes with aliases expanded, got more (an alias bomb?)");
+  // The top-level map is the first of the 64 levels.
+  EXPECT_NO_THROW(YamlReader::from_string("a: " + std::string(63, '[') + std::string(63, ']'), "deep.yaml"));
+  const std::string deep =
+      message_of([] { YamlReader::from_string("a: " + std::string(64, '[') + std::string(64, ']'), "deep.yaml"); });
+  EXPECT_EQ(deep.rfind("deep.yaml:1:67: a[0][0][0]", 0), 0u) << deep;  // the long path is clipped
+  EXPECT_NE(deep.find("[0]: expected collections nested at most 64 deep with aliases expanded, got deeper"),
+            std::string::npos) << deep;
+}
+
+TEST(YamlReader, TextThatIsNotUtf8IsRefused) {
+  EXPECT_EQ(message_of([] { YamlReader::from_string(std::string("a: 1\nb: x\0y\n", 12), "n.yaml"); }),
+            "n.yaml:2:5: expected YAML text, got a NUL byte (a binary file?)");
+  EXPECT_EQ(message_of([] { YamlReader::from_string("a: 1\nb: \xc3\x28\n", "l.yaml"); }),
+            "l.yaml:2:4: expected UTF-8 text, got a byte that is not UTF-8 (save the file as UTF-8)");
+  EXPECT_EQ(message_of([] { YamlReader::from_string("\xfe\xff\0a", "b.yaml"); }),
+            "b.yaml: expected YAML text, got UTF-16 text (save the file as UTF-8)");
+  EXPECT_EQ(YamlReader::from_string("\xef\xbb\xbfname: caf\xc3\xa9\n", "u.yaml").root().text("name"), "caf\xc3\xa9");
+}
+
+TEST(YamlReader, SetValuesObeyTheSameLimits) {
+  YamlReader reader = model();
+  EXPECT_EQ(message_of([&] { reader.set("simulation.dt=&A [*A]"); }),
+            "--set simulation.dt=&A [*A]:1:5: [0]: the alias *A refers to a node that contains it (a recursive "
+            "alias); expected aliases of complete nodes");
+}
+
 TEST(YamlReader, FromFileReadsAndNamesTheFile) {
   const std::string path = ::testing::TempDir() + "floatdyn_yaml_reader_test.yaml";
   {
@@ -243,15 +297,15 @@ TEST(YamlReader, SetOverridesAndAddsValuesThatAreReadBack) {
 TEST(YamlReader, SetOnAMissingPathNamesTheSetOption) {
   YamlReader reader = model();
   EXPECT_EQ(message_of([&] { reader.set("environmnt.depth=3"); }),
-            "--set: environmnt: not found in model.yaml (did you mean \"environment\"?)");
+            "--set environmnt.depth=3: environmnt: not found in model.yaml (did you mean \"environment\"?)");
   EXPECT_EQ(message_of([&] { reader.set("platform.members[5].Cd=1"); }),
-            "--set: platform.members[5]: not found in model.yaml (platform.members has 3 items)");
+            "--set platform.members[5].Cd=1: platform.members[5]: not found in model.yaml (platform.members has 3 items)");
   EXPECT_EQ(message_of([&] { reader.set("environment.depth.x=1"); }),
-            "--set: environment.depth.x: not found in model.yaml (environment.depth is not a map)");
+            "--set environment.depth.x=1: environment.depth.x: not found in model.yaml (environment.depth is not a map)");
   EXPECT_EQ(message_of([&] { reader.set("environment.depth"); }),
-            "--set: environment.depth: expected key.path=value, e.g. simulation.dt=0.05");
+            "--set environment.depth: expected key.path=value, e.g. simulation.dt=0.05");
   EXPECT_EQ(message_of([&] { reader.set("a..b=1"); }),
-            "--set: a..b=1: expected key.path=value, e.g. simulation.dt=0.05");
+            "--set a..b=1: expected key.path=value, e.g. simulation.dt=0.05");
   EXPECT_EQ(reader.root().child("environment").number("depth"), 200.0);
 }
 
@@ -261,7 +315,7 @@ TEST(YamlReader, SetKeyThatNothingReadsIsCaughtLater) {
   read_model(reader);
   reader.root().child("mooring").sequence("lines")[1].number("lenght");
   EXPECT_EQ(message_of([&] { reader.reject_unknown_keys(); }),
-            "model.yaml: simulation.dtt: unknown key (did you mean \"dt\"?)");
+            "--set simulation.dtt=0.05: simulation.dtt: unknown key (did you mean \"dt\"?)");
 }
 
 TEST(YamlReader, AssigningNodesDoesNotChangeTheDocument) {
