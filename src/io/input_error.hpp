@@ -38,9 +38,8 @@ class InputError : public std::runtime_error {
  public:
   // "<file>: <key_path>: <expected>"; an empty key path is left out.
   InputError(const std::string& file, const std::string& key_path, const std::string& expected)
-      : std::runtime_error(one_line(key_path.empty() ? clipped_text(file, 4 * echo_limit) + ": " + echoed(expected)
-                                                     : clipped_text(file, 4 * echo_limit) + ": " + echoed(key_path) + ": " +
-                                                           echoed(expected))),
+      : std::runtime_error(one_line(clipped_text(file, 4 * echo_limit) + ": " +
+                                    (key_path.empty() ? "" : echoed(key_path) + ": ") + echoed(expected))),
         file_(file),
         key_path_(key_path) {}
 

@@ -568,8 +568,8 @@ ModelDescription read_model(YamlReader& reader) {
     throw InputError(model.source_of("mooring.lines"), "mooring.lines",
                      "expected at least one line (a prescribed motion drives the lines)");
   if (model.simulation.prescribed.type == "table" && model.simulation.prescribed.times.back() < model.simulation.duration)
-    throw InputError(model.source_of("simulation.prescribed_motion.file"), "simulation.prescribed_motion.file",
-                     "expected the motion table to cover simulation.duration");
+    throw InputError(model.source_of("simulation.prescribed_motion.file"),
+                     "simulation.prescribed_motion.file", "expected the motion table to cover simulation.duration");
   root.reject_unknown_keys();
   reader.reject_unknown_keys();
   return model;

@@ -204,7 +204,8 @@ void check_yaml_text(const std::string& text, const std::string& source) {
     const std::size_t length = utf8_sequence_length(text, i);
     if (length == 0) {
       const auto [line, column] = line_and_column(text, i);
-      throw InputError(source, line, column, "expected UTF-8 text, got a byte that is not UTF-8 (save the file as UTF-8)");
+      throw InputError(source, line, column,
+                       "expected UTF-8 text, got a byte that is not UTF-8 (save the file as UTF-8)");
     }
     i += length;
   }

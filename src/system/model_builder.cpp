@@ -83,7 +83,8 @@ std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, 
       const Vector3 d = fairlead - anchor;
       (void)solve_catenary(line, std::hypot(d.x(), d.y()), d.z());
     } catch (const CatenaryError& e) {
-      throw InputError(model.source_of(path + ".length"), path + ".length", std::string("no catenary equilibrium at rest: ") + e.what());
+      throw InputError(model.source_of(path + ".length"), path + ".length",
+                       std::string("no catenary equilibrium at rest: ") + e.what());
     }
     lines.push_back({std::move(qs), fairlead});
   }

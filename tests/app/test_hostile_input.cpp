@@ -250,7 +250,8 @@ TEST_F(HostileInput, MissingKeyInAMergedSectionNamesTheFileLaidOver) {
 
 TEST_F(HostileInput, ModelBuilderErrorInABaseFileNamesTheBaseFile) {
   // A line far too long for its span has no catenary equilibrium at rest (found while building).
-  const fs::path base = write("base.yaml", replaced(deck(), "length: 8.0, anchor: anchor1", "length: 80.0, anchor: anchor1"));
+  const fs::path base =
+      write("base.yaml", replaced(deck(), "length: 8.0, anchor: anchor1", "length: 80.0, anchor: anchor1"));
   const fs::path m = write("m.yaml", "extends: base.yaml\nname: derived\n");
   expect_refused(m, base.string() + ": mooring.lines[0].length:", {"no catenary equilibrium"});
 }
@@ -278,7 +279,8 @@ TEST_F(HostileInput, LongNamesAreClippedInMessages) {
   EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 300);
 
   // YAML allows implicit keys of up to 1024 characters.
-  const fs::path k = write("k.yaml", replaced(deck(), "  depth: ", "  " + long_name.substr(0, 1000) + ": 1\n  depth: "));
+  const std::string long_key = long_name.substr(0, 1000);
+  const fs::path k = write("k.yaml", replaced(deck(), "  depth: ", "  " + long_key + ": 1\n  depth: "));
   const Outcome key = run(k.string());
   EXPECT_EQ(key.status, 2) << key.err.substr(0, 300);
   EXPECT_NE(key.err.find("environment.qqq"), std::string::npos) << key.err.substr(0, 300);
