@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "src/io/yaml_limits.hpp"
 
@@ -297,6 +298,28 @@ TEST_F(HostileInput, PrescribedMotionWithoutLinesIsAnInputError) {
   EXPECT_EQ(r.err.rfind("floatdyn: " + m.string() + ": mooring.lines: expected at least one line", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find("LineProblem"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out.h5"));
+}
+
+TEST_F(HostileInput, LibraryPreconditionTextsNeverReachTheUserBare) {
+  // A result file with a 16-row time dataset, then `spectrum --from abc`: the number parse of --from is
+  // std::stod, whose std::invalid_argument says only "stod".
+  const fs::path h5 = dir_ / "r.h5";
+  const hid_t file = H5Fcreate(h5.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const hsize_t rows = 16;
+  const hid_t space = H5Screate_simple(1, &rows, nullptr);
+  const hid_t set = H5Dcreate2(file, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  std::vector<double> time(rows);
+  for (std::size_t i = 0; i < rows; ++i) time[i] = 0.1 * static_cast<double>(i);
+  H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, time.data());
+  H5Dclose(set);
+  H5Sclose(space);
+  H5Fclose(file);
+  const Outcome r = run(h5.string() + " --from abc", "spectrum");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err, "floatdyn: stod\n");
+  EXPECT_TRUE(r.err.find("internal error") != std::string::npos || r.err.find("--from") != std::string::npos) << r.err;
 }
 
 }  // namespace
