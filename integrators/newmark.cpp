@@ -9,6 +9,9 @@ namespace floatdyn {
 
 namespace {
 
+// Step counts are exact in a double up to 2^53, and fit a long.
+constexpr double max_step_count = 9.0e15;
+
 // Adds the wall time of a scope to a counter, also when the scope is left by an exception.
 class WallClock {
  public:
@@ -224,6 +227,8 @@ void NewmarkIntegrator::advance_to(double t_out) {
                   name().c_str(), t_out, h, t0_);
     throw std::invalid_argument(text);
   }
+  if (target > max_step_count)
+    throw std::invalid_argument(name() + ": t_out = " + seconds(t_out) + " is more steps away than a step count holds");
   if (target < static_cast<double>(step_count_))
     throw std::invalid_argument(name() + ": t_out = " + seconds(t_out) + " is before the current time " +
                                 seconds(t_));

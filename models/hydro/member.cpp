@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace floatdyn {
 
@@ -75,6 +76,12 @@ std::string validate(const Member& m) {
     if (!(m.end_drag[i] >= 0.0)) return "CdEnd" + at + ": expected a non-negative coefficient";
   }
   if (!(m.max_strip_length > 0.0)) return "dlsMax: expected a positive strip length (m)";
+  if (!((m.end_b - m.end_a).norm() / m.max_strip_length <= max_strips_per_member)) {
+    std::ostringstream out;
+    out << "dlsMax: expected at most 1e6 strips on the member (its length / dlsMax), got dlsMax = "
+        << m.max_strip_length << " m";
+    return out.str();
+  }
   if (m.heave_plate) return validate_heave_plate(m);
   return {};
 }

@@ -83,6 +83,9 @@ struct MemberDiscretisation {
 };
 
 // Checks a member's data; returns an empty string when valid, else what is wrong ("d[2] must be > 0").
+// More strips than this on one member is taken for a mistake in dlsMax (each residual visits every strip).
+constexpr double max_strips_per_member = 1e6;
+
 std::string validate(const Member& member);
 
 // Strips and faces of a member (assumed valid).

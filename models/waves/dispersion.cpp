@@ -1,6 +1,7 @@
 #include "models/waves/dispersion.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 namespace floatdyn {
@@ -33,6 +34,12 @@ double wave_number(double omega, double depth, double g) {
   if (depth <= 0.0 || std::isinf(depth) || k_deep == 0.0) return k_deep;
   const double x0 = k_deep * depth;
   return newton_kh(x0, guo_kh(x0)) / depth;
+}
+
+double breaking_height(double period, double depth, double g) {
+  const double k = wave_number(2.0 * std::numbers::pi / period, depth, g);
+  const double length = 2.0 * std::numbers::pi / k;
+  return 0.142 * length * std::tanh(k * depth);
 }
 
 }  // namespace floatdyn

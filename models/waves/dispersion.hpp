@@ -9,4 +9,8 @@ namespace floatdyn {
 // gives NaN. Precondition: g > 0.
 double wave_number(double omega, double depth, double g);
 
+// Miche's limit: the highest regular wave of period T (s) on depth h (m) before it breaks,
+// H_b = 0.142 L tanh(k h) (m), L = 2 pi / k the linear wavelength (0.142 L in deep water).
+double breaking_height(double period, double depth, double g);
+
 }  // namespace floatdyn

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -25,19 +26,49 @@ double gauss_legendre_5(const F& g, double a, double b) {
   return s * h;
 }
 
-// Adaptive bisection until the halves agree with the whole to tol (absolute).
-template <class F>
-double adaptive(const F& g, double a, double b, double whole, double tol, int depth) {
-  const double m = 0.5 * (a + b);
-  const double left = gauss_legendre_5(g, a, m);
-  const double right = gauss_legendre_5(g, m, b);
-  if (depth <= 0 || std::abs(left + right - whole) <= tol) return left + right;
-  return adaptive(g, a, m, left, 0.5 * tol, depth - 1) + adaptive(g, m, b, right, 0.5 * tol, depth - 1);
-}
-
+// Globally adaptive Gauss-Legendre quadrature: the interval with the largest error estimate |left + right -
+// whole| is bisected until the estimates sum to at most tol (absolute), or to rounding level (64 eps times the
+// sum of |parts|), or until max_intervals: the work is bounded for any integrand (a very peaked JONSWAP
+// included) and the result is the best one the budget allows.
 template <class F>
 double adaptive(const F& g, double a, double b, double tol) {
-  return adaptive(g, a, b, gauss_legendre_5(g, a, b), tol, 40);
+  constexpr int max_intervals = 4000;
+  struct Piece {
+    double a, b, value, error;
+    bool operator<(const Piece& other) const { return error < other.error; }
+  };
+  const auto split = [&](double lo, double hi, double whole, std::array<Piece, 2>& halves) {
+    const double m = 0.5 * (lo + hi);
+    const double left = gauss_legendre_5(g, lo, m), right = gauss_legendre_5(g, m, hi);
+    const double error = std::abs(left + right - whole) / 2.0;
+    halves = {Piece{lo, m, left, error}, Piece{m, hi, right, error}};
+  };
+  std::priority_queue<Piece> pieces;
+  std::array<Piece, 2> halves;
+  split(a, b, gauss_legendre_5(g, a, b), halves);
+  double total = 0.0, error = 0.0, magnitude = 0.0;
+  for (const Piece& p : halves) {
+    pieces.push(p);
+    total += p.value;
+    error += p.error;
+    magnitude += std::abs(p.value);
+  }
+  while (static_cast<int>(pieces.size()) < max_intervals &&
+         error > std::max(tol, 64.0 * std::numeric_limits<double>::epsilon() * magnitude)) {
+    const Piece worst = pieces.top();
+    pieces.pop();
+    split(worst.a, worst.b, worst.value, halves);
+    total -= worst.value;
+    error -= worst.error;
+    magnitude -= std::abs(worst.value);
+    for (const Piece& p : halves) {
+      pieces.push(p);
+      total += p.value;
+      error += p.error;
+      magnitude += std::abs(p.value);
+    }
+  }
+  return total;
 }
 
 constexpr double relative_tolerance = 1e-13;  // of the moment's scale Hs^2/16 fp^n

@@ -1,5 +1,6 @@
 #include "src/cli/arguments.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "src/io/input_error.hpp"
@@ -66,8 +67,8 @@ double Arguments::number(const std::string& name, const std::string& what) {
   if (text.empty()) throw InputError("command line", name, "expected a number (" + what + ")");
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0')
-    throw InputError("command line", name, "expected a number (" + what + "), got \"" + text + "\"");
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(value))
+    throw InputError("command line", name, "expected a finite number (" + what + "), got \"" + text + "\"");
   return value;
 }
 

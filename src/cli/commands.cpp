@@ -16,6 +16,7 @@
 
 #include "floatdyn_version.hpp"
 #include "models/mooring/catenary.hpp"
+#include "models/waves/dispersion.hpp"
 #include "src/cli/arguments.hpp"
 #include "src/cli/json.hpp"
 #include "src/analysis/spectral_summary.hpp"
@@ -28,6 +29,7 @@
 #include "src/system/equivalent_drag.hpp"
 #include "src/system/line_outputs.hpp"
 #include "src/system/model_check.hpp"
+#include "src/system/model_statics.hpp"
 #include "src/system/rao_study.hpp"
 #include "src/io/result_file.hpp"
 #include "src/system/simulation.hpp"
@@ -58,6 +60,7 @@ const char* usage_text =
     "      free decay from the equilibrium offset by A (m or deg, default 1): natural period, damping ratio\n"
     "  rao MODEL --periods 1.6:0.1:3.0 --height H [-o FILE.h5] [--heading DEG] [--transient N] [--fit N] [--json]\n"
     "      regular-wave runs (in parallel): amplitude per unit wave amplitude and phase of motions and tensions\n"
+    "      (at most 10000 periods; --transient and --fit are whole numbers of periods, 1 to 1000)\n"
     "  study convergence MODEL --integrators newmark,hht,ida,cvode [--dt 0.4,0.2,...] [--rtol 1e-3,...]\n"
     "        [--reference ida:1e-11] [-o study.h5]\n"
     "      each setting against a reference run: errors, wall time, work (a work-precision table)\n"
@@ -112,6 +115,22 @@ std::pair<ModelDescription, std::string> load_model(const std::string& path, con
   for (const std::string& s : sets) reader.set(s);
   ModelDescription model = read_model(reader);
   return {std::move(model), reader.effective_text()};
+}
+
+// Linear (Airy) waves past Miche's breaking limit are outside the model: one warning on stderr, and the run
+// goes on.
+bool past_breaking(const ModelDescription& model, double height, double period) {
+  return height > breaking_height(period, model.environment.depth, model.environment.g);
+}
+
+void warn_breaking(const ModelDescription& model, const std::string& where, const std::string& key, double height,
+                   double period) {
+  const double limit = breaking_height(period, model.environment.depth, model.environment.g);
+  std::ostringstream out;
+  out << "floatdyn: warning: " << where << ": " << key << ": H = " << height << " m at T = " << period
+      << " s is past the breaking limit H_b = 0.142 L tanh(k h) = " << std::setprecision(3) << limit
+      << " m (Miche); the linear wave model does not hold there\n";
+  std::cerr << out.str();
 }
 
 class ProgressBar {
@@ -194,6 +213,9 @@ int command_run(Arguments& args) {
   const std::string model_path = args.positional("MODEL");
   args.finish();
   auto [model, text] = load_model(model_path, sets);
+  const WaveDescription& waves = model.environment.waves;
+  if (waves.type == "regular" && past_breaking(model, waves.height, waves.period))
+    warn_breaking(model, model.file, "environment.waves.height", waves.height, waves.period);
   if (output.empty()) {
     std::string stem = model_path.substr(model_path.find_last_of('/') + 1);
     stem = stem.substr(0, stem.find_last_of('.'));
@@ -210,6 +232,12 @@ int command_run(Arguments& args) {
   return exit_ok;
 }
 
+std::string unrestrained_list(const std::vector<int>& dofs) {
+  std::string out;
+  for (int i : dofs) out += (out.empty() ? "" : ", ") + std::string(dof_names[i]);
+  return out;
+}
+
 int command_statics(Arguments& args) {
   const std::vector<std::string> sets = model_overrides(args);
   const bool json = args.flag("--json");
@@ -217,13 +245,16 @@ int command_statics(Arguments& args) {
   args.finish();
   auto [model, text] = load_model(model_path, sets);
   BuiltModel built = build_model(model, SeaCondition::still_water);
-  const Eigen::VectorXd state = built.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd state = model_equilibrium(model, built);
   const Vector6 q = state.head<6>();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(state.size());
   const std::vector<LineOutput> lines = line_outputs(built, 0.0, state, zero, zero);
   Eigen::VectorXd residual(state.size());
   built.system->residual(0.0, state, zero, zero, residual);
-  const double residual_norm = residual.cwiseAbs().maxCoeff();
+  // A prescribed platform is held where the motion puts it: only the lines' rows are in equilibrium.
+  const bool prescribed = model.simulation.prescribed.type != "none";
+  const double residual_norm =
+      (prescribed ? residual.tail(residual.size() - body_dofs) : residual).cwiseAbs().maxCoeff();
   if (json) {
     JsonWriter w;
     w.begin_object();
@@ -239,6 +270,9 @@ int command_statics(Arguments& args) {
     }
     w.end_array();
     w.key("residual").number(residual_norm);
+    w.key("unrestrained").begin_array();
+    for (int i : built.system->unrestrained()) w.string(dof_names[i]);
+    w.end_array();
     w.end_object();
     std::cout << w.str() << "\n";
     return exit_ok;
@@ -247,9 +281,12 @@ int command_statics(Arguments& args) {
   out << std::fixed << "static equilibrium of " << (model.name.empty() ? model.file : model.name) << " ("
       << model.mooring.model << " mooring, max |R| = " << std::scientific << std::setprecision(2) << residual_norm
       << std::fixed << ")\n";
-  out << std::setprecision(4) << "platform offset: surge " << q[0] << " m, sway " << q[1] << " m, heave " << q[2]
+  out << std::setprecision(4) << (prescribed ? "platform (prescribed, at t = 0): surge " : "platform offset: surge ") << q[0] << " m, sway " << q[1] << " m, heave " << q[2]
       << " m, roll " << q[3] * rad_to_deg << " deg, pitch " << q[4] * rad_to_deg << " deg, yaw "
       << q[5] * rad_to_deg << " deg\n";
+  if (!built.system->unrestrained().empty())
+    out << "unrestrained (no restoring stiffness, held at the start position): "
+        << unrestrained_list(built.system->unrestrained()) << "\n";
   double largest = 0.0;
   for (const LineOutput& l : lines) largest = std::max(largest, l.fairlead_tension);
   const ForceUnit unit = force_unit(largest);
@@ -286,6 +323,9 @@ int command_check(Arguments& args) {
     w.key("mooring_stiffness_diagonal").array(diagonal(c.mooring_stiffness));
     w.key("total_stiffness_diagonal").array(diagonal(c.total_stiffness));
     w.key("natural_periods").array(std::vector<double>(c.natural_periods.data(), c.natural_periods.data() + 6));
+    w.key("unrestrained").begin_array();
+    for (int i : c.unrestrained) w.string(dof_names[i]);
+    w.end_array();
     w.key("coupled_modes").begin_array();
     for (const CoupledMode& m : c.coupled_modes)
       w.begin_object()
@@ -326,6 +366,8 @@ int command_check(Arguments& args) {
         << c.natural_periods[i] << "\n";
   out << "(K in N/m for surge, sway, heave and N m/rad for roll, pitch, yaw; T = 2 pi sqrt((M + A)_ii / K_ii), "
          "uncoupled)\n";
+  if (!c.unrestrained.empty())
+    out << "unrestrained (no restoring stiffness, infinite period): " << unrestrained_list(c.unrestrained) << "\n";
   out << "coupled rigid-body modes of K phi = w^2 (M + A) phi (shape: m and rad per unit of the dominant DOF):\n";
   for (const CoupledMode& m : c.coupled_modes) {
     out << "  " << std::left << std::setw(7) << names[m.dominant_dof] << std::right << std::setw(11) << m.period
@@ -427,13 +469,16 @@ int command_decay(Arguments& args) {
   return exit_ok;
 }
 
+// Each RAO period is a run of its own: more than this many is taken for a typo in --periods.
+constexpr size_t max_rao_periods = 10000;
+
 // "1.6:0.1:3.0" (first:step:last) or "11.3,14.1,17" (s).
 std::vector<double> parse_periods(const std::string& text) {
   std::vector<double> out;
   const auto number = [&](const std::string& s) {
     char* end = nullptr;
     const double x = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !(x > 0.0))
+    if (s.empty() || *end != '\0' || !(x > 0.0) || !std::isfinite(x))
       throw InputError("command line", "--periods", "expected first:step:last or a comma list of positive periods (s), got \"" + text + "\"");
     return x;
   };
@@ -442,10 +487,16 @@ std::vector<double> parse_periods(const std::string& text) {
     if (b == std::string::npos) return parse_periods("");
     const double first = number(text.substr(0, a)), step = number(text.substr(a + 1, b - a - 1)),
                  last = number(text.substr(b + 1));
-    for (int k = 0; first + k * step <= last + 1e-9 * step; ++k) out.push_back(first + k * step);
+    const double count = std::floor((last - first) / step + 1e-9) + 1.0;
+    if (!(count <= max_rao_periods))
+      throw InputError("command line", "--periods",
+                       "expected at most " + std::to_string(max_rao_periods) + " periods, got \"" + text + "\"");
+    for (int k = 0; k < static_cast<int>(count); ++k) out.push_back(first + k * step);
   } else {
     std::stringstream in(text);
     for (std::string item; std::getline(in, item, ',');) out.push_back(number(item));
+    if (out.size() > max_rao_periods)
+      throw InputError("command line", "--periods", "expected at most " + std::to_string(max_rao_periods) + " periods");
   }
   if (out.empty()) throw InputError("command line", "--periods", "expected at least one period");
   return out;
@@ -481,19 +532,32 @@ void write_rao_file(const std::string& path, const RaoTable& table, const std::s
   file.finish({}, {});
 }
 
+// A whole number of wave periods, 1 to 1000.
+int period_count(Arguments& args, const std::string& option, const std::string& what) {
+  const double n = args.positive(option, what);
+  if (n != std::floor(n) || n > 1000.0)
+    throw InputError("command line", option, "expected a whole number of periods from 1 to 1000 (" + what + ")");
+  return static_cast<int>(n);
+}
+
 int command_rao(Arguments& args) {
   const std::vector<std::string> sets = model_overrides(args);
   RaoSettings settings;
   const std::vector<double> periods = parse_periods(args.option("--periods", ""));
   settings.height = args.positive("--height", "wave height, m");
   settings.heading = args.has("--heading") ? args.number("--heading", "wave heading, deg") / rad_to_deg : 0.0;
-  if (args.has("--transient")) settings.transient_periods = static_cast<int>(args.positive("--transient", "periods discarded after the ramp"));
-  if (args.has("--fit")) settings.fit_periods = static_cast<int>(args.positive("--fit", "periods fitted"));
+  if (args.has("--transient")) settings.transient_periods = period_count(args, "--transient", "periods discarded after the ramp");
+  if (args.has("--fit")) settings.fit_periods = period_count(args, "--fit", "periods fitted");
   const std::string output = args.option("-o", "");
   const bool json = args.flag("--json");
   const std::string model_path = args.positional("MODEL");
   args.finish();
   auto [model, text] = load_model(model_path, sets);
+  for (const double period : periods)
+    if (past_breaking(model, settings.height, period)) {
+      warn_breaking(model, "command line", "--height", settings.height, period);
+      break;
+    }
   const RaoTable table = run_raos(model, periods, settings);
   if (!output.empty()) write_rao_file(output, table, text, args.command_line());
   if (json) {
@@ -646,8 +710,9 @@ std::vector<NamedSignal> result_signals(const std::string& file) {
 }
 
 int command_spectrum(Arguments& args) {
-  const std::string from_text = args.option("--from", "");
-  const std::string segment_text = args.option("--segment", "");
+  const bool from_given = args.has("--from"), segment_given = args.has("--segment");
+  const double from_option = from_given ? args.number("--from", "start of the analysed record, s") : 0.0;
+  const double segment_option = segment_given ? args.positive("--segment", "Welch segment length, s") : 0.0;
   const std::string output = args.option("-o", "");
   const bool json = args.flag("--json");
   const std::string file = args.positional("RESULT.h5");
@@ -660,10 +725,18 @@ int command_spectrum(Arguments& args) {
   }
   if (time.size() < 16) throw InputError(file, "time", "expected at least 16 output rows for a spectrum");
   const double dt = time[1] - time[0];
-  const double from = from_text.empty() ? time.front() + 0.1 * (time.back() - time.front()) : std::stod(from_text);
+  const double from = from_given ? from_option : time.front() + 0.1 * (time.back() - time.front());
   const size_t first = static_cast<size_t>(std::lower_bound(time.begin(), time.end(), from - 1e-9 * dt) - time.begin());
   const size_t samples = time.size() - first;
-  const double segment_seconds = segment_text.empty() ? (time.back() - time[first]) / 8.0 : std::stod(segment_text);
+  if (samples < 8) {
+    std::ostringstream what;
+    what << "expected a start time that leaves at least 8 samples of the record (t = " << time.front() << " to "
+         << time.back() << " s), got " << from << " s";
+    throw InputError("command line", "--from", what.str());
+  }
+  const double segment_seconds = segment_given ? segment_option : (time.back() - time[first]) / 8.0;
+  if (!(segment_seconds / dt <= static_cast<double>(samples)))
+    throw InputError("command line", "--segment", "expected a segment shorter than the record after --from");
   const size_t segment = std::max<size_t>(8, static_cast<size_t>(std::lround(segment_seconds / dt)));
   if (samples < segment)
     throw InputError("command line", "--segment", "expected a segment shorter than the record after --from");

@@ -141,6 +141,12 @@ struct PrescribedMotionDescription {
   std::vector<Vector3> offsets;         // m, table: platform offset at each time (cubic spline between)
 };
 
+// A run longer than this is taken for a mistake in simulation.dt, duration or output_dt (the counts are also
+// converted to integers, which must not overflow): fixed time steps (duration / dt) and output rows
+// (duration / output_dt).
+constexpr double max_time_steps = 1e9;
+constexpr double max_output_rows = 1e8;
+
 struct SimulationDescription {
   std::string integrator = "newmark";  // newmark | hht | ida | cvode
   double dt = 0.05;                 // s; for ida and cvode the first step (0: their estimate)

@@ -1,10 +1,13 @@
 #include "src/io/model_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
 #include <filesystem>
+
+#include <Eigen/Eigenvalues>
 
 #include "models/hydro/radiation_damping.hpp"
 #include "src/io/damping_table.hpp"
@@ -17,6 +20,16 @@ namespace floatdyn {
 namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
+constexpr double max_jonswap_gamma = 20.0;
+// Magnitudes beyond any floating structure (a supertanker is 5e8 kg, a steel bar of 1 m^2 has EA 2e11 N): a
+// larger value is taken for a typo, and it would drive the linearised modes and the catenary past double range.
+constexpr double max_mass = 1e10;                  // kg, one rigid mass
+constexpr double max_inertia = 1e16;               // kg m^2
+constexpr double max_linear_coefficient = 1e15;    // platform.linear matrices, SI units
+constexpr double max_axial_stiffness = 1e13;       // N
+constexpr double max_mass_per_length = 1e5;        // kg/m
+constexpr double max_line_diameter = 10.0;         // m
+constexpr int max_line_elements = 100000;
 
 // A number as a user wrote it: shortest round form ("-6.5", not "-6.500000").
 std::string number_text(double x) {
@@ -57,6 +70,23 @@ std::vector<double> headings(const InputNode& node, const std::string& key) {
   return out;
 }
 
+// The inertia tensor of a real body has principal moments I1 <= I2 <= I3 with 0 <= I1, I3 <= I1 + I2 (the
+// triangle inequality: I3 = integral of (x^2 + y^2) dm <= I1 + I2 = integral of (x^2 + y^2 + 2 z^2) dm), all
+// below max_inertia.
+void check_principal_moments(const InputNode& node, const Matrix3& I) {
+  if (!(I.cwiseAbs().maxCoeff() <= max_inertia))
+    node.fail("inertia", "expected moments and products of inertia up to 1e16 kg m^2");
+  const Eigen::SelfAdjointEigenSolver<Matrix3> solver(I, Eigen::EigenvaluesOnly);
+  const Vector3 p = solver.eigenvalues();  // ascending
+  const double slack = 1e-9 * p[2];
+  if (p[0] < -slack)
+    node.fail("inertia", "expected a positive semi-definite inertia tensor, got a principal moment of " +
+                             number_text(p[0]) + " kg m^2");
+  if (p[2] > p[0] + p[1] + slack)
+    node.fail("inertia", "expected principal moments that satisfy the triangle inequality I3 <= I1 + I2, got " +
+                             number_text(p[0]) + ", " + number_text(p[1]) + ", " + number_text(p[2]) + " kg m^2");
+}
+
 Matrix3 inertia_tensor(const InputNode& node) {
   if (!node.has("inertia")) return Matrix3::Zero();
   const std::vector<double> v = node.numbers("inertia");
@@ -73,6 +103,7 @@ Matrix3 inertia_tensor(const InputNode& node) {
     I(0, 2) = I(2, 0) = v[4];
     I(1, 2) = I(2, 1) = v[5];
   }
+  check_principal_moments(node, I);
   return I;
 }
 
@@ -80,6 +111,7 @@ RigidMass read_rigid_mass(const InputNode& node) {
   RigidMass m;
   m.name = node.text("name");
   m.properties.mass = node.positive("mass", "mass, kg");
+  if (m.properties.mass > max_mass) node.fail("mass", "expected a mass up to 1e10 kg, got " + number_text(m.properties.mass));
   m.properties.centre_of_gravity = node.vector3("cog");
   m.properties.inertia_about_cog = inertia_tensor(node);
   node.reject_unknown_keys();
@@ -172,6 +204,8 @@ Matrix6 matrix6(const InputNode& node, const std::string& key) {
       if (cols.size() != 6) node.fail(key, "expected a 6 x 6 matrix (six rows of six numbers)");
       for (size_t j = 0; j < 6; ++j) M(static_cast<int>(i), static_cast<int>(j)) = cols[j].as_number();
     }
+    if (!(M.cwiseAbs().maxCoeff() <= max_linear_coefficient))
+      node.fail(key, "expected entries of magnitude up to 1e15 (N, m, rad, s)");
     return M;
   }
   node.fail(key, "expected a 6 x 6 matrix (six rows of six numbers) in SI units (N, m, rad, s)");
@@ -184,21 +218,36 @@ std::string relative_to_model(const InputNode& node, const std::string& path) {
   return (std::filesystem::path(node.file()).parent_path() / p).string();
 }
 
+// A spectrum table: rows 'f S', f finite, >= 0 and strictly increasing, S finite and >= 0, some S > 0.
+void read_spectrum_table(const InputNode& node, const std::string& file, WaveDescription& w) {
+  for (const NumericRow& row : read_numeric_rows(file, "two numbers 'f S' (Hz, m^2/Hz)")) {
+    const std::string where = file + ":" + std::to_string(row.line);
+    if (row.values.size() != 2) throw InputError(where, "", "expected two numbers 'f S' (Hz, m^2/Hz)");
+    const double f = row.values[0], S = row.values[1];
+    if (!std::isfinite(f) || f < 0.0) throw InputError(where, "", "expected a finite frequency >= 0 (Hz)");
+    if (!w.table_frequency.empty() && !(f > w.table_frequency.back()))
+      throw InputError(where, "", "expected frequencies in strictly increasing order");
+    if (!std::isfinite(S) || S < 0.0) throw InputError(where, "", "expected a finite spectral density >= 0 (m^2/Hz)");
+    w.table_frequency.push_back(f);
+    w.table_density.push_back(S);
+  }
+  if (w.table_frequency.size() < 2) node.fail("file", "expected at least two rows 'f S' in " + file);
+  if (*std::max_element(w.table_density.begin(), w.table_density.end()) <= 0.0)
+    node.fail("file", "expected a spectrum with some energy (every S is 0 in " + file + ")");
+}
+
 void read_irregular(const InputNode& node, WaveDescription& w) {
   w.spectrum = node.choice("spectrum", {"jonswap", "pierson_moskowitz", "table"}, "jonswap");
   if (w.spectrum == "table") {
     const std::string file = relative_to_model(node, node.text("file"));
-    for (const NumericRow& row : read_numeric_rows(file, "two numbers 'f S' (Hz, m^2/Hz)")) {
-      if (row.values.size() != 2)
-        throw InputError(file + ":" + std::to_string(row.line), "", "expected two numbers 'f S' (Hz, m^2/Hz)");
-      w.table_frequency.push_back(row.values[0]);
-      w.table_density.push_back(row.values[1]);
-    }
+    read_spectrum_table(node, file, w);
   } else {
     w.hs = node.positive("hs", "significant wave height Hs, m");
     w.tp = node.positive("tp", "peak period Tp, s");
     if (w.spectrum == "jonswap") w.gamma = node.number("gamma", 3.3);
-    if (w.gamma < 1.0) node.fail("gamma", "expected a peak enhancement factor >= 1");
+    if (w.gamma < 1.0 || w.gamma > max_jonswap_gamma)
+      node.fail("gamma", "expected a peak enhancement factor from 1 to 20 (DNV-RP-C205: typically 1 to 7), got " +
+                             number_text(w.gamma));
     w.normalisation = node.choice("normalisation", {"hm0", "goda"}, "hm0");
   }
   w.components = node.integer("components", 200);
@@ -364,6 +413,12 @@ MooringDescription read_mooring(const InputNode& node) {
     lt.diameter = t.positive("diameter", "volume-equivalent diameter, m");
     lt.mass_per_length = t.positive("mass_per_length", "mass per unit length in air, kg/m");
     lt.axial_stiffness = t.positive("EA", "axial stiffness EA, N");
+    if (lt.axial_stiffness > max_axial_stiffness)
+      t.fail("EA", "expected an axial stiffness up to 1e13 N, got " + number_text(lt.axial_stiffness));
+    if (lt.mass_per_length > max_mass_per_length)
+      t.fail("mass_per_length", "expected up to 1e5 kg/m, got " + number_text(lt.mass_per_length));
+    if (lt.diameter > max_line_diameter)
+      t.fail("diameter", "expected a line diameter up to 10 m, got " + number_text(lt.diameter));
     lt.seabed_friction = t.non_negative("seabed_friction", 0.0, "seabed friction coefficient CB");
     if (dynamic) {
       lt.axial_damping = t.non_negative("axial_damping", 0.0, "axial damping BA, N s");
@@ -397,7 +452,8 @@ MooringDescription read_mooring(const InputNode& node) {
     line.fairlead = l.text("fairlead");
     if (dynamic) {
       line.elements = l.integer("elements", 50);
-      if (line.elements < 2) l.fail("elements", "expected at least 2 truss elements");
+      if (line.elements < 2 || line.elements > max_line_elements)
+        l.fail("elements", "expected 2 to 100000 truss elements, got " + std::to_string(line.elements));
     }
     l.reject_unknown_keys();
     line.line_type_index = find_by_name(m.line_types, line.type);
@@ -465,6 +521,9 @@ PrescribedMotionDescription read_prescribed(const InputNode& node) {
       p.offsets.emplace_back(row.values[1], row.values[2], row.values[3]);
     }
     if (p.times.size() < 2) node.fail("file", "expected at least two rows 't x y z' in " + file);
+    if (p.times.front() > 0.0)
+      node.fail("file", "expected the motion table to start at t <= 0 (the run starts at t = 0), got t = " +
+                            number_text(p.times.front()) + " s in " + file);
   }
   node.reject_unknown_keys();
   return p;
@@ -477,6 +536,9 @@ SimulationDescription read_simulation(const InputNode& node) {
   s.duration = node.positive("duration", "simulated duration, s");
   if (fixed_step) {
     s.dt = node.positive("dt", "time step, s");
+    if (!(s.duration / s.dt <= max_time_steps))
+      node.fail("dt", "expected at most 1e9 time steps over simulation.duration = " + number_text(s.duration) +
+                          " s, got dt = " + number_text(s.dt) + " s");
     s.output_dt = node.positive("output_dt", s.dt, "output interval, s");
     if (!is_multiple(s.output_dt, s.dt))
       node.fail("output_dt", "expected a multiple of simulation.dt = " + number_text(s.dt) + " s");
@@ -484,6 +546,9 @@ SimulationDescription read_simulation(const InputNode& node) {
     s.dt = node.non_negative("dt", 0.0, "first time step, s (0: the integrator's estimate)");
     s.output_dt = node.positive("output_dt", "output interval, s");
   }
+  if (!(s.duration / s.output_dt <= max_output_rows))
+    node.fail("output_dt", "expected at most 1e8 output rows over simulation.duration = " +
+                               number_text(s.duration) + " s, got output_dt = " + number_text(s.output_dt) + " s");
   if (!is_multiple(s.duration, s.output_dt))
     node.fail("duration", "expected a multiple of simulation.output_dt = " + number_text(s.output_dt) + " s");
   if (const auto nm = node.optional_child("newmark")) {
@@ -553,6 +618,9 @@ ModelDescription read_model(YamlReader& reader) {
     model.linear_stiffness = matrix6(*linear, "stiffness");
     linear->reject_unknown_keys();
   }
+  if (model.members.empty() && !(model.linear_stiffness(2, 2) > 0.0))
+    platform.fail("members", "expected at least one member: without members nothing floats the platform (no "
+                             "buoyancy and no heave restoring; platform.linear.stiffness could give the latter)");
   platform.reject_unknown_keys();
   if (const auto turbine = root.optional_child("turbine")) {
     read_rigid_masses(*turbine, "rigid_masses", model.masses);
@@ -563,6 +631,10 @@ ModelDescription read_model(YamlReader& reader) {
   if (model.simulation.prescribed.type != "none" && model.mooring.model != "dynamic")
     throw InputError(model.file, "simulation.prescribed_motion",
                      "expected mooring.model: dynamic (a prescribed motion drives dynamic lines)");
+  if (model.mooring.seabed.contact == "constraint" && model.simulation.integrator != "ida")
+    throw InputError(model.file, "mooring.seabed.contact",
+                     "expected simulation.integrator: ida with contact: constraint (its algebraic rows need a DAE "
+                     "integrator), got " + model.simulation.integrator);
   if (model.simulation.prescribed.type == "table" && model.simulation.prescribed.times.back() < model.simulation.duration)
     throw InputError(model.file, "simulation.prescribed_motion.file",
                      "expected the motion table to cover simulation.duration");

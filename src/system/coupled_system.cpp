@@ -227,8 +227,11 @@ Eigen::VectorXd CoupledSystem::equilibrium_from(const Vector6& q_body, int held_
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(size_);
   StaticSettings settings;
   settings.held_leading = held_leading;
+  settings.free_candidates = held_leading == 0 ? body_dofs : 0;
   for (int update = 0; update < max_contact_updates; ++update) {
-    q = solve_static_equilibrium(*this, q, settings).q;
+    const StaticResult result = solve_static_equilibrium(*this, q, settings);
+    q = result.q;
+    if (held_leading == 0) unrestrained_ = result.unrestrained;
     if (lines_.count() == 0) return q;
     evaluate_lines(0.0, q, zero, zero);
     bool changed = false;

@@ -71,6 +71,9 @@ class CoupledSystem : public SecondOrderProblem {
   // The lines' static equilibrium with the platform held at q_body (as a model held at its offset before a
   // free-decay release): the lines settle to the offset fairleads instead of being stretched by it.
   Eigen::VectorXd solve_lines_equilibrium(const Vector6& q_body);
+  // The platform coordinates that the last solve_equilibrium found without restoring stiffness (a body
+  // without mooring: surge, sway, yaw) and held at q_body.
+  const std::vector<int>& unrestrained() const { return unrestrained_; }
 
  private:
   Status fail(const std::exception& e);
@@ -85,6 +88,7 @@ class CoupledSystem : public SecondOrderProblem {
   int size_ = body_dofs;
   SparsePattern pattern_;
   std::string last_error_;
+  std::vector<int> unrestrained_;
 };
 
 }  // namespace floatdyn

@@ -9,6 +9,7 @@
 #include "src/system/line_outputs.hpp"
 #include "src/system/linearisation.hpp"
 #include "src/system/model_builder.hpp"
+#include "src/system/model_statics.hpp"
 #include "src/system/rayleigh_setup.hpp"
 #include "src/system/static_equilibrium.hpp"
 
@@ -27,21 +28,53 @@ Matrix6 load_stiffness(const BodyLoad& load, const Vector6& q) {
   return K;
 }
 
-// Eigenmodes of (M + A)^-1 K (K is not exactly symmetric: the mooring and hydrostatic moments of a displaced
-// body are not), real parts, sorted by dominant DOF.
-std::vector<CoupledMode> coupled_modes(const Matrix6& M, const Matrix6& K) {
-  Eigen::EigenSolver<Matrix6> solver(M.inverse() * K);
+// The mode's DOF with the largest share of kinetic energy phi_i M_ii phi_i, and phi scaled so that it is 1.
+CoupledMode normalised_mode(double period, const Vector6& phi, const Matrix6& M) {
+  CoupledMode m;
+  m.period = period;
+  Vector6 energy;
+  for (int i = 0; i < 6; ++i) energy[i] = phi[i] * M(i, i) * phi[i];
+  energy.maxCoeff(&m.dominant_dof);
+  m.shape = phi / phi[m.dominant_dof];
+  return m;
+}
+
+// Eigenmodes of K phi = w^2 (M + A) phi, real parts, sorted by dominant DOF. A coordinate f without restoring
+// stiffness (its row and column of K zero) is a mode of infinite period; the others solve
+// K_rr phi_r = w^2 (M_rr - M_rf M_ff^-1 M_fr) phi_r with phi_f = -M_ff^-1 M_fr phi_r (the free coordinates
+// follow by inertia alone). K is not exactly symmetric: the mooring and hydrostatic moments of a displaced body
+// are not.
+std::vector<CoupledMode> coupled_modes(const Matrix6& M, const Matrix6& K, const std::vector<int>& unrestrained) {
+  std::vector<int> restrained;
+  for (int i = 0; i < 6; ++i)
+    if (std::find(unrestrained.begin(), unrestrained.end(), i) == unrestrained.end()) restrained.push_back(i);
+  const Eigen::Index nr = static_cast<Eigen::Index>(restrained.size());
+  const Eigen::Index nf = 6 - nr;
   std::vector<CoupledMode> modes;
-  for (int k = 0; k < 6; ++k) {
-    CoupledMode m;
-    const double w2 = solver.eigenvalues()[k].real();
-    m.period = w2 > 0.0 ? 2.0 * std::numbers::pi / std::sqrt(w2) : 0.0;
-    const Vector6 phi = solver.eigenvectors().col(k).real();
-    Vector6 energy;
-    for (int i = 0; i < 6; ++i) energy[i] = phi[i] * M(i, i) * phi[i];
-    energy.maxCoeff(&m.dominant_dof);
-    m.shape = phi / phi[m.dominant_dof];
-    modes.push_back(m);
+  for (int f : unrestrained) modes.push_back(normalised_mode(INFINITY, Vector6::Unit(f), M));
+  if (nr > 0) {
+    const auto block = [&](const std::vector<int>& rows, const std::vector<int>& cols, const Matrix6& A) {
+      Eigen::MatrixXd out(rows.size(), cols.size());
+      for (size_t i = 0; i < rows.size(); ++i)
+        for (size_t j = 0; j < cols.size(); ++j) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = A(rows[i], cols[j]);
+      return out;
+    };
+    Eigen::MatrixXd follow = Eigen::MatrixXd::Zero(nf, nr);  // phi_f = follow phi_r
+    Eigen::MatrixXd mass = block(restrained, restrained, M);
+    if (nf > 0) {
+      follow = -block(unrestrained, unrestrained, M).lu().solve(block(unrestrained, restrained, M));
+      mass += block(restrained, unrestrained, M) * follow;
+    }
+    Eigen::EigenSolver<Eigen::MatrixXd> solver(mass.lu().solve(block(restrained, restrained, K)));
+    for (Eigen::Index k = 0; k < nr; ++k) {
+      const double w2 = solver.eigenvalues()[k].real();
+      const Eigen::VectorXd phi_r = solver.eigenvectors().col(k).real();
+      const Eigen::VectorXd phi_f = follow * phi_r;
+      Vector6 phi = Vector6::Zero();
+      for (Eigen::Index i = 0; i < nr; ++i) phi[restrained[static_cast<size_t>(i)]] = phi_r[i];
+      for (Eigen::Index i = 0; i < nf; ++i) phi[unrestrained[static_cast<size_t>(i)]] = phi_f[i];
+      modes.push_back(normalised_mode(w2 > 0.0 ? 2.0 * std::numbers::pi / std::sqrt(w2) : 0.0, phi, M));
+    }
   }
   std::stable_sort(modes.begin(), modes.end(),
                    [](const CoupledMode& a, const CoupledMode& b) { return a.dominant_dof < b.dominant_dof; });
@@ -56,7 +89,7 @@ ModelCheck check_model(const ModelDescription& model) {
   const MassProperties mass = built.body->mass_properties();
   c.mass = mass.mass;
   c.centre_of_gravity = mass.centre_of_gravity;
-  const Eigen::VectorXd state = built.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd state = model_equilibrium(model, built);
   c.equilibrium = state.head<6>();
   const BodyMotion<double> rest = BodyMotion<double>::from_coordinates(c.equilibrium, Vector6::Zero(), Vector6::Zero());
   c.displaced_volume = built.hydrodynamics->submerged_volume(0.0, rest);
@@ -72,11 +105,13 @@ ModelCheck check_model(const ModelDescription& model) {
   c.total_stiffness = platform_stiffness(*built.system, state);
   if (!built.mooring && built.system->lines().count() > 0)
     c.mooring_stiffness = c.total_stiffness - c.hydrostatic_stiffness - c.gravity_stiffness;
+  c.unrestrained = built.system->unrestrained();
   for (int i = 0; i < 6; ++i) {
     const double K = c.total_stiffness(i, i);
     c.natural_periods[i] = K > 0.0 ? 2.0 * std::numbers::pi * std::sqrt(c.mass_matrix(i, i) / K) : 0.0;
   }
-  c.coupled_modes = coupled_modes(c.mass_matrix, c.total_stiffness);
+  for (int i : c.unrestrained) c.natural_periods[i] = INFINITY;
+  c.coupled_modes = coupled_modes(c.mass_matrix, c.total_stiffness, c.unrestrained);
   c.radiation_damping = model.hydro.radiation.damping;
   c.radiation_source = model.hydro.radiation.source;
   c.rayleigh_damping = rayleigh_damping_matrix(model, state);

@@ -21,7 +21,7 @@ struct LineCheck {
 
 // One undamped rigid-body mode of K phi = w^2 (M + A) phi at equilibrium.
 struct CoupledMode {
-  double period = 0.0;     // s, 2 pi / w (0 if w^2 <= 0: statically unstable)
+  double period = 0.0;     // s, 2 pi / w (0 if w^2 <= 0: statically unstable; infinite if unrestrained)
   int dominant_dof = 0;    // the DOF with the largest share of the mode's kinetic energy phi_i (M + A)_ii phi_i
   Vector6 shape = Vector6::Zero();  // phi, scaled so that its dominant component is 1
 };
@@ -37,7 +37,9 @@ struct ModelCheck {
   Matrix6 gravity_stiffness = Matrix6::Zero();      // -dQ_gravity/dq
   Matrix6 mooring_stiffness = Matrix6::Zero();      // -dQ_mooring/dq
   Matrix6 total_stiffness = Matrix6::Zero();        // dR/dq
-  Vector6 natural_periods = Vector6::Zero();        // s, uncoupled estimates (0 where K_ii <= 0)
+  std::vector<int> unrestrained;                    // coordinates without restoring stiffness (no mooring)
+  Vector6 natural_periods = Vector6::Zero();        // s, uncoupled estimates (0 where K_ii <= 0, infinite
+                                                    // for an unrestrained coordinate)
   std::vector<CoupledMode> coupled_modes;           // six, in the order of their dominant DOF
   Vector6 radiation_damping = Vector6::Zero();      // kg/s, N m s/rad (hydro.radiation_damping)
   std::vector<std::string> radiation_source;        // "given", "band average of <file>", or empty

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <functional>
 #include <cmath>
+#include <sstream>
 
+#include "src/io/input_error.hpp"
 #include "src/system/integrator_factory.hpp"
 #include "src/system/line_outputs.hpp"
 #include "src/system/line_problem.hpp"
@@ -164,10 +166,24 @@ RunSummary run_prescribed(const ModelDescription& model, const RunOptions& optio
   return summary;
 }
 
+// The reader bounds the run's steps and rows; decay and RAO runs set their own durations, so the bounds are
+// checked again here (before any count is converted to an integer).
+void check_run_length(const ModelDescription& model) {
+  const SimulationDescription& s = model.simulation;
+  const bool fixed_step = s.integrator == "newmark" || s.integrator == "hht";
+  if ((fixed_step && !(s.duration / s.dt <= max_time_steps)) || !(s.duration / s.output_dt <= max_output_rows)) {
+    std::ostringstream out;
+    out << "expected a run of at most 1e9 time steps and 1e8 output rows, got duration " << s.duration << " s with dt "
+        << s.dt << " s and output_dt " << s.output_dt << " s";
+    throw InputError(model.file, "simulation.duration", out.str());
+  }
+}
+
 }  // namespace
 
 RunSummary run_simulation(const ModelDescription& model, const RunOptions& options) {
   const SimulationDescription& sim = model.simulation;
+  check_run_length(model);
   if (sim.prescribed.type != "none") return run_prescribed(model, options);
   const Clock::time_point start = Clock::now();
   RunSummary summary = start_summary(sim);

@@ -1,5 +1,6 @@
 #include "src/system/static_equilibrium.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -16,20 +17,35 @@ struct Evaluation {
 };
 
 // R(t, q, 0, 0), with the rows of held coordinates set to zero (they are satisfied by construction).
-Evaluation evaluate(SecondOrderProblem& p, double t, const Eigen::VectorXd& q, int held) {
+Evaluation evaluate(SecondOrderProblem& p, double t, const Eigen::VectorXd& q, const std::vector<bool>& held) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
   Evaluation e;
   e.r.resize(q.size());
   e.ok = p.residual(t, q, zero, zero, e.r) == Status::ok && e.r.allFinite();
-  e.r.head(held).setZero();
+  for (size_t i = 0; i < held.size(); ++i)
+    if (held[i]) e.r[static_cast<Eigen::Index>(i)] = 0.0;
   return e;
 }
 
 // Rows of held coordinates become identity rows, so Newton leaves those coordinates where they are.
-void hold_rows(SparseMatrix& J, int held) {
+void hold_rows(SparseMatrix& J, const std::vector<bool>& held) {
   for (Eigen::Index k = 0; k < J.outerSize(); ++k)
     for (SparseMatrix::InnerIterator it(J, k); it; ++it)
-      if (it.row() < held) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
+      if (held[static_cast<size_t>(it.row())]) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
+}
+
+// Of the first `candidates` coordinates, those whose row of dR/dq is zero (below 1e-12 of the largest entry
+// among the candidates' rows): nothing restores them.
+std::vector<int> unrestrained_rows(const SparseMatrix& J, int candidates) {
+  Eigen::VectorXd row_max = Eigen::VectorXd::Zero(candidates);
+  for (Eigen::Index k = 0; k < J.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(J, k); it; ++it)
+      if (it.row() < candidates) row_max[it.row()] = std::max(row_max[it.row()], std::abs(it.value()));
+  const double scale = candidates > 0 ? row_max.maxCoeff() : 0.0;
+  std::vector<int> out;
+  for (int i = 0; i < candidates; ++i)
+    if (row_max[i] <= 1e-12 * scale) out.push_back(i);
+  return out;
 }
 
 [[noreturn]] void fail(SecondOrderProblem& p, const std::string& why, int iterations, const Eigen::VectorXd& r) {
@@ -44,6 +60,45 @@ void hold_rows(SparseMatrix& J, int held) {
   throw std::runtime_error(out.str());
 }
 
+// A first guess can lack stiffness that the solution has (a line slack at the guess, taut at the solution):
+// held coordinates whose row of dR/dq is not zero at the converged q are released, and Newton goes on.
+bool release_restrained(SecondOrderProblem& p, const StaticSettings& settings, SparseMatrix& J,
+                        std::vector<bool>& held, Eigen::VectorXd& row_scale, StaticResult& result) {
+  if (result.unrestrained.empty()) return false;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(result.q.size());
+  std::fill(J.valuePtr(), J.valuePtr() + J.nonZeros(), 0.0);
+  if (p.jacobian(settings.time, result.q, zero, zero, 1.0, 0.0, 0.0, J) != Status::ok) return false;
+  const std::vector<int> still = unrestrained_rows(J, settings.free_candidates);
+  std::vector<int> kept;
+  for (int i : result.unrestrained)
+    if (std::find(still.begin(), still.end(), i) != still.end()) {
+      kept.push_back(i);
+    } else {
+      held[static_cast<size_t>(i)] = false;
+      row_scale[i] = 1.0 / std::max(std::abs(J.coeff(i, i)), 1e-300);
+    }
+  const bool released = kept.size() < result.unrestrained.size();
+  result.unrestrained = kept;
+  return released;
+}
+
+// A coordinate without restoring stiffness has an equilibrium only if nothing pushes it: its residual at the
+// solution must vanish (to 1e-9 of the largest initial residual, e.g. the weight).
+void check_unbalanced(SecondOrderProblem& p, double t, const StaticResult& result, const Eigen::VectorXd& first) {
+  if (result.unrestrained.empty()) return;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(result.q.size());
+  Eigen::VectorXd r(result.q.size());
+  if (p.residual(t, result.q, zero, zero, r) != Status::ok) return;
+  const double scale = std::max(first.cwiseAbs().maxCoeff(), 1.0);
+  for (int i : result.unrestrained)
+    if (std::abs(r[i]) > 1e-9 * scale) {
+      std::ostringstream out;
+      out << "static equilibrium: " << p.coordinate_name(i) << " has no restoring stiffness but a steady load of "
+          << r[i] << " (no equilibrium)";
+      throw std::runtime_error(out.str());
+    }
+}
+
 }  // namespace
 
 StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::VectorXd& q_guess,
@@ -55,15 +110,24 @@ StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::
   KluSolver solver(problem.pattern());
   SparseMatrix J = problem.pattern().make_matrix();
 
-  const int held = settings.held_leading;
+  std::vector<bool> held(static_cast<size_t>(n), false);
+  for (int i = 0; i < settings.held_leading && i < n; ++i) held[static_cast<size_t>(i)] = true;
   Evaluation current = evaluate(problem, settings.time, result.q, held);
   if (!current.ok) fail(problem, "the residual cannot be evaluated at the initial guess", 0, current.r);
+  const Eigen::VectorXd first_residual = current.r;
   // Row scales from the first Jacobian's diagonal keep force and moment rows comparable in the line search.
   Eigen::VectorXd row_scale = Eigen::VectorXd::Ones(n);
   for (int it = 1; it <= settings.max_iterations; ++it) {
     std::fill(J.valuePtr(), J.valuePtr() + J.nonZeros(), 0.0);
     if (problem.jacobian(settings.time, result.q, zero, zero, 1.0, 0.0, 0.0, J) != Status::ok)
       fail(problem, "the Jacobian cannot be evaluated", it, current.r);
+    if (it == 1 && settings.free_candidates > settings.held_leading) {
+      result.unrestrained = unrestrained_rows(J, settings.free_candidates);
+      for (int i : result.unrestrained) {
+        held[static_cast<size_t>(i)] = true;
+        current.r[i] = 0.0;
+      }
+    }
     hold_rows(J, held);
     if (it == 1)
       for (Eigen::Index i = 0; i < n; ++i) row_scale[i] = 1.0 / std::max(std::abs(J.coeff(i, i)), 1e-300);
@@ -93,7 +157,12 @@ StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::
     bool converged = true;
     for (Eigen::Index i = 0; i < n; ++i)
       if (std::abs(lambda * step[i]) > settings.tolerance * (1.0 + std::abs(result.q[i]))) converged = false;
+    if (converged && release_restrained(problem, settings, J, held, row_scale, result)) {
+      current = evaluate(problem, settings.time, result.q, held);
+      continue;
+    }
     if (converged) {
+      check_unbalanced(problem, settings.time, result, first_residual);
       Eigen::Index worst = 0;
       result.residual_norm = current.r.cwiseAbs().maxCoeff(&worst);
       result.worst_coordinate = static_cast<int>(worst);

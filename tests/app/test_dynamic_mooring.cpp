@@ -121,7 +121,10 @@ TEST(DynamicMooring, StiffChainStaticsAgreesWithTheCatenary) {
   const auto tank_model = [](const std::string& mooring) {
     std::vector<std::string> sets = {"mooring.model=" + mooring, "mooring.line_types[0].EA=7.65e5",
                                      "mooring.line_types[0].seabed_friction=0"};
-    if (mooring == "dynamic") sets.push_back("mooring.seabed={contact: constraint}");
+    if (mooring == "dynamic") {
+      sets.push_back("mooring.seabed={contact: constraint}");
+      sets.push_back("simulation.integrator=ida");  // constraint contact needs IDA (an input error otherwise)
+    }
     return deck("mirai-1to50.yaml", sets);
   };
   BuiltModel qs = build_model(tank_model("quasi-static"), SeaCondition::still_water);

@@ -297,6 +297,22 @@ TEST(Newmark, RejectsAnOutputTimeThatIsNotAMultipleOfTheStep) {
   EXPECT_THROW(integrator.advance_to(0.5), std::invalid_argument);
 }
 
+// t_out / h = 2e301 steps used to be converted to a long (undefined behaviour; in practice no step at all and
+// a "complete" run): a step count beyond exact double integers is refused before any step.
+TEST(Newmark, RejectsAStepCountNoIntegerHolds) {
+  UndampedOscillator problem(1.0);
+  NewmarkIntegrator integrator(problem, newmark(0.05));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  try {
+    integrator.advance_to(1e300);
+    FAIL() << "t_out = 1e300 accepted with h = 0.05";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("step count"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(integrator.statistics().steps, 0);
+  EXPECT_DOUBLE_EQ(integrator.time(), 0.0);
+}
+
 TEST(Newmark, ValidatesItsSettings) {
   UndampedOscillator problem(1.0);
   const auto expect_rejected = [&](NewmarkSettings s, const std::string& setting) {

@@ -7,6 +7,7 @@
 // u = 1/f) for gamma = 3.3 and 7; triangles for tables.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -42,6 +43,45 @@ TEST(WaveSpectrum, JonswapPeriodsMatchModelSection7) {
   const WaveSpectrum j7 = WaveSpectrum::jonswap(hs, tp, 7.0);
   EXPECT_NEAR(j7.tm01() / tp, 0.87747496, 1e-7);
   EXPECT_NEAR(j7.tm02() / tp, 0.82849766, 1e-7);
+}
+
+namespace {
+
+// Composite Simpson of x^(n-5) exp(-1.25 x^-4) gamma^exp(-(x - 1)^2 / (2 sigma^2)) over x = Tp f in (0, inf):
+// pieces [0.05, 1] and [1, 3], the tail mapped to u = 1/x. Proportional to Tp^(n-4) m_n.
+double simpson_shape_moment(int n, double gamma) {
+  const auto g = [&](double x) {
+    const double sigma = x <= 1.0 ? 0.07 : 0.09;
+    return std::pow(x, n - 5) * std::exp(-1.25 / std::pow(x, 4)) *
+           std::pow(gamma, std::exp(-(x - 1.0) * (x - 1.0) / (2.0 * sigma * sigma)));
+  };
+  const auto simpson = [](const auto& h, double a, double b, int intervals) {
+    const double dx = (b - a) / intervals;
+    double sum = h(a) + h(b);
+    for (int i = 1; i < intervals; ++i) sum += (i % 2 ? 4.0 : 2.0) * h(a + i * dx);
+    return sum * dx / 3.0;
+  };
+  const auto tail = [&](double u) { return u > 0.0 ? g(1.0 / u) / (u * u) : 0.0; };
+  return simpson(g, 0.05, 1.0, 200000) + simpson(g, 1.0, 3.0, 200000) + simpson(tail, 0.0, 1.0 / 3.0, 20000);
+}
+
+}  // namespace
+
+// A very peaked JONSWAP (gamma 1000 and 1e6, far past any sea: the reader allows 1 to 20) once sent the adaptive
+// quadrature into a 2^40-interval recursion for minutes. Its work is bounded now, and its periods are right.
+TEST(WaveSpectrum, PeakedJonswapIsIntegratedInBoundedWork) {
+  for (const double gamma : {20.0, 1000.0, 1e6}) {
+    const auto start = std::chrono::steady_clock::now();
+    const WaveSpectrum j = WaveSpectrum::jonswap(hs, tp, gamma);
+    const double tm01 = j.tm01(), tm02 = j.tm02();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 2.0) << "gamma " << gamma;
+    const double i0 = simpson_shape_moment(0, gamma), i1 = simpson_shape_moment(1, gamma),
+                 i2 = simpson_shape_moment(2, gamma);
+    EXPECT_NEAR(tm01 / tp, i0 / i1, 1e-8) << "gamma " << gamma;
+    EXPECT_NEAR(tm02 / tp, std::sqrt(i0 / i2), 1e-8) << "gamma " << gamma;
+    EXPECT_NEAR(j.hm0(), hs, 1e-9 * hs);
+  }
 }
 
 TEST(WaveSpectrum, PiersonMoskowitzMomentsAreTheClosedForms) {
