@@ -61,7 +61,7 @@ ModelDescription with_setting(const ModelDescription& model, const StudySetting&
   if (is_fixed_step(setting.integrator)) {
     const double n = std::round(s.output_dt / setting.value);
     if (n < 1.0 || std::abs(s.output_dt - n * setting.value) > 1e-9 * s.output_dt)
-      throw InputError(model.file, "simulation.output_dt",
+      throw InputError(model.source_of("simulation.output_dt"), "simulation.output_dt",
                        "expected a multiple of every step of the study (" + setting.integrator + " dt " +
                            std::to_string(setting.value) + " s does not divide " + std::to_string(s.output_dt) + " s)");
     s.dt = setting.value;
