@@ -57,25 +57,35 @@ std::shared_ptr<const SeaState> make_sea(const EnvironmentDescription& env, SeaC
   return sea;
 }
 
+// Every line (either model) must lie above the seabed at its anchor and be heavier than water.
+void check_line_ends(const ModelDescription& model, const MooringLineDescription& l, const LineTypeDescription& type,
+                     bool anchor_below_fairlead) {
+  const MooringDescription& m = model.mooring;
+  if (!(submerged_weight(type, model.environment.rho, model.environment.g) > 0.0))
+    throw InputError(model.file, "mooring.line_types." + type.name,
+                     "expected a line heavier than the water it displaces (mass_per_length > rho pi d^2 / 4)");
+  const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
+  const Vector3 fairlead = m.points[static_cast<size_t>(l.fairlead_index)].position;
+  if (anchor.z() < -model.environment.depth - 1e-6)
+    throw InputError(model.file, "mooring.points." + l.anchor, "expected an anchor on or above the seabed (z >= -depth)");
+  if (anchor_below_fairlead && anchor.z() >= fairlead.z())
+    throw InputError(model.file, "mooring.points." + l.anchor,
+                     "expected an anchor below its fairlead (a quasi-static line hangs from its fairlead)");
+}
+
 std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, const MooringDescription& m) {
   std::vector<MooredLine> lines;
   for (size_t i = 0; i < m.lines.size(); ++i) {
     const MooringLineDescription& l = m.lines[i];
     const LineTypeDescription& type = m.line_types[static_cast<size_t>(l.line_type_index)];
+    check_line_ends(model, l, type, true);
     CatenaryLine line;
     line.length = l.length;
     line.axial_stiffness = type.axial_stiffness;
     line.weight = submerged_weight(type, model.environment.rho, model.environment.g);
     line.seabed_friction = type.seabed_friction;
-    const std::string path = "mooring.lines[" + std::to_string(i) + "]";
-    if (!(line.weight > 0.0))
-      throw InputError(model.file, "mooring.line_types." + type.name,
-                       "expected a line heavier than the water it displaces (mass_per_length > rho pi d^2 / 4)");
     const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
     const Vector3 fairlead = m.points[static_cast<size_t>(l.fairlead_index)].position;
-    if (anchor.z() < -model.environment.depth - 1e-6 || anchor.z() >= fairlead.z())
-      throw InputError(model.file, "mooring.points." + l.anchor,
-                       "expected an anchor between the seabed (z = -depth) and below its fairlead");
     QuasiStaticLine qs(l.name, line, anchor);
     try {
       // At the platform's rest position the line must have a catenary equilibrium (a line piled on the
@@ -83,7 +93,8 @@ std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, 
       const Vector3 d = fairlead - anchor;
       (void)solve_catenary(line, std::hypot(d.x(), d.y()), d.z());
     } catch (const CatenaryError& e) {
-      throw InputError(model.file, path + ".length", std::string("no catenary equilibrium at rest: ") + e.what());
+      throw InputError(model.file, "mooring.lines[" + std::to_string(i) + "].length",
+                       std::string("no catenary equilibrium at rest: ") + e.what());
     }
     lines.push_back({std::move(qs), fairlead});
   }
@@ -127,6 +138,7 @@ std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
   for (size_t i = 0; i < m.lines.size(); ++i) {
     const MooringLineDescription& l = m.lines[i];
     const LineTypeDescription& type = m.line_types[static_cast<size_t>(l.line_type_index)];
+    check_line_ends(model, l, type, false);
     const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
     try {
       DynamicLine line({{line_type_of(type), l.length, l.elements}}, anchor, seabed_for(model, type), settings);
@@ -160,11 +172,12 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
 
   std::vector<AttachedLine> dynamic_lines;
   if (!model.mooring.lines.empty()) {
-    // The quasi-static lines also check that each line has an equilibrium at rest, for either model.
-    auto mooring = make_mooring(model, model.mooring);
+    // A quasi-static line must have a catenary equilibrium at rest; a dynamic line (a jumper or riser may
+    // hang between two points above the seabed) is accepted whenever its own statics finds one.
     if (model.mooring.model == "dynamic") {
       dynamic_lines = build_dynamic_lines(model);
     } else {
+      auto mooring = make_mooring(model, model.mooring);
       out.mooring = mooring.get();
       out.body->add_load(std::move(mooring));
     }

@@ -16,11 +16,14 @@
 #include "src/system/line_problem.hpp"
 #include "src/system/static_equilibrium.hpp"
 #include "tests/support/finite_difference.hpp"
+#include "tests/support/hanging_catenary.hpp"
 
 namespace floatdyn {
 namespace {
 
 using testing::central_difference;
+using testing::hanging_elastic_catenary;
+using testing::HangingLine;
 using testing::relative_difference;
 
 constexpr double pi = std::numbers::pi;
@@ -539,6 +542,56 @@ TEST(LineProblem, HarmonicFairleadSurgeOnTheOc4Line) {
     peaks.push_back(run.max_fairlead_tension);
   }
   EXPECT_NEAR(peaks[0], peaks[1], 0.01 * peaks[1]);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// A line hanging freely between two points above the seabed (a jumper), longer than span + height
+
+// The OC4 chain as a jumper from a point 140 m above the seabed to one 100 m away and 46 m higher: statics from
+// the first guess against the closed form, tensions at both ends and the sag, converging at the truss's O(l^2).
+void expect_hanging_statics_on_the_elastic_catenary(double length) {
+  const Vector3 lower(0.0, 0.0, -60.0), upper(100.0, 0.0, -14.0);
+  const HangingLine exact = hanging_elastic_catenary(100.0, 46.0, length, oc4_weight(), oc4_type().axial_stiffness);
+  ASSERT_LT(exact.v_anchor, 0.0);  // the line leaves the lower point downwards: a true sag
+  double previous = 1.0;
+  for (int n : {20, 40, 80}) {
+    std::vector<DrivenLine> lines;
+    lines.push_back({"jumper", DynamicLine({LineSection{oc4_type(), length, n}}, lower, oc4_penalty()),
+                     PrescribedMotion::fixed(upper)});
+    LineProblem problem(std::move(lines), still_water());
+    const StaticResult rest = problem.solve_static();
+    const LineEvaluation& ev = problem.evaluation(0);
+    const Vector3 fairlead = -ev.fairlead_force;  // the line's tension at the upper end, pulling it down
+    const Vector3 anchor = ev.anchor_force;
+    double lowest = lower.z();
+    for (int i = 0; i < problem.line(0).nodes(); ++i)
+      lowest = std::min(lowest, problem.line(0).node_position(i, rest.q, upper).z());
+    const double fairlead_error = std::abs(ev.fairlead_tension() / std::hypot(exact.h, exact.v_fairlead) - 1.0);
+    std::printf("[ jumper   ] L = %g m, N = %d: H %.3f kN (exact %.3f), V fairlead %.3f kN (%.3f), V anchor %.3f kN "
+                "(%.3f), sag %.3f m (%.3f), %d Newton iterations\n",
+                length, n, fairlead.x() / 1e3, exact.h / 1e3, fairlead.z() / 1e3, exact.v_fairlead / 1e3,
+                anchor.z() / 1e3, exact.v_anchor / 1e3, lower.z() - lowest, exact.sag, rest.iterations);
+    EXPECT_EQ(problem.line(0).nodes_in_contact(rest.q, upper), 0);
+    const double order2 = std::pow(20.0 / n, 2);
+    EXPECT_NEAR(fairlead.x(), exact.h, 1e-3 * order2 * exact.h);
+    EXPECT_NEAR(anchor.x(), exact.h, 1e-3 * order2 * exact.h);  // the line pulls the lower point towards the upper
+    const double weight = oc4_weight() * length;  // the vertical forces' errors are fractions of the line's weight
+    EXPECT_NEAR(fairlead.z(), exact.v_fairlead, 1e-4 * order2 * weight);
+    EXPECT_NEAR(anchor.z(), exact.v_anchor, 1e-4 * order2 * weight);
+    EXPECT_NEAR(lower.z() - lowest, exact.sag, 0.1 * order2);
+    EXPECT_LT(fairlead_error, previous) << n;
+    previous = fairlead_error;
+  }
+}
+
+// 180 m: longer than span + height = 146 m (the quasi-static catenary check would refuse it).
+TEST(LineProblem, JumperLongerThanSpanPlusHeightHangsOnTheElasticCatenary) {
+  expect_hanging_statics_on_the_elastic_catenary(180.0);
+}
+
+// 140 m: the catenary with its seabed at the lower end's level would rest 20 m of it there; hanging, it sags below.
+TEST(LineProblem, JumperShorterThanSpanPlusHeightSagsBelowItsLowerEnd) {
+  expect_hanging_statics_on_the_elastic_catenary(140.0);
 }
 
 }  // namespace

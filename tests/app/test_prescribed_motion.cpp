@@ -11,6 +11,7 @@
 #include "src/io/model_reader.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/simulation.hpp"
+#include "tests/support/hanging_catenary.hpp"
 
 namespace floatdyn {
 namespace {
@@ -64,6 +65,27 @@ TEST(PrescribedMotion, RunWritesTensionsAndNodePositions) {
   EXPECT_EQ(dims, (std::vector<hsize_t>{41, 10}));
   EXPECT_GE(read_dataset(file.string(), "mooring/line1/nodes_in_contact").at(0), 1.0);
   std::filesystem::remove(file);
+}
+
+// A jumper: the OC4 chain, 180 m, from a fixed point 140 m above the seabed to the platform point 100 m away and
+// 46 m higher, longer than span + height (146 m), so no seabed catenary exists. A dynamic line is accepted (its
+// statics hangs it freely), and the run starts from the hanging elastic catenary's tension (the closed form,
+// within the truss's O(l^2) at 40 elements) and completes.
+TEST(PrescribedMotion, JumperLongerThanSpanPlusHeightRunsFromItsHangingCatenary) {
+  const ModelDescription jumper = model({"mooring.points=[{name: anchor1, type: fixed, position: [-140.868, 0, -60]}, "
+                                         "{name: fairlead1, type: body, position: [-40.868, 0, -14]}]",
+                                         "mooring.lines[0].length=180", "mooring.lines[0].elements=40",
+                                         "simulation.duration=10"});
+  RunOptions options;
+  options.keep_series = true;
+  const RunSummary run = run_simulation(jumper, options);
+  ASSERT_EQ(run.series.time.size(), 21u);
+  const LineTypeDescription& chain = jumper.mooring.line_types.at(0);
+  const double w = submerged_weight(chain, jumper.environment.rho, jumper.environment.g);
+  const testing::HangingLine exact = testing::hanging_elastic_catenary(100.0, 46.0, 180.0, w, chain.axial_stiffness);
+  const double tension = std::hypot(exact.h, exact.v_fairlead);
+  EXPECT_NEAR(run.series.fairlead_tension[0][0], tension, 2.5e-4 * tension);
+  for (double t : run.series.fairlead_tension[0]) EXPECT_GT(t, 0.5 * tension);
 }
 
 }  // namespace
