@@ -105,10 +105,11 @@ class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
     q1_ = q0_ + h * v0_ + (0.5 * h * h) * a0_;
   }
 
-  // R(t0 + (1 + alpha) h, (1 + alpha) q1 - alpha q0, (1 + alpha) v1 - alpha v0, a1).
+  // R(t0 + (1 + alpha) h, (1 + alpha) q1 - alpha q0, (1 + alpha) v1 - alpha v0, a1), as a BlendedInstant so
+  // that the problem blends its prescribed inputs as the state is blended.
   Status residual(Eigen::VectorXd& r) override {
     update_alpha_state();
-    return problem_.residual(t_alpha(), q_alpha_, v_alpha_, a1_, r);
+    return problem_.blended_residual(instant(), q_alpha_, v_alpha_, a1_, r);
   }
 
   // dR/dq1 = (1 + alpha) dR/dq + (1 + alpha) gamma / (beta h) dR/dv + 1 / (beta h^2) dR/da.
@@ -117,7 +118,7 @@ class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
     const double c_q = 1.0 + alpha_;
     const double c_v = (1.0 + alpha_) * gamma_ / (beta_ * h_);
     const double c_a = 1.0 / (beta_ * h_ * h_);
-    return problem_.jacobian(t_alpha(), q_alpha_, v_alpha_, a1_, c_q, c_v, c_a, J);
+    return problem_.blended_jacobian(instant(), q_alpha_, v_alpha_, a1_, c_q, c_v, c_a, J);
   }
 
   void correct(const Eigen::VectorXd& dq) override {
@@ -131,7 +132,7 @@ class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
   std::string last_error() const override { return problem_.last_error(); }
 
  private:
-  double t_alpha() const { return t_start_ + (1.0 + alpha_) * h_; }
+  BlendedInstant instant() const { return {t_start_, h_, 1.0 + alpha_}; }
   void update_alpha_state() {
     q_alpha_ = (1.0 + alpha_) * q1_ - alpha_ * q0_;
     v_alpha_ = (1.0 + alpha_) * v1_ - alpha_ * v0_;

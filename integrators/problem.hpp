@@ -36,6 +36,18 @@ enum class EventAction {
   stop,                  // end the run here
 };
 
+// Where an integrator that enforces the equation between two instants evaluates it (HHT-alpha): with the step
+// from t0 to t1 = t0 + h and the weight w = 1 + alpha, the arguments it passes are
+//   t = t0 + w h,   q = (1 - w) q(t0) + w q(t1),   v = (1 - w) v(t0) + w v(t1),   a = a(t1).
+// w = 1 is the end of the step (Newmark).
+struct BlendedInstant {
+  double start = 0.0;   // s, t0
+  double step = 0.0;    // s, h
+  double weight = 1.0;  // -, w
+  double time() const { return start + weight * step; }  // s
+  double end() const { return start + step; }            // s, t1
+};
+
 class SecondOrderProblem {
  public:
   virtual ~SecondOrderProblem() = default;
@@ -57,6 +69,19 @@ class SecondOrderProblem {
   virtual Status jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                           const Eigen::VectorXd& a, double c_q, double c_v, double c_a,
                           SparseMatrix& J) = 0;
+
+  // R and J at a blended instant, with (q, v, a) blended as BlendedInstant says. A problem whose residual takes
+  // time-dependent inputs that stand for states (the prescribed motion of a point the unknowns are tied to)
+  // must blend those inputs the same way, or the equation mixes a blended state with an exact input; the
+  // defaults evaluate at instant.time(), right for loads (waves, forcing) that HHT takes at t0 + w h.
+  virtual Status blended_residual(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                  const Eigen::VectorXd& a, Eigen::VectorXd& r) {
+    return residual(instant.time(), q, v, a, r);
+  }
+  virtual Status blended_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                  const Eigen::VectorXd& a, double c_q, double c_v, double c_a, SparseMatrix& J) {
+    return jacobian(instant.time(), q, v, a, c_q, c_v, c_a, J);
+  }
 
   // Rows that are algebraic constraints (no a-dependence). Empty means none.
   virtual std::vector<bool> algebraic_rows() const { return {}; }

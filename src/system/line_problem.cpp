@@ -23,6 +23,20 @@ std::vector<PrescribedMotion> motions_of(const std::vector<DrivenLine>& lines) {
   return out;
 }
 
+// The fairlead's motion as HHT blends the state (integrators/problem.hpp): r = (1 - w) r(t0) + w r(t1), r' the
+// same, r'' = r''(t1). So the top element joins a free node and the fairlead at the same blended instant; taken
+// at t0 + w h instead, its stretch would be off by (1 - w) w h^2 r'' / 2 (times EA / l in tension).
+PointMotion<double> blended_motion(const PrescribedMotion& motion, const BlendedInstant& instant) {
+  const PointMotion<double> end = motion.at(instant.end());
+  if (instant.weight == 1.0) return end;
+  const PointMotion<double> start = motion.at(instant.start);
+  const double w = instant.weight;
+  return {(1.0 - w) * start.position + w * end.position, (1.0 - w) * start.velocity + w * end.velocity,
+          end.acceleration};
+}
+
+BlendedInstant exact(double t) { return {t, 0.0, 1.0}; }
+
 }  // namespace
 
 LineProblem::LineProblem(std::vector<DrivenLine> lines, SeaState sea) : sea_(std::move(sea)) {
@@ -41,33 +55,43 @@ std::string LineProblem::coordinate_name(int i) const {
   return name.empty() ? SecondOrderProblem::coordinate_name(i) : name;
 }
 
-Status LineProblem::evaluate_all(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+Status LineProblem::evaluate_all(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                  const Eigen::VectorXd& a, bool jacobian, double c_q, double c_v, double c_a) {
   for (int k = 0; k < lines(); ++k) {
     PointMotion<double> motion;
     try {
-      motion = fairlead(k).at(t);
+      motion = blended_motion(fairlead(k), instant);
     } catch (const std::exception& e) {
       last_error_ = line_name(k) + " fairlead: " + e.what();
       return Status::fatal;
     }
-    lines_.evaluate(k, t, sea_, q, v, a, motion, jacobian, c_q, c_v, c_a);
+    lines_.evaluate(k, instant.time(), sea_, q, v, a, motion, jacobian, c_q, c_v, c_a);
   }
   return Status::ok;
 }
 
 Status LineProblem::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                              Eigen::VectorXd& r) {
-  const Status status = evaluate_all(t, q, v, a, false, 0.0, 0.0, 0.0);
+  return blended_residual(exact(t), q, v, a, r);
+}
+
+Status LineProblem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                             double c_q, double c_v, double c_a, SparseMatrix& J) {
+  return blended_jacobian(exact(t), q, v, a, c_q, c_v, c_a, J);
+}
+
+Status LineProblem::blended_residual(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                     const Eigen::VectorXd& a, Eigen::VectorXd& r) {
+  const Status status = evaluate_all(instant, q, v, a, false, 0.0, 0.0, 0.0);
   if (status != Status::ok) return status;
   for (int k = 0; k < lines(); ++k)
     if (const Status s = lines_.write_residual(k, r, last_error_); s != Status::ok) return s;
   return Status::ok;
 }
 
-Status LineProblem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                             double c_q, double c_v, double c_a, SparseMatrix& J) {
-  const Status status = evaluate_all(t, q, v, a, true, c_q, c_v, c_a);
+Status LineProblem::blended_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                     const Eigen::VectorXd& a, double c_q, double c_v, double c_a, SparseMatrix& J) {
+  const Status status = evaluate_all(instant, q, v, a, true, c_q, c_v, c_a);
   if (status != Status::ok) return status;
   for (int k = 0; k < lines(); ++k)
     if (const Status s = lines_.write_jacobian(k, J, last_error_); s != Status::ok) return s;
@@ -84,7 +108,7 @@ int LineProblem::num_events() const { return lines_.events(); }
 Status LineProblem::events(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                            Eigen::VectorXd& g) {
   if (lines_.events() == 0) return Status::ok;
-  const Status status = evaluate_all(t, q, v, a, false, 0.0, 0.0, 0.0);
+  const Status status = evaluate_all(exact(t), q, v, a, false, 0.0, 0.0, 0.0);
   if (status != Status::ok) return status;
   for (int k = 0; k < lines(); ++k) lines_.events(k, q, fairlead(k).at(t).position, g);
   return Status::ok;
@@ -108,7 +132,7 @@ StaticResult LineProblem::solve_static(const StaticSettings& settings) {
   for (int update = 0; update < max_contact_updates; ++update) {
     StaticResult result = solve_static_equilibrium(*this, q, settings);
     q = result.q;
-    evaluate_all(settings.time, q, zero, zero, false, 0.0, 0.0, 0.0);
+    evaluate_all(exact(settings.time), q, zero, zero, false, 0.0, 0.0, 0.0);
     bool changed = false;
     for (int k = 0; k < lines(); ++k)
       changed = lines_.update_contacts(k, q, fairlead(k).at(settings.time).position) || changed;

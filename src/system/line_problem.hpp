@@ -43,6 +43,12 @@ class LineProblem final : public SecondOrderProblem {
                   Eigen::VectorXd& r) override;
   Status jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                   double c_q, double c_v, double c_a, SparseMatrix& J) override;
+  // HHT's blended instants: every fairlead's prescribed position and velocity blended as the state is, its
+  // acceleration at the end of the step (integrators/problem.hpp, BlendedInstant); the sea at instant.time().
+  Status blended_residual(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                          const Eigen::VectorXd& a, Eigen::VectorXd& r) override;
+  Status blended_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                          const Eigen::VectorXd& a, double c_q, double c_v, double c_a, SparseMatrix& J) override;
   std::vector<bool> algebraic_rows() const override;
   int num_events() const override;
   Status events(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
@@ -70,8 +76,8 @@ class LineProblem final : public SecondOrderProblem {
   StaticResult solve_static(const StaticSettings& settings = {});
 
  private:
-  Status evaluate_all(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                      bool jacobian, double c_q, double c_v, double c_a);
+  Status evaluate_all(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                      const Eigen::VectorXd& a, bool jacobian, double c_q, double c_v, double c_a);
 
   LineAssembly lines_;
   std::vector<PrescribedMotion> fairleads_;

@@ -594,5 +594,65 @@ TEST(LineProblem, JumperShorterThanSpanPlusHeightSagsBelowItsLowerEnd) {
   expect_hanging_statics_on_the_elastic_catenary(140.0);
 }
 
+// ---------------------------------------------------------------------------------------------------
+// HHT-alpha with a prescribed fairlead
+
+// The fairlead tension every `sample` seconds from the line's static equilibrium, integrated with `settings`.
+std::vector<double> sampled_fairlead_tension(LineProblem& problem, const NewmarkSettings& settings, double t_end,
+                                             double sample) {
+  const Eigen::VectorXd q0 = problem.solve_static().q;
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, q0, Eigen::VectorXd::Zero(q0.size()));
+  std::vector<double> out;
+  Eigen::VectorXd r(problem.size());
+  for (long k = 0; k <= std::lround(t_end / sample); ++k) {
+    if (k > 0) integrator.advance_to(static_cast<double>(k) * sample);
+    EXPECT_EQ(problem.residual(integrator.time(), integrator.q(), integrator.v(), integrator.a(), r), Status::ok);
+    out.push_back(problem.evaluation(0).fairlead_tension());
+  }
+  return out;
+}
+
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+// The 180 m jumper (40 elements, axial damping) with its upper end heaved 5 m at a 10 s period, ramped in over one
+// period, for 20 s: HHT (alpha = -0.1) at h = 0.04, 0.02, 0.01 s against Newmark at h = 0.00125 s. HHT evaluates
+// the equation at blended states; a fairlead taken at its exact position at t0 + (1 + alpha) h instead of blended
+// offsets the top element's stretch by alpha (1 + alpha) h^2 r''/2, which EA/l turns into kilonewtons (12 kN at
+// 0.04 s, 300 times Newmark's error). Blended as the state, HHT's error is Newmark's size and falls as h^2.
+TEST(LineProblem, HhtWithAPrescribedFairleadConvergesToNewmarkAtSecondOrder) {
+  LineType type = oc4_wet_type();
+  type.axial_damping = 1e7;
+  const Vector3 lower(0.0, 0.0, -60.0), upper(100.0, 0.0, -14.0);
+  std::vector<DrivenLine> lines;
+  lines.push_back({"jumper", DynamicLine({LineSection{type, 180.0, 40}}, lower, oc4_penalty()),
+                   PrescribedMotion::harmonic(upper, Vector3(0.0, 0.0, 5.0), 10.0, 0.0, 10.0)});
+  LineProblem problem(std::move(lines), still_water());
+  const double t_end = 20.0, sample = 0.16;
+  NewmarkSettings fine;
+  fine.step = 0.00125;
+  const std::vector<double> reference = sampled_fairlead_tension(problem, fine, t_end, sample);
+  std::vector<double> hht_errors;
+  for (double h : {0.04, 0.02, 0.01}) {
+    NewmarkSettings newmark;
+    newmark.step = h;
+    const double newmark_error = largest_difference(sampled_fairlead_tension(problem, newmark, t_end, sample), reference);
+    const double hht_error =
+        largest_difference(sampled_fairlead_tension(problem, NewmarkSettings::hht(-0.1, h), t_end, sample), reference);
+    std::printf("[ hht      ] h = %.2f s: largest fairlead tension error HHT %.4g N, Newmark %.4g N\n", h, hht_error,
+                newmark_error);
+    EXPECT_LT(hht_error, 1.5 * newmark_error) << h;
+    hht_errors.push_back(hht_error);
+  }
+  const double order = std::log2(hht_errors[1] / hht_errors[2]);
+  std::printf("[ hht      ] observed order %.2f (h = 0.02 -> 0.01 s)\n", order);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(order, 2.3);
+}
+
 }  // namespace
 }  // namespace floatdyn
