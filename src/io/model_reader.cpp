@@ -563,6 +563,9 @@ ModelDescription read_model(YamlReader& reader) {
   if (model.simulation.prescribed.type != "none" && model.mooring.model != "dynamic")
     throw InputError(model.file, "simulation.prescribed_motion",
                      "expected mooring.model: dynamic (a prescribed motion drives dynamic lines)");
+  if (model.simulation.prescribed.type != "none" && model.simulation.force_components)
+    throw InputError(model.file, "simulation.output.force_components",
+                     "expected false with a prescribed motion (no platform is modelled, so it has no forces)");
   if (model.simulation.prescribed.type == "table" && model.simulation.prescribed.times.back() < model.simulation.duration)
     throw InputError(model.file, "simulation.prescribed_motion.file",
                      "expected the motion table to cover simulation.duration");

@@ -8,10 +8,11 @@
 // tridiagonal per line plus the diagonal. Lines in constraint contact mode contribute their algebraic
 // rows, event functions and event handling.
 //
-// Static initialisation (solve_static): each line on its catenary profile (DynamicLine::
-// initial_positions) with the fairlead at t = 0, then Newton on R(q, 0, 0) = 0 with the exact
-// Jacobian (solve_static_equilibrium); in constraint mode the set of held nodes is updated (release
-// nodes pulled by the seabed, hold nodes below it) and Newton repeated until the set settles.
+// Static initialisation (solve_static, in the problem's sea; a run solves it in still water): each line
+// on its catenary profile (DynamicLine::initial_positions) with the fairlead at t = 0, then Newton on
+// R(q, 0, 0) = 0 with the exact Jacobian (solve_static_equilibrium); in constraint mode the set of held
+// nodes is updated (release nodes pulled by the seabed, hold nodes below it) and Newton repeated until the
+// set settles.
 #pragma once
 
 #include <string>
@@ -68,6 +69,8 @@ class LineProblem final : public SecondOrderProblem {
   // The evaluation of line k made by the last residual, jacobian or events call.
   const LineEvaluation& evaluation(int k) const { return lines_.evaluation(k); }
   const LineAssembly& assembly() const { return lines_; }
+  // The held nodes of every line as in `other` (the same lines, e.g. the still-water copy the run starts from).
+  void copy_contacts_from(const LineProblem& other) { lines_.copy_contacts_from(other.lines_); }
 
   // Every line on its catenary profile with the fairlead at time t.
   Eigen::VectorXd catenary_positions(double t = 0.0) const;

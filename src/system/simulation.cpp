@@ -125,17 +125,26 @@ PrescribedMotion platform_motion(const PrescribedMotionDescription& p, const Vec
   return PrescribedMotion::table(p.times, positions);
 }
 
+// The model's dynamic lines, each fairlead following the platform's prescribed translation.
+std::vector<DrivenLine> driven_lines(const ModelDescription& model) {
+  std::vector<DrivenLine> driven;
+  for (AttachedLine& l : build_dynamic_lines(model))
+    driven.push_back({l.line.name, std::move(l.line.line), platform_motion(model.simulation.prescribed, l.fairlead)});
+  return driven;
+}
+
 // Dynamic lines whose fairleads follow the platform's prescribed translation (the prescribed-motion mode).
 RunSummary run_prescribed(const ModelDescription& model, const RunOptions& options) {
   const Clock::time_point start = Clock::now();
   const SimulationDescription& sim = model.simulation;
   RunSummary summary = start_summary(sim);
+  // As a coupled run: the lines start from their static equilibrium in still water, then the sea is described.
+  const BuiltModel still = build_model(model, SeaCondition::still_water);
+  LineProblem still_problem(driven_lines(model), *still.sea);
+  const Eigen::VectorXd q0 = still_problem.solve_static().q;
   const BuiltModel built = build_model(model, SeaCondition::as_described);
-  std::vector<DrivenLine> driven;
-  for (AttachedLine& l : build_dynamic_lines(model))
-    driven.push_back({l.line.name, std::move(l.line.line), platform_motion(sim.prescribed, l.fairlead)});
-  LineProblem problem(std::move(driven), *built.sea);
-  const Eigen::VectorXd q0 = problem.solve_static().q;
+  LineProblem problem(driven_lines(model), *built.sea);
+  problem.copy_contacts_from(still_problem);
   std::unique_ptr<TimeIntegrator> integrator =
       make_integrator(sim, problem, std::vector<bool>(static_cast<size_t>(problem.size()), false));
   integrator->initialise(0.0, q0, Eigen::VectorXd::Zero(q0.size()));

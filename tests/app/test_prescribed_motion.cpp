@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "src/io/hdf5_file.hpp"
+#include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/simulation.hpp"
@@ -86,6 +87,51 @@ TEST(PrescribedMotion, JumperLongerThanSpanPlusHeightRunsFromItsHangingCatenary)
   const double tension = std::hypot(exact.h, exact.v_fairlead);
   EXPECT_NEAR(run.series.fairlead_tension[0][0], tension, 2.5e-4 * tension);
   for (double t : run.series.fairlead_tension[0]) EXPECT_GT(t, 0.5 * tension);
+}
+
+// The first row of a prescribed-motion run with an output file (element tensions on), and the run's summary.
+struct FirstRow {
+  std::vector<double> element_tension;  // N
+  double fairlead_tension = 0.0;        // N
+};
+
+FirstRow first_row_of_run(const ModelDescription& m, const std::string& name) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  RunOptions options;
+  options.output_path = file.string();
+  run_simulation(m, options);
+  std::vector<hsize_t> dims;
+  const std::vector<double> tensions = read_dataset(file.string(), "mooring/line1/element_tension", &dims);
+  FirstRow row;
+  row.element_tension.assign(tensions.begin(), tensions.begin() + static_cast<long>(dims.at(1)));
+  row.fairlead_tension = read_dataset(file.string(), "mooring/line1/fairlead_tension").at(0);
+  std::filesystem::remove(file);
+  return row;
+}
+
+// A prescribed-motion run starts, as a coupled run, from the lines' static equilibrium in still water: with a 10 m
+// wave at full height from t = 0 (no ramp) the start succeeds and the line's element tensions at t = 0 are those
+// of the still-water run (the fairlead's, -R_N, adds the fairlead node's share of the wave's Morison load).
+TEST(PrescribedMotion, StartsFromTheStillWaterEquilibriumInAnyWave) {
+  const std::vector<std::string> short_run = {"simulation.duration=1", "simulation.output={line_tensions: true}"};
+  std::vector<std::string> wavy = short_run;
+  wavy.push_back("environment.waves={type: regular, height: 10, period: 10, ramp_time: 0}");
+  const FirstRow still = first_row_of_run(model(short_run), "floatdyn-prescribed-still.h5");
+  const FirstRow waves = first_row_of_run(model(wavy), "floatdyn-prescribed-waves.h5");
+  ASSERT_EQ(waves.element_tension.size(), still.element_tension.size());
+  for (size_t e = 0; e < still.element_tension.size(); ++e)
+    EXPECT_NEAR(waves.element_tension[e], still.element_tension[e], 1e-9 * still.element_tension[e]) << e;
+  EXPECT_NEAR(waves.fairlead_tension, still.fairlead_tension, 2e-3 * still.fairlead_tension);
+}
+
+// The platform is not modelled in the prescribed-motion mode, so its force components do not exist: refused at input.
+TEST(PrescribedMotion, ForceComponentsAreRefusedAtInput) {
+  try {
+    model({"simulation.output={force_components: true}"});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.output.force_components"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
