@@ -20,11 +20,20 @@ std::vector<LineOutput> line_outputs(BuiltModel& model, double t, const Eigen::V
     const BodyMotion<double> rest = BodyMotion<double>::from_coordinates(q.head<6>(), Vector6::Zero(), Vector6::Zero());
     const std::vector<CatenarySolution> states = model.mooring->line_states(rest);
     for (size_t i = 0; i < states.size(); ++i) {
+      const MooredLine& line = model.mooring->lines()[i];
+      const CatenarySolution& s = states[i];
       LineOutput o;
-      o.name = model.mooring->lines()[i].line.name();
-      o.fairlead_tension = std::hypot(states[i].fairlead_h, states[i].fairlead_v);
-      o.anchor_tension = std::hypot(states[i].anchor_h, states[i].anchor_v);
-      o.seabed_length = states[i].seabed_length;
+      o.name = line.line.name();
+      o.fairlead_tension = std::hypot(s.fairlead_h, s.fairlead_v);
+      o.anchor_tension = std::hypot(s.anchor_h, s.anchor_v);
+      o.seabed_length = s.seabed_length;
+      // e the horizontal unit vector from the anchor towards the fairlead (zero for a vertical line):
+      // F_fairlead = (-H_f e, -V_f), F_anchor = (H_a e, V_a).
+      const Vector3 d = rest.point_position(line.fairlead) - line.line.anchor();
+      const double span = std::hypot(d.x(), d.y());
+      const Vector3 e = span > 0.0 ? Vector3(d.x() / span, d.y() / span, 0.0) : Vector3::Zero();
+      o.fairlead_force = -s.fairlead_h * e - s.fairlead_v * Vector3::UnitZ();
+      o.anchor_force = s.anchor_h * e + s.anchor_v * Vector3::UnitZ();
       out.push_back(std::move(o));
     }
   }
@@ -52,6 +61,8 @@ std::vector<LineOutput> dynamic_line_outputs(const LineAssembly& lines, const Ei
     o.name = lines.name(k);
     o.fairlead_tension = ev.fairlead_tension();
     o.anchor_tension = ev.anchor_tension();
+    o.fairlead_force = ev.fairlead_force;
+    o.anchor_force = ev.anchor_force;
     o.nodes_in_contact = line.nodes_in_contact(lines.part(q, k), fairlead);
     o.seabed_length = line.seabed_length(lines.part(q, k), fairlead);
     if (details) {

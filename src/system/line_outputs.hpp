@@ -1,4 +1,5 @@
-// What a model's mooring lines report at a state: tensions at both ends, the length on the seabed and, for
+// What a model's mooring lines report at a state: tensions and force vectors at both ends, the length on the
+// seabed and, for
 // dynamic lines, the number of nodes in contact, every element's tension and every node's position. The same
 // for the quasi-static lines (from the catenary at the fairlead's position) and the dynamic ones (from their
 // evaluation at (t, q, v, a)).
@@ -15,6 +16,12 @@ struct LineOutput {
   std::string name;
   double fairlead_tension = 0.0;  // N
   double anchor_tension = 0.0;    // N
+  // Forces by the line on its ends (N, world x, y, z): on the fairlead (the body), |fairlead_force| =
+  // fairlead_tension; on the anchor. A dynamic line's end forces include the end node's share of weight and
+  // Morison loads (and at the fairlead its inertia), as the body feels them; its anchor_tension is the first
+  // element's alone.
+  Vector3 fairlead_force = Vector3::Zero();
+  Vector3 anchor_force = Vector3::Zero();
   double seabed_length = 0.0;     // m, unstretched length resting on the seabed
   int nodes_in_contact = 0;       // dynamic lines
   std::vector<double> element_tension;  // N, dynamic lines, when details are asked for

@@ -44,7 +44,18 @@ RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, con
     const std::string base = "mooring/" + line.name + "/";
     LineColumns c;
     c.fairlead = file_->declare({base + "fairlead_tension", 1, "N", "line tension at the fairlead"});
-    c.anchor = file_->declare({base + "anchor_tension", 1, "N", "line tension at the anchor"});
+    c.anchor = file_->declare({base + "anchor_tension", 1, "N",
+                               line.dynamic ? "tension of the first element, at the anchor" : "line tension at the anchor"});
+    c.fairlead_force = file_->declare(
+        {base + "fairlead_force", 3, "N, N, N",
+         std::string("x, y, z (world) of the force by the line on the fairlead (on the body); its norm is "
+                     "fairlead_tension") +
+             (line.dynamic ? "; includes the fairlead node's share of weight, Morison load and inertia" : "")});
+    c.anchor_force = file_->declare(
+        {base + "anchor_force", 3, "N, N, N",
+         std::string("x, y, z (world) of the force by the line on the anchor") +
+             (line.dynamic ? "; the first element's tension plus the anchor node's share of weight and Morison load"
+                           : "; its norm is anchor_tension")});
     c.seabed = file_->declare({base + "seabed_length", 1, "m", "unstretched length resting on the seabed"});
     if (line.dynamic) {
       c.contacts = file_->declare({base + "nodes_in_contact", 1, "-", "nodes touching or held on the seabed"});
@@ -88,6 +99,8 @@ void RunRecorder::record(double t, const Vector6& q, const Vector6& v, const Vec
     const double contacts = lines[i].nodes_in_contact;
     file_->append(c.fairlead, &lines[i].fairlead_tension);
     file_->append(c.anchor, &lines[i].anchor_tension);
+    file_->append(c.fairlead_force, lines[i].fairlead_force.data());
+    file_->append(c.anchor_force, lines[i].anchor_force.data());
     file_->append(c.seabed, &lines[i].seabed_length);
     if (c.contacts >= 0) file_->append(c.contacts, &contacts);
     if (c.tensions >= 0) file_->append(c.tensions, lines[i].element_tension.data());

@@ -1,5 +1,5 @@
 // The HDF5 layout of a run and one row of it: time, platform motion, wave elevation at the origin, and per
-// mooring line its tensions, length on the seabed and (dynamic lines) contact count, element tensions and node
+// mooring line its tensions and end force vectors, length on the seabed and (dynamic lines) contact count, element tensions and node
 // positions on request. Root attributes: the effective model text, command line, version, creation time.
 #pragma once
 
@@ -41,7 +41,8 @@ class RunRecorder {
 
  private:
   struct LineColumns {
-    int fairlead = -1, anchor = -1, seabed = -1, contacts = -1, tensions = -1, nodes = -1;
+    int fairlead = -1, anchor = -1, fairlead_force = -1, anchor_force = -1, seabed = -1, contacts = -1, tensions = -1,
+        nodes = -1;
     int nodes_width = 0;
   };
   SimulationDescription simulation_;
