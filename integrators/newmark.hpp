@@ -6,7 +6,9 @@
 // the equation at the intermediate instant:
 //     R(t0 + (1 + alpha) h, (1 + alpha) q1 - alpha q0, (1 + alpha) v1 - alpha v0, a1) = 0
 // Newton corrects q1 (and with it v1, a1) with the iteration matrix J = c_q dR/dq + c_v dR/dv +
-// c_a dR/da, c_q = 1 + alpha, c_v = (1 + alpha) gamma / (beta h), c_a = 1 / (beta h^2).
+// c_a dR/da, c_q = 1 + alpha, c_v = (1 + alpha) gamma / (beta h), c_a = 1 / (beta h^2). R and J are asked
+// through SecondOrderProblem::blended_residual / blended_jacobian with the step's BlendedInstant (t0, h,
+// 1 + alpha), so that a problem with prescribed inputs blends them as the state.
 // With alpha = 0: beta = 1/4, gamma = 1/2 (average acceleration) is second order and conserves the
 // energy of a linear undamped system; gamma > 1/2 damps and drops to first order. HHT with
 // gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4 is second order and damps high frequencies, with

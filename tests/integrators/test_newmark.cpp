@@ -268,6 +268,42 @@ TEST(Newmark, InitialAccelerationComesFromEquilibrium) {
   EXPECT_EQ(integrator.time(), 0.0);
 }
 
+// An oscillator that records the blended instants (problem.hpp) its residual and Jacobian are asked at.
+class InstantRecordingOscillator final : public DampedOscillator {
+ public:
+  InstantRecordingOscillator() : DampedOscillator(2.0, 0.1) {}
+  Status blended_residual(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                          const Eigen::VectorXd& a, Eigen::VectorXd& r) override {
+    instants.push_back(instant);
+    return DampedOscillator::blended_residual(instant, q, v, a, r);
+  }
+  Status blended_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                          const Eigen::VectorXd& a, double c_q, double c_v, double c_a, SparseMatrix& J) override {
+    instants.push_back(instant);
+    return DampedOscillator::blended_jacobian(instant, q, v, a, c_q, c_v, c_a, J);
+  }
+  std::vector<BlendedInstant> instants;
+};
+
+// Each step tells the problem how it blends: from t0 = the step's start, h, and w = 1 + alpha (1 for Newmark), so
+// a problem with prescribed inputs can blend them as the state (HHT's R at t0 + w h with (1 - w) x0 + w x1).
+TEST(Newmark, StepsPassTheirBlendedInstantToTheProblem) {
+  for (double alpha : {0.0, -0.2}) {
+    InstantRecordingOscillator problem;
+    NewmarkIntegrator integrator(problem, NewmarkSettings::hht(alpha, 0.25));
+    integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+    integrator.advance_to(0.5);
+    ASSERT_FALSE(problem.instants.empty());
+    for (const BlendedInstant& instant : problem.instants) {
+      EXPECT_TRUE(instant.start == 0.0 || instant.start == 0.25) << instant.start;
+      EXPECT_EQ(instant.step, 0.25);
+      EXPECT_EQ(instant.weight, 1.0 + alpha);
+      EXPECT_EQ(instant.time(), instant.start + (1.0 + alpha) * 0.25);
+    }
+    EXPECT_EQ(problem.instants.back().start, 0.25);
+  }
+}
+
 TEST(Newmark, KeepsTimeAsT0PlusNStepsWithoutDrift) {
   UndampedOscillator problem(1.0);
   NewmarkIntegrator integrator(problem, newmark(0.001));
