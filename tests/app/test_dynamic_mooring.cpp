@@ -12,6 +12,7 @@
 #include "src/system/rao_study.hpp"
 #include "src/system/simulation.hpp"
 #include "tests/support/finite_difference.hpp"
+#include "tests/support/hanging_catenary.hpp"
 
 namespace floatdyn {
 namespace {
@@ -79,6 +80,46 @@ TEST(DynamicMooring, StaticEquilibriumAgreesWithTheQuasiStaticModel) {
     EXPECT_NEAR(lb[i].fairlead_tension / la[i].fairlead_tension, 1.0, 1e-2) << la[i].name;
     EXPECT_NEAR(lb[i].anchor_tension / la[i].anchor_tension, 1.0, 1e-2) << la[i].name;
   }
+}
+
+// A jumper on the platform: a fourth dynamic line, 200 m of the chain from a fixed point 140 m above the seabed to
+// a platform point 120 m away and about 46 m higher, longer than span + height (the quasi-static catenary check
+// refused the model). The coupled statics hangs it on the elastic catenary through its ends at the equilibrium
+// pose (the closed form, to the truss's O(l^2) at 30 elements).
+TEST(DynamicMooring, CoupledStaticsHangsAJumperOnItsCatenary) {
+  std::vector<std::string> sets = {"mooring.model=dynamic"};
+  sets.push_back("mooring.points=[{name: anchor1, type: fixed, position: [-837.6, 0, -200]}, "
+                 "{name: anchor2, type: fixed, position: [418.8, 725.383, -200]}, "
+                 "{name: anchor3, type: fixed, position: [418.8, -725.383, -200]}, "
+                 "{name: fairlead1, type: body, position: [-40.868, 0, -14]}, "
+                 "{name: fairlead2, type: body, position: [20.434, 35.393, -14]}, "
+                 "{name: fairlead3, type: body, position: [20.434, -35.393, -14]}, "
+                 "{name: hang, type: fixed, position: [0, 140, -60]}, {name: top, type: body, position: [0, 20, -14]}]");
+  std::string lines = "mooring.lines=[";
+  for (int k = 1; k <= 3; ++k) {
+    const std::string n = std::to_string(k);
+    lines += "{name: line" + n + ", type: chain, length: 835.5, anchor: anchor" + n + ", fairlead: fairlead" + n +
+             ", elements: 30}, ";
+  }
+  sets.push_back(lines + "{name: jumper, type: chain, length: 200, anchor: hang, fairlead: top, elements: 30}]");
+  const ModelDescription m = deck("oc4-semi.yaml", sets);
+  ASSERT_EQ(m.mooring.lines.size(), 4u);
+  BuiltModel built = build_model(m, SeaCondition::still_water);
+  const Eigen::VectorXd q = built.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  const LineOutput jumper = line_outputs(built, 0.0, q, zero, zero).at(3);
+  const Vector3 top = BodyMotion<double>::from_coordinates(q.head<6>(), Vector6::Zero(), Vector6::Zero())
+                          .point_position(Vector3(0.0, 20.0, -14.0));
+  const Vector3 d = top - Vector3(0.0, 140.0, -60.0);
+  const LineTypeDescription& chain = m.mooring.line_types.at(0);
+  const double w = submerged_weight(chain, m.environment.rho, m.environment.g);
+  const testing::HangingLine exact =
+      testing::hanging_elastic_catenary(std::hypot(d.x(), d.y()), d.z(), 200.0, w, chain.axial_stiffness);
+  const double tolerance = 1e-4 * w * 200.0;
+  EXPECT_NEAR(std::hypot(jumper.fairlead_force.x(), jumper.fairlead_force.y()), exact.h, tolerance);
+  EXPECT_NEAR(-jumper.fairlead_force.z(), exact.v_fairlead, tolerance);
+  EXPECT_NEAR(jumper.anchor_force.z(), exact.v_anchor, tolerance);
+  EXPECT_EQ(jumper.seabed_length, 0.0);
 }
 
 // A free decay from an offset: the dynamic lines settle to the offset fairleads with the platform held there,
