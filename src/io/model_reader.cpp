@@ -639,6 +639,9 @@ ModelDescription read_model(YamlReader& reader) {
     throw InputError(model.source_of("mooring.seabed.contact"), "mooring.seabed.contact",
                      "expected simulation.integrator: ida with contact: constraint (its algebraic rows need a DAE "
                      "integrator), got " + model.simulation.integrator);
+  if (model.simulation.prescribed.type != "none" && model.simulation.force_components)
+    throw InputError(model.source_of("simulation.output.force_components"), "simulation.output.force_components",
+                     "expected false with a prescribed motion (no platform is modelled, so it has no forces)");
   if (model.simulation.prescribed.type == "table" && model.simulation.prescribed.times.back() < model.simulation.duration)
     throw InputError(model.source_of("simulation.prescribed_motion.file"),
                      "simulation.prescribed_motion.file", "expected the motion table to cover simulation.duration");

@@ -16,11 +16,14 @@
 #include "src/system/line_problem.hpp"
 #include "src/system/static_equilibrium.hpp"
 #include "tests/support/finite_difference.hpp"
+#include "tests/support/hanging_catenary.hpp"
 
 namespace floatdyn {
 namespace {
 
 using testing::central_difference;
+using testing::hanging_elastic_catenary;
+using testing::HangingLine;
 using testing::relative_difference;
 
 constexpr double pi = std::numbers::pi;
@@ -539,6 +542,116 @@ TEST(LineProblem, HarmonicFairleadSurgeOnTheOc4Line) {
     peaks.push_back(run.max_fairlead_tension);
   }
   EXPECT_NEAR(peaks[0], peaks[1], 0.01 * peaks[1]);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// A line hanging freely between two points above the seabed (a jumper), longer than span + height
+
+// The OC4 chain as a jumper from a point 140 m above the seabed to one 100 m away and 46 m higher: statics from
+// the first guess against the closed form, tensions at both ends and the sag, converging at the truss's O(l^2).
+void expect_hanging_statics_on_the_elastic_catenary(double length) {
+  const Vector3 lower(0.0, 0.0, -60.0), upper(100.0, 0.0, -14.0);
+  const HangingLine exact = hanging_elastic_catenary(100.0, 46.0, length, oc4_weight(), oc4_type().axial_stiffness);
+  ASSERT_LT(exact.v_anchor, 0.0);  // the line leaves the lower point downwards: a true sag
+  double previous = 1.0;
+  for (int n : {20, 40, 80}) {
+    std::vector<DrivenLine> lines;
+    lines.push_back({"jumper", DynamicLine({LineSection{oc4_type(), length, n}}, lower, oc4_penalty()),
+                     PrescribedMotion::fixed(upper)});
+    LineProblem problem(std::move(lines), still_water());
+    const StaticResult rest = problem.solve_static();
+    const LineEvaluation& ev = problem.evaluation(0);
+    const Vector3 fairlead = -ev.fairlead_force;  // the line's tension at the upper end, pulling it down
+    const Vector3 anchor = ev.anchor_force;
+    double lowest = lower.z();
+    for (int i = 0; i < problem.line(0).nodes(); ++i)
+      lowest = std::min(lowest, problem.line(0).node_position(i, rest.q, upper).z());
+    const double fairlead_error = std::abs(ev.fairlead_tension() / std::hypot(exact.h, exact.v_fairlead) - 1.0);
+    std::printf("[ jumper   ] L = %g m, N = %d: H %.3f kN (exact %.3f), V fairlead %.3f kN (%.3f), V anchor %.3f kN "
+                "(%.3f), sag %.3f m (%.3f), %d Newton iterations\n",
+                length, n, fairlead.x() / 1e3, exact.h / 1e3, fairlead.z() / 1e3, exact.v_fairlead / 1e3,
+                anchor.z() / 1e3, exact.v_anchor / 1e3, lower.z() - lowest, exact.sag, rest.iterations);
+    EXPECT_EQ(problem.line(0).nodes_in_contact(rest.q, upper), 0);
+    const double order2 = std::pow(20.0 / n, 2);
+    EXPECT_NEAR(fairlead.x(), exact.h, 1e-3 * order2 * exact.h);
+    EXPECT_NEAR(anchor.x(), exact.h, 1e-3 * order2 * exact.h);  // the line pulls the lower point towards the upper
+    const double weight = oc4_weight() * length;  // the vertical forces' errors are fractions of the line's weight
+    EXPECT_NEAR(fairlead.z(), exact.v_fairlead, 1e-4 * order2 * weight);
+    EXPECT_NEAR(anchor.z(), exact.v_anchor, 1e-4 * order2 * weight);
+    EXPECT_NEAR(lower.z() - lowest, exact.sag, 0.1 * order2);
+    EXPECT_LT(fairlead_error, previous) << n;
+    previous = fairlead_error;
+  }
+}
+
+// 180 m: longer than span + height = 146 m (the quasi-static catenary check would refuse it).
+TEST(LineProblem, JumperLongerThanSpanPlusHeightHangsOnTheElasticCatenary) {
+  expect_hanging_statics_on_the_elastic_catenary(180.0);
+}
+
+// 140 m: the catenary with its seabed at the lower end's level would rest 20 m of it there; hanging, it sags below.
+TEST(LineProblem, JumperShorterThanSpanPlusHeightSagsBelowItsLowerEnd) {
+  expect_hanging_statics_on_the_elastic_catenary(140.0);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// HHT-alpha with a prescribed fairlead
+
+// The fairlead tension every `sample` seconds from the line's static equilibrium, integrated with `settings`.
+std::vector<double> sampled_fairlead_tension(LineProblem& problem, const NewmarkSettings& settings, double t_end,
+                                             double sample) {
+  const Eigen::VectorXd q0 = problem.solve_static().q;
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, q0, Eigen::VectorXd::Zero(q0.size()));
+  std::vector<double> out;
+  Eigen::VectorXd r(problem.size());
+  for (long k = 0; k <= std::lround(t_end / sample); ++k) {
+    if (k > 0) integrator.advance_to(static_cast<double>(k) * sample);
+    EXPECT_EQ(problem.residual(integrator.time(), integrator.q(), integrator.v(), integrator.a(), r), Status::ok);
+    out.push_back(problem.evaluation(0).fairlead_tension());
+  }
+  return out;
+}
+
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+// The 180 m jumper (40 elements, axial damping) with its upper end heaved 5 m at a 10 s period, ramped in over one
+// period, for 20 s: HHT (alpha = -0.1) at h = 0.04, 0.02, 0.01 s against Newmark at h = 0.00125 s. HHT evaluates
+// the equation at blended states; a fairlead taken at its exact position at t0 + (1 + alpha) h instead of blended
+// offsets the top element's stretch by alpha (1 + alpha) h^2 r''/2, which EA/l turns into kilonewtons (12 kN at
+// 0.04 s, 300 times Newmark's error). Blended as the state, HHT's error is Newmark's size and falls as h^2.
+TEST(LineProblem, HhtWithAPrescribedFairleadConvergesToNewmarkAtSecondOrder) {
+  LineType type = oc4_wet_type();
+  type.axial_damping = 1e7;
+  const Vector3 lower(0.0, 0.0, -60.0), upper(100.0, 0.0, -14.0);
+  std::vector<DrivenLine> lines;
+  lines.push_back({"jumper", DynamicLine({LineSection{type, 180.0, 40}}, lower, oc4_penalty()),
+                   PrescribedMotion::harmonic(upper, Vector3(0.0, 0.0, 5.0), 10.0, 0.0, 10.0)});
+  LineProblem problem(std::move(lines), still_water());
+  const double t_end = 20.0, sample = 0.16;
+  NewmarkSettings fine;
+  fine.step = 0.00125;
+  const std::vector<double> reference = sampled_fairlead_tension(problem, fine, t_end, sample);
+  std::vector<double> hht_errors;
+  for (double h : {0.04, 0.02, 0.01}) {
+    NewmarkSettings newmark;
+    newmark.step = h;
+    const double newmark_error = largest_difference(sampled_fairlead_tension(problem, newmark, t_end, sample), reference);
+    const double hht_error =
+        largest_difference(sampled_fairlead_tension(problem, NewmarkSettings::hht(-0.1, h), t_end, sample), reference);
+    std::printf("[ hht      ] h = %.2f s: largest fairlead tension error HHT %.4g N, Newmark %.4g N\n", h, hht_error,
+                newmark_error);
+    EXPECT_LT(hht_error, 1.5 * newmark_error) << h;
+    hht_errors.push_back(hht_error);
+  }
+  const double order = std::log2(hht_errors[1] / hht_errors[2]);
+  std::printf("[ hht      ] observed order %.2f (h = 0.02 -> 0.01 s)\n", order);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(order, 2.3);
 }
 
 }  // namespace

@@ -8,9 +8,11 @@
 #include <numbers>
 
 #include "src/io/hdf5_file.hpp"
+#include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/simulation.hpp"
+#include "tests/support/hanging_catenary.hpp"
 
 namespace floatdyn {
 namespace {
@@ -64,6 +66,72 @@ TEST(PrescribedMotion, RunWritesTensionsAndNodePositions) {
   EXPECT_EQ(dims, (std::vector<hsize_t>{41, 10}));
   EXPECT_GE(read_dataset(file.string(), "mooring/line1/nodes_in_contact").at(0), 1.0);
   std::filesystem::remove(file);
+}
+
+// A jumper: the OC4 chain, 180 m, from a fixed point 140 m above the seabed to the platform point 100 m away and
+// 46 m higher, longer than span + height (146 m), so no seabed catenary exists. A dynamic line is accepted (its
+// statics hangs it freely), and the run starts from the hanging elastic catenary's tension (the closed form,
+// within the truss's O(l^2) at 40 elements) and completes.
+TEST(PrescribedMotion, JumperLongerThanSpanPlusHeightRunsFromItsHangingCatenary) {
+  const ModelDescription jumper = model({"mooring.points=[{name: anchor1, type: fixed, position: [-140.868, 0, -60]}, "
+                                         "{name: fairlead1, type: body, position: [-40.868, 0, -14]}]",
+                                         "mooring.lines[0].length=180", "mooring.lines[0].elements=40",
+                                         "simulation.duration=10"});
+  RunOptions options;
+  options.keep_series = true;
+  const RunSummary run = run_simulation(jumper, options);
+  ASSERT_EQ(run.series.time.size(), 21u);
+  const LineTypeDescription& chain = jumper.mooring.line_types.at(0);
+  const double w = submerged_weight(chain, jumper.environment.rho, jumper.environment.g);
+  const testing::HangingLine exact = testing::hanging_elastic_catenary(100.0, 46.0, 180.0, w, chain.axial_stiffness);
+  const double tension = std::hypot(exact.h, exact.v_fairlead);
+  EXPECT_NEAR(run.series.fairlead_tension[0][0], tension, 2.5e-4 * tension);
+  for (double t : run.series.fairlead_tension[0]) EXPECT_GT(t, 0.5 * tension);
+}
+
+// The first row of a prescribed-motion run with an output file (element tensions on), and the run's summary.
+struct FirstRow {
+  std::vector<double> element_tension;  // N
+  double fairlead_tension = 0.0;        // N
+};
+
+FirstRow first_row_of_run(const ModelDescription& m, const std::string& name) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  RunOptions options;
+  options.output_path = file.string();
+  run_simulation(m, options);
+  std::vector<hsize_t> dims;
+  const std::vector<double> tensions = read_dataset(file.string(), "mooring/line1/element_tension", &dims);
+  FirstRow row;
+  row.element_tension.assign(tensions.begin(), tensions.begin() + static_cast<long>(dims.at(1)));
+  row.fairlead_tension = read_dataset(file.string(), "mooring/line1/fairlead_tension").at(0);
+  std::filesystem::remove(file);
+  return row;
+}
+
+// A prescribed-motion run starts, as a coupled run, from the lines' static equilibrium in still water: with a 10 m
+// wave at full height from t = 0 (no ramp) the start succeeds and the line's element tensions at t = 0 are those
+// of the still-water run (the fairlead's, -R_N, adds the fairlead node's share of the wave's Morison load).
+TEST(PrescribedMotion, StartsFromTheStillWaterEquilibriumInAnyWave) {
+  const std::vector<std::string> short_run = {"simulation.duration=1", "simulation.output={line_tensions: true}"};
+  std::vector<std::string> wavy = short_run;
+  wavy.push_back("environment.waves={type: regular, height: 10, period: 10, ramp_time: 0}");
+  const FirstRow still = first_row_of_run(model(short_run), "floatdyn-prescribed-still.h5");
+  const FirstRow waves = first_row_of_run(model(wavy), "floatdyn-prescribed-waves.h5");
+  ASSERT_EQ(waves.element_tension.size(), still.element_tension.size());
+  for (size_t e = 0; e < still.element_tension.size(); ++e)
+    EXPECT_NEAR(waves.element_tension[e], still.element_tension[e], 1e-9 * still.element_tension[e]) << e;
+  EXPECT_NEAR(waves.fairlead_tension, still.fairlead_tension, 2e-3 * still.fairlead_tension);
+}
+
+// The platform is not modelled in the prescribed-motion mode, so its force components do not exist: refused at input.
+TEST(PrescribedMotion, ForceComponentsAreRefusedAtInput) {
+  try {
+    model({"simulation.output={force_components: true}"});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.output.force_components"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
