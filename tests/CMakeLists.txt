@@ -15,9 +15,14 @@ foreach(layer integrators models app)
       target_compile_definitions(test_app PRIVATE FLOATDYN_BINARY="$<TARGET_FILE:floatdyn>")
       add_dependencies(test_app floatdyn)
     endif()
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+    # The ctest names are the gtest names (each parameterised suite names its cases), without the printed value.
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 900)
+    list(APPEND FLOATDYN_TEST_BINARIES $<TARGET_FILE:test_${layer}>)
   endif()
 endforeach()
+add_test(NAME readable_test_names
+         COMMAND ${CMAKE_COMMAND} "-DTEST_BINARIES=${FLOATDYN_TEST_BINARIES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readable_test_names.cmake)
+set_tests_properties(readable_test_names PROPERTIES LABELS fast)
 
 # Notebooks executed headless on small studies (Debian's python3 with h5py, matplotlib, nbconvert).
 add_test(NAME notebook_convergence

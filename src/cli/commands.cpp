@@ -18,6 +18,7 @@
 #include "models/mooring/catenary.hpp"
 #include "src/cli/arguments.hpp"
 #include "src/cli/json.hpp"
+#include "src/cli/output_path.hpp"
 #include "src/analysis/spectral_summary.hpp"
 #include "src/io/hdf5_file.hpp"
 #include "src/io/input_error.hpp"
@@ -26,6 +27,7 @@
 #include "src/system/convergence_study.hpp"
 #include "src/system/decay_study.hpp"
 #include "src/system/equivalent_drag.hpp"
+#include "src/system/interrupt.hpp"
 #include "src/system/line_outputs.hpp"
 #include "src/system/model_check.hpp"
 #include "src/system/rao_study.hpp"
@@ -48,7 +50,9 @@ const char* usage_text =
     "\n"
     "commands:\n"
     "  run MODEL [-o FILE.h5] [--set key.path=value ...] [--quiet]\n"
-    "      time-domain simulation; results appended to FILE.h5 during the run (default: MODEL's name .h5)\n"
+    "      time-domain simulation; results appended to FILE.h5 during the run (default: MODEL's name .h5);\n"
+    "      SIGINT or SIGTERM ends the run at the next output row: every row is kept, the file's status says\n"
+    "      \"interrupted at t = ...\", exit status 130 or 143\n"
     "  statics MODEL [--set key.path=value ...] [--json]\n"
     "      static equilibrium in still water: platform offset and line tensions\n"
     "  check MODEL [--current U] [--set key.path=value ...] [--json]\n"
@@ -73,6 +77,11 @@ const char* usage_text =
     "  --integrator NAME         newmark, hht, ida or cvode (simulation.integrator)\n"
     "  --mooring MODEL           quasi-static or dynamic (mooring.model)\n"
     "  --dynpre on|off           the axial Froude-Krylov load of slender members (hydro.axial_froude_krylov)\n"
+    "\n"
+    "-o FILE (run, rao, study, spectrum): an existing FILE is replaced, as HDF5 tools do, but only once the\n"
+    "  command has read its input and started (it is written under a temporary name in FILE's folder until\n"
+    "  then); FILE may not be one of the command's inputs (the model, a file it extends or reads, the RESULT)\n"
+    "  and may not be a directory. `floatdyn COMMAND --help` prints this text.\n"
     "\n"
     "exit status: 0 success, 1 the computation failed, 2 bad input or usage\n";
 
@@ -199,13 +208,23 @@ int command_run(Arguments& args) {
     stem = stem.substr(0, stem.find_last_of('.'));
     output = stem + ".h5";
   }
+  check_output_path(output, model_input_files(model_path, text));
   RunOptions options;
   options.output_path = output;
   options.model_text = text;
   options.command_line = args.command_line();
-  ProgressBar bar(!quiet && isatty(STDERR_FILENO));
+  options.stop_on_interrupt = true;
+  const bool progress = !quiet && isatty(STDERR_FILENO);
+  ProgressBar bar(progress);
   options.on_progress = [&bar](const RunProgress& p) { bar.update(p); };
+  install_interrupt_handlers();
   const RunSummary summary = run_simulation(model, options);
+  if (summary.interrupted_by != 0) {
+    std::cerr << (progress ? "\n" : "") << "floatdyn: run interrupted by " << interrupt_name(summary.interrupted_by)
+              << " at t = " << summary.end_time << " s; " << summary.output_rows << " output rows in " << output
+              << "\n";
+    return 128 + summary.interrupted_by;
+  }
   if (!quiet) print_run_summary(model, summary, output);
   return exit_ok;
 }
@@ -494,6 +513,7 @@ int command_rao(Arguments& args) {
   const std::string model_path = args.positional("MODEL");
   args.finish();
   auto [model, text] = load_model(model_path, sets);
+  if (!output.empty()) check_output_path(output, model_input_files(model_path, text));
   const RaoTable table = run_raos(model, periods, settings);
   if (!output.empty()) write_rao_file(output, table, text, args.command_line());
   if (json) {
@@ -597,6 +617,7 @@ int command_study(Arguments& args) {
   const std::string model_path = args.positional("MODEL");
   args.finish();
   auto [model, text] = load_model(model_path, sets);
+  if (!output.empty()) check_output_path(output, model_input_files(model_path, text));
   std::vector<StudySetting> settings;
   std::stringstream in(integrators);
   for (std::string name; std::getline(in, name, ',');) {
@@ -652,6 +673,7 @@ int command_spectrum(Arguments& args) {
   const bool json = args.flag("--json");
   const std::string file = args.positional("RESULT.h5");
   args.finish();
+  if (!output.empty()) check_output_path(output, {file});
   std::vector<double> time;
   try {
     time = read_dataset(file, "time");
@@ -768,6 +790,11 @@ int run_command_line(int argc, char** argv) {
     return exit_bad_input;
   }
   const std::string command = argv[1];
+  for (int i = 2; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << usage_text;
+      return exit_ok;
+    }
   Arguments args(argc, argv, 2, joined_command_line(argc, argv));
   try {
     if (command == "run") return command_run(args);

@@ -120,10 +120,10 @@ void Dataspace::select(const std::vector<hsize_t>& start, const std::vector<hsiz
 // ---------------------------------------------------------------------------------------------------
 // Files, groups, objects
 
-File File::create(const std::string& path, const PropertyList& access) {
+File File::create(const std::string& path, const PropertyList& access, const std::string& name) {
   silence_errors();
   return File(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.id()), H5Fclose, "H5Fcreate",
-              path, "/");
+              name.empty() ? path : name, "/");
 }
 
 File File::open(const std::string& path, unsigned flags, hid_t access) {

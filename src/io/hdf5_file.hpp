@@ -76,7 +76,9 @@ class Dataspace : public Handle {
 class File : public Handle {
  public:
   using Handle::Handle;
-  static File create(const std::string& path, const PropertyList& access);  // truncates
+  // Truncates. Errors and names() say `name` (default: path), e.g. the final name of a file written under a
+  // temporary one.
+  static File create(const std::string& path, const PropertyList& access, const std::string& name = "");
   static File open(const std::string& path, unsigned flags, hid_t access = H5P_DEFAULT);
   void flush();
   void start_swmr_write();

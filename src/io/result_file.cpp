@@ -1,6 +1,9 @@
 #include "src/io/result_file.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 namespace floatdyn {
@@ -53,17 +56,42 @@ void write_text(const hdf5::File& file, const std::string& key, const std::strin
   hdf5::write_attribute(hdf5::Object::open(file, owner), key.substr(slash + 1), value);
 }
 
+// A symbolic link is followed, so the new file replaces the one it points to, as writing through it would.
+std::string final_location(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_symlink(path, error)) return path;
+  const std::filesystem::path target = std::filesystem::weakly_canonical(path, error);
+  return error ? path : target.string();
+}
+
+// A name of this process's own in the target's folder (a rename within one file system is atomic).
+std::string temporary_location(const std::string& target) {
+  const std::filesystem::path p(target);
+  return (p.parent_path() / ("." + p.filename().string() + ".partial-" + std::to_string(::getpid()))).string();
+}
+
 }  // namespace
 
 ResultFile::ResultFile(const std::string& path, int flush_every)
     : path_(path),
+      target_(final_location(path)),
+      temporary_(temporary_location(target_)),
       flush_every_(checked_flush_every(flush_every)),
-      file_(hdf5::File::create(path, latest_format(path))) {
-  hdf5::write_attribute(file_, "status", "running");
+      file_(hdf5::File::create(temporary_, latest_format(path), path)) {
+  try {
+    hdf5::write_attribute(file_, "status", "running");
+  } catch (...) {
+    discard();
+    throw;
+  }
 }
 
 ResultFile::~ResultFile() {
   if (done_) return;
+  if (stage_ == Stage::declaring) {
+    discard();
+    return;
+  }
   try {
     fail("result file closed before the end of the run");
   } catch (...) {  // a destructor must not throw; the status stays "running"
@@ -111,7 +139,22 @@ int ResultFile::declare(const Column& column) {
 void ResultFile::start() {
   require(Stage::declaring, "start");
   file_.start_swmr_write();
+  std::error_code error;
+  std::filesystem::rename(temporary_, target_, error);
+  if (error) {
+    discard();
+    throw std::runtime_error("cannot rename " + temporary_ + " onto " + path_ + ": " + error.message());
+  }
   stage_ = Stage::writing;
+}
+
+void ResultFile::discard() {
+  series_.clear();
+  file_ = hdf5::File();
+  std::error_code error;
+  std::filesystem::remove(temporary_, error);
+  stage_ = Stage::closed;
+  done_ = true;
 }
 
 void ResultFile::append(int id, const double* row) {
@@ -178,22 +221,28 @@ void ResultFile::close_writer() {
 }
 
 hdf5::File ResultFile::reopen() const {
-  return hdf5::File::open(path_, H5F_ACC_RDWR, latest_format(path_).id());
+  return hdf5::File::open(target_, H5F_ACC_RDWR, latest_format(path_).id());
 }
 
 void ResultFile::finish(const std::map<std::string, double>& numbers,
-                        const std::map<std::string, std::string>& texts) {
+                        const std::map<std::string, std::string>& texts, const std::string& status) {
   if (done_) throw std::logic_error("ResultFile::finish: the run already ended (" + path_ + ")");
+  if (stage_ == Stage::declaring) start();  // a run of no rows is still a complete file
   close_writer();
   hdf5::File file = reopen();
   for (const auto& [key, value] : numbers) write_number(file, key, value);
   for (const auto& [key, value] : texts) write_text(file, key, value);
-  hdf5::write_attribute(file, "status", "complete");
+  hdf5::write_attribute(file, "status", status);
   file.close();
   done_ = true;
 }
 
 void ResultFile::fail(const std::string& reason) {
+  if (done_) return;
+  if (stage_ == Stage::declaring) {
+    discard();
+    return;
+  }
   try {
     close_writer();
   } catch (const std::exception&) {  // rows since the last flush are lost; the failure is still recorded

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <ctime>
+#include <sstream>
 
 #include "floatdyn_version.hpp"
+#include "src/system/interrupt.hpp"
 
 namespace floatdyn {
 
@@ -14,6 +16,15 @@ std::string utc_now() {
   char buffer[32];
   std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   return buffer;
+}
+
+// "complete", or "interrupted at t = 12.25 s (SIGINT)".
+std::string end_status(const RunSummary& summary) {
+  if (summary.interrupted_by == 0) return "complete";
+  std::ostringstream out;
+  out.precision(12);
+  out << "interrupted at t = " << summary.end_time << " s (" << interrupt_name(summary.interrupted_by) << ")";
+  return out.str();
 }
 
 }  // namespace
@@ -116,7 +127,7 @@ void RunRecorder::finish(const RunSummary& summary) {
                  {"solver/error_test_failures", double(s.error_test_failures)},
                  {"solver/integrator_wall_time", s.wall_time},
                  {"solver/run_wall_time", summary.wall_time}},
-                {{"solver/integrator", summary.integrator}});
+                {{"solver/integrator", summary.integrator}}, end_status(summary));
 }
 
 void RunRecorder::fail(const std::string& reason) {

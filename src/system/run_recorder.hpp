@@ -36,6 +36,7 @@ class RunRecorder {
 
   void record(double t, const Vector6& q, const Vector6& v, const Vector6& a, double elevation,
               const std::vector<LineOutput>& lines, const std::vector<Vector6>& forces = {});
+  // The end-of-run data; status "complete", or "interrupted at t = ..." when summary.interrupted_by.
   void finish(const RunSummary& summary);
   void fail(const std::string& reason);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "src/system/integrator_factory.hpp"
+#include "src/system/interrupt.hpp"
 #include "src/system/line_outputs.hpp"
 #include "src/system/line_problem.hpp"
 #include "src/system/prescribed_motion.hpp"
@@ -77,11 +78,16 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   observe(0.0);
   const long outputs = std::lround(sim.duration / sim.output_dt);
   const Clock::time_point integration_start = Clock::now();
+  const auto interrupted = [&] {
+    summary.interrupted_by = options.stop_on_interrupt ? pending_interrupt() : 0;
+    return summary.interrupted_by != 0;
+  };
   try {
-    for (long k = 1; k <= outputs; ++k) {
+    for (long k = 1; k <= outputs && !interrupted(); ++k) {
       const double t = static_cast<double>(k) * sim.output_dt;
       integrator.advance_to(t);
       observe(t);
+      summary.end_time = t;
       if (options.on_progress) options.on_progress({t, sim.duration, seconds_since(integration_start)});
     }
   } catch (const IntegrationError& e) {

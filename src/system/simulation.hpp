@@ -24,6 +24,9 @@ struct RunOptions {
   std::string command_line;                // stored in the file
   std::function<void(const RunProgress&)> on_progress;  // called after each output instant
   bool keep_series = false;                // also return the output time series in memory (analysis)
+  // End the run at the next output row after a SIGINT or SIGTERM (src/system/interrupt.hpp; the caller
+  // installs the handlers): RunSummary::interrupted_by says so, the file's status is "interrupted at t = ...".
+  bool stop_on_interrupt = false;
 };
 
 // The output time series of a run, kept in memory when RunOptions::keep_series is set.
@@ -53,6 +56,8 @@ struct RunSummary {
   SolverStatistics statistics;
   double wall_time = 0.0;             // s, the whole run including set-up and output
   RunSeries series;                   // filled when RunOptions::keep_series
+  int interrupted_by = 0;             // the signal that ended the run early (stop_on_interrupt), else 0
+  double end_time = 0.0;              // s, the last output row's time (duration unless interrupted)
 };
 
 // Throws InputError for a bad model, IntegrationError if the integrator fails (the file then keeps every row

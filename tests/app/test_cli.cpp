@@ -10,11 +10,13 @@
 #include <numbers>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <thread>
 
 #include "src/io/hdf5_file.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace floatdyn {
 namespace {
@@ -183,39 +185,182 @@ TEST_F(Cli, SpectrumOfARegularWaveRun) {
   EXPECT_NE(r.out.find("\"line1_tension\""), std::string::npos);
 }
 
-TEST_F(Cli, AKilledRunLeavesAReadableFile) {
-  const fs::path out = dir_ / "killed.h5";
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const std::string model = cases + "oc4-semi-regular.yaml";
-    const std::string file = out.string();
-    execl(binary.c_str(), binary.c_str(), "run", model.c_str(), "-o", file.c_str(), "--quiet", "--set",
-          "simulation.duration=3000", static_cast<char*>(nullptr));
-    _exit(127);
+// Runs that end early: a complete short run is the reference every row of an ended run must equal bit for bit
+// (a regular wave: no input depends on the duration, so a longer run's first rows are the shorter run's rows).
+class EndedRun : public Cli {
+ protected:
+  static constexpr double reference_duration = 30.0;  // s, 121 rows at output_dt 0.25 s
+  static void SetUpTestSuite() {
+    std::string pattern = (fs::temp_directory_path() / "floatdyn-reference-XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    reference_dir_ = pattern;
+    const std::string command = binary + " run " + cases + "oc4-semi-regular.yaml --quiet -o " + reference().string() +
+                                " --set simulation.duration=" + std::to_string(reference_duration);
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
   }
-  // Wait until some rows have been flushed, then kill the run without warning.
-  size_t rows = 0;
-  for (int i = 0; i < 600 && rows < 100; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    try {
-      rows = read_dataset(out.string(), "time").size();
-    } catch (const std::exception&) {
+  static void TearDownTestSuite() { fs::remove_all(reference_dir_); }
+  static fs::path reference() { return reference_dir_ / "reference.h5"; }
+
+  // `floatdyn run oc4-semi-regular.yaml -o out` for 3000 s, as a child; returns once at least `rows` rows
+  // can be read from out (or after 60 s), with the rows seen in *seen.
+  pid_t start_long_run(const fs::path& out, size_t rows, size_t* seen) const {
+    const pid_t child = fork();
+    if (child == 0) {
+      const std::string model = cases + "oc4-semi-regular.yaml";
+      const std::string file = out.string();
+      const std::string err = (dir_ / "stderr").string();
+      std::freopen(err.c_str(), "w", stderr);
+      execl(binary.c_str(), binary.c_str(), "run", model.c_str(), "-o", file.c_str(), "--quiet", "--set",
+            "simulation.duration=3000", static_cast<char*>(nullptr));
+      _exit(127);
     }
+    *seen = 0;
+    for (int i = 0; i < 1200 && *seen < rows; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      try {
+        *seen = read_dataset(out.string(), "time").size();
+      } catch (const std::exception&) {
+      }
+    }
+    return child;
   }
+
+  // Every dataset of the ended run has the same number of rows, and each row equals the reference's.
+  static size_t expect_rows_of_the_reference(const fs::path& out) {
+    const size_t rows = read_dataset(out.string(), "time").size();
+    const size_t compared = std::min<size_t>(rows, read_dataset(reference().string(), "time").size());
+    for (const std::string dataset : {"time", "platform/position", "platform/velocity", "platform/acceleration",
+                                      "waves/elevation", "mooring/line1/fairlead_tension",
+                                      "mooring/line3/anchor_tension"}) {
+      std::vector<hsize_t> dims;
+      const std::vector<double> ended = read_dataset(out.string(), dataset, &dims);
+      EXPECT_EQ(dims.at(0), rows) << dataset;
+      const std::vector<double> full = read_dataset(reference().string(), dataset);
+      const size_t width = ended.size() / rows;
+      size_t first_difference = 0;
+      while (first_difference < compared * width && ended[first_difference] == full[first_difference]) ++first_difference;
+      EXPECT_EQ(first_difference, compared * width) << dataset << ": the first differing entry";
+    }
+    return compared;
+  }
+
+  void expect_interrupted(int signal, const std::string& name) {
+    const fs::path out = dir_ / "interrupted.h5";
+    size_t seen = 0;
+    const pid_t child = start_long_run(out, 64, &seen);
+    ASSERT_GT(child, 0);
+    kill(child, signal);
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_GE(seen, 64u) << "the run did not flush rows in time";
+    ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+    const std::string err = slurp(dir_ / "stderr");
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_NE(err.find("interrupted by " + name), std::string::npos) << err;
+    // Every row computed before the signal is in the file, also those after the last periodic flush.
+    const std::vector<double> time = read_dataset(out.string(), "time");
+    ASSERT_GE(time.size(), seen);
+    for (size_t i = 0; i < time.size(); ++i) ASSERT_EQ(time[i], 0.25 * static_cast<double>(i));
+    const std::string file_status = read_string_attribute(out.string(), "/", "status");
+    std::ostringstream expected;
+    expected.precision(12);
+    expected << "interrupted at t = " << time.back() << " s (" << name << ")";
+    EXPECT_EQ(file_status, expected.str());
+    EXPECT_GT(read_dataset(out.string(), "solver/steps").at(0), 0.0);
+    EXPECT_GE(expect_rows_of_the_reference(out), 64u);
+  }
+
+  static fs::path reference_dir_;
+};
+
+fs::path EndedRun::reference_dir_;
+
+TEST_F(EndedRun, AKilledRunLeavesItsFlushedRowsReadable) {
+  const fs::path out = dir_ / "killed.h5";
+  size_t seen = 0;
+  const pid_t child = start_long_run(out, 64, &seen);
+  ASSERT_GT(child, 0);
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
-  ASSERT_GE(rows, 100u) << "the run did not flush rows in time";
-  const std::vector<double> time = read_dataset(out.string(), "time");
-  std::vector<hsize_t> dims;
-  const std::vector<double> position = read_dataset(out.string(), "platform/position", &dims);
-  EXPECT_GE(time.size(), rows);
-  EXPECT_GE(dims.at(0), rows);
-  for (size_t i = 1; i < time.size(); ++i) ASSERT_NEAR(time[i] - time[i - 1], 0.25, 1e-9);
-  for (double x : position) ASSERT_TRUE(std::isfinite(x));
+  ASSERT_GE(seen, 64u) << "the run did not flush rows in time";
+  EXPECT_GE(read_dataset(out.string(), "time").size(), seen);
+  EXPECT_GE(expect_rows_of_the_reference(out), 64u);
   EXPECT_EQ(read_string_attribute(out.string(), "/", "status"), "running");
+}
+
+TEST_F(EndedRun, SigintEndsTheRunWithEveryRowAndExitStatus130) { expect_interrupted(SIGINT, "SIGINT"); }
+
+TEST_F(EndedRun, SigtermEndsTheRunWithEveryRowAndExitStatus143) { expect_interrupted(SIGTERM, "SIGTERM"); }
+
+// -o FILE: an input of the same command is refused by identity (another spelling, a link), so is a directory
+// or a path that cannot be created; exit 2, one line naming -o and the path, every input unchanged.
+TEST_F(Cli, AnOutputThatIsAnInputIsRefused) {
+  const fs::path base = write("base.yaml", slurp(cases + "oc4-semi.yaml"));
+  const fs::path model = write("model.yaml", "extends: base.yaml\nsimulation: {duration: 0.5}\n");
+  std::string record = "# t eta\n";
+  for (int i = 0; i <= 400; ++i) record += std::to_string(0.25 * i) + " " + std::to_string(0.5 * std::sin(0.1 * i)) + "\n";
+  const fs::path table = write("eta.txt", record);
+  const std::string with_record = model.string() + " --set \"environment.waves={type: record, file: eta.txt}\"";
+  fs::create_hard_link(model, dir_ / "hard.yaml");
+  fs::create_symlink(base, dir_ / "soft.yaml");
+  const fs::path results = dir_ / "results.h5";
+  ASSERT_EQ(run("run " + model.string() + " --quiet -o " + results.string()).status, 0);
+  const std::map<fs::path, std::string> before = {
+      {model, slurp(model)}, {base, slurp(base)}, {table, slurp(table)}, {results, slurp(results)}};
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"run " + model.string() + " -o", model.string()},
+      {"run " + model.string() + " -o", (dir_ / "." / "model.yaml").string()},
+      {"run " + model.string() + " -o", (dir_ / "hard.yaml").string()},
+      {"run " + model.string() + " -o", (dir_ / "soft.yaml").string()},
+      {"run " + model.string() + " -o", base.string()},
+      {"run " + with_record + " -o", table.string()},
+      {"rao " + model.string() + " --periods 10 --height 2 -o", base.string()},
+      {"spectrum " + results.string() + " -o", results.string()},
+      {"spectrum " + results.string() + " -o", (dir_ / ".." / dir_.filename() / "results.h5").string()}};
+  for (const auto& [command, output] : refused) {
+    const Result r = run(command + " " + output);
+    EXPECT_EQ(r.status, 2) << command << " " << output << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("-o: \"" + output + "\" is an input"), std::string::npos) << r.err;
+  }
+  for (const auto& [file, text] : before) EXPECT_EQ(slurp(file), text) << file;
+}
+
+TEST_F(Cli, AnOutputThatCannotBeCreatedIsAnInputError) {
+  const std::string model = cases + "oc4-semi.yaml --set simulation.duration=0.25";
+  for (const std::string& output : {dir_.string(), (dir_ / "missing" / "out.h5").string(), std::string("/dev/null")}) {
+    const Result r = run("run " + model + " -o " + output);
+    EXPECT_EQ(r.status, 2) << output << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("-o: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\"" + output + "\""), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("H5F"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+}
+
+// An unrelated existing file is replaced, but only by a run that started: a run refused at input (or one whose
+// start fails) leaves it as it was, and no temporary file is left behind either way.
+TEST_F(Cli, AnExistingOutputIsReplacedOnlyByARunThatStarted) {
+  const fs::path out = write("out.h5", "the previous results\n");
+  const std::string model = cases + "oc4-semi-regular.yaml --quiet -o " + out.string();
+  const Result refused = run("run " + model + " --set simulation.dt=-1");
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  const Result failed_start = run("run " + model + " --set environment.depth=20");
+  EXPECT_NE(failed_start.status, 0);
+  EXPECT_EQ(slurp(out), "the previous results\n");
+  const Result r = run("run " + model + " --set simulation.duration=1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_dataset(out.string(), "time").size(), 5u);
+  EXPECT_EQ(read_string_attribute(out.string(), "/", "status"), "complete");
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+  const Result help = run("run --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("an existing FILE is replaced"), std::string::npos) << help.out;
 }
 
 struct BadInput {
@@ -225,6 +370,8 @@ struct BadInput {
   const char* key_path;  // expected in the message
   const char* expected;  // expected in the message
 };
+
+void PrintTo(const BadInput& c, std::ostream* out) { *out << c.name; }
 
 class BadInputs : public Cli, public ::testing::WithParamInterface<BadInput> {};
 
@@ -269,11 +416,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"unknown line type", "type: chain, length: 835.5, anchor: anchor1",
                  "type: chain2, length: 835.5, anchor: anchor1", "mooring.lines[0].type",
                  "unknown line type \"chain2\""}),
-    [](const auto& info) {
-      std::string name = info.param.name;
-      std::replace(name.begin(), name.end(), ' ', '_');
-      return name;
-    });
+    [](const auto& info) { return testing::test_name(info.param.name); });
 
 TEST_F(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(run("").status, 2);

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -131,6 +133,69 @@ TEST(ResultFile, ClosedWithoutFinishIsMarkedFailed) {
   EXPECT_EQ(read_string_attribute(path, "/", "status"),
             "failed: result file closed before the end of the run");
   std::filesystem::remove(path);
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool partial_files_left(const std::string& path) {
+  const std::filesystem::path p(path);
+  for (const auto& e : std::filesystem::directory_iterator(p.parent_path()))
+    if (e.path().filename().string().rfind("." + p.filename().string() + ".partial", 0) == 0) return true;
+  return false;
+}
+
+// An existing file is replaced only at start(): until then the new file has a temporary name, and a file
+// that never started (given up, failed or destroyed while declaring) is removed without a trace.
+TEST(ResultFile, AnExistingFileIsReplacedOnlyAtStart) {
+  const std::string path = temp_path("replaced");
+  std::ofstream(path) << "previous results";
+  {
+    ResultFile file(path, 10);
+    declare_layout(file);
+    EXPECT_EQ(file_text(path), "previous results");
+  }
+  {
+    ResultFile file(path, 10);
+    declare_layout(file);
+    file.fail("refused");
+  }
+  EXPECT_EQ(file_text(path), "previous results");
+  EXPECT_FALSE(partial_files_left(path));
+  {
+    ResultFile file(path, 10);
+    const Layout layout = declare_layout(file);
+    file.start();
+    for (long i = 0; i < 3; ++i) append_row(file, layout, i);
+    file.finish({}, {});
+  }
+  EXPECT_EQ(expect_rows_intact(path), 3);
+  EXPECT_EQ(read_string_attribute(path, "/", "status"), "complete");
+  EXPECT_FALSE(partial_files_left(path));
+  std::filesystem::remove(path);
+}
+
+// Through a symbolic link the file it points to is replaced and the link stays, as writing through it would.
+TEST(ResultFile, ASymbolicLinkIsWrittenThrough) {
+  const std::string target = temp_path("link_target"), link = temp_path("link");
+  std::ofstream(target) << "previous results";
+  std::filesystem::create_symlink(target, link);
+  {
+    ResultFile file(link, 10);
+    const Layout layout = declare_layout(file);
+    file.start();
+    append_row(file, layout, 0);
+    file.finish({}, {}, "interrupted at t = 0 s");
+  }
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(expect_rows_intact(target), 1);
+  EXPECT_EQ(read_string_attribute(link, "/", "status"), "interrupted at t = 0 s");
+  std::filesystem::remove(link);
+  std::filesystem::remove(target);
 }
 
 TEST(ResultFile, MisuseIsALogicError) {

@@ -7,6 +7,7 @@
 #include "models/hydro/member_loads.hpp"
 #include "models/waves/dispersion.hpp"
 #include "tests/support/finite_difference.hpp"
+#include "tests/support/test_names.hpp"
 
 namespace floatdyn {
 namespace {
@@ -78,6 +79,8 @@ struct ColumnCase {
   bool dynamic_only;
 };
 
+void PrintTo(const ColumnCase& c, std::ostream* out) { *out << c.name; }
+
 class PressureConsistency : public ::testing::TestWithParam<ColumnCase> {};
 
 // A fixed vertical column, draft 20 m, in Airy waves: buoyancy plus axial Froude-Krylov equals the
@@ -133,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(
         ColumnCase{"plain, H 0.2 m, dynamic part", false, 0.2, true, 5e-3, true},
         ColumnCase{"heave plate, H 0.2 m, dynamic part", true, 0.2, true, 5e-3, true},
         ColumnCase{"heave plate, H 0.05 m, dynamic part, no stretching", true, 0.05, false, 5e-3, true}),
-    [](const auto& info) { return "case" + std::to_string(info.index); });
+    [](const auto& info) { return testing::test_name(info.param.name); });
 
 TEST(MemberLoads, ColumnInStillWaterDisplacesItsVolume) {
   auto still = std::make_shared<SeaState>();
