@@ -22,7 +22,6 @@ foreach(layer integrators models app)
 endforeach()
 add_test(NAME readable_test_names
          COMMAND ${CMAKE_COMMAND} "-DTEST_BINARIES=${FLOATDYN_TEST_BINARIES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readable_test_names.cmake)
-set_tests_properties(readable_test_names PROPERTIES LABELS fast)
 
 # Notebooks executed headless on small studies (Debian's python3 with h5py, matplotlib, nbconvert).
 add_test(NAME notebook_convergence
