@@ -194,6 +194,13 @@ std::vector<Member> read_member(const InputNode& node, bool global_axial_froude_
   return out;
 }
 
+// "; mooring.points from base.yaml" when a list that a name refers to came from another source than the
+// reference (an extends chain or --set may replace the list alone), else "".
+std::string defined_in(const InputNode& section, const std::string& list, const std::string& reference_source) {
+  const std::string source = section.source(list);
+  return source == reference_source ? "" : "; " + section.path() + "." + list + " from " + source;
+}
+
 Matrix6 matrix6(const InputNode& node, const std::string& key) {
   Matrix6 M = Matrix6::Zero();
   if (!node.has(key)) return M;
@@ -251,7 +258,8 @@ void read_irregular(const InputNode& node, WaveDescription& w) {
     w.normalisation = node.choice("normalisation", {"hm0", "goda"}, "hm0");
   }
   w.components = node.integer("components", 200);
-  if (w.components < 1) node.fail("components", "expected at least one wave component");
+  if (w.components < 1 || w.components > 100000)
+    node.fail("components", "expected 1 to 100000 wave components, got " + std::to_string(w.components));
   w.f_min = node.non_negative("f_min", 0.0, "lowest component frequency, Hz");
   w.f_max = node.non_negative("f_max", 0.0, "highest component frequency, Hz");
   if (w.f_max > 0.0 && w.f_max <= w.f_min) node.fail("f_max", "expected f_max above f_min");
@@ -458,15 +466,18 @@ MooringDescription read_mooring(const InputNode& node) {
     l.reject_unknown_keys();
     line.line_type_index = find_by_name(m.line_types, line.type);
     if (line.line_type_index < 0)
-      l.fail("type", "unknown line type \"" + line.type + "\" (defined: " + joined(names_of(m.line_types)) + ")");
+      l.fail("type", "unknown line type \"" + line.type + "\" (defined: " + joined(names_of(m.line_types)) +
+                         defined_in(node, "line_types", l.source("type")) + ")");
     line.anchor_index = find_by_name(m.points, line.anchor);
     if (line.anchor_index < 0)
-      l.fail("anchor", "unknown point \"" + line.anchor + "\" (defined: " + joined(names_of(m.points)) + ")");
+      l.fail("anchor", "unknown point \"" + line.anchor + "\" (defined: " + joined(names_of(m.points)) +
+                           defined_in(node, "points", l.source("anchor")) + ")");
     if (m.points[static_cast<size_t>(line.anchor_index)].type != "fixed")
       l.fail("anchor", "expected a point of type fixed, got \"" + line.anchor + "\" of type body");
     line.fairlead_index = find_by_name(m.points, line.fairlead);
     if (line.fairlead_index < 0)
-      l.fail("fairlead", "unknown point \"" + line.fairlead + "\" (defined: " + joined(names_of(m.points)) + ")");
+      l.fail("fairlead", "unknown point \"" + line.fairlead + "\" (defined: " + joined(names_of(m.points)) +
+                           defined_in(node, "points", l.source("fairlead")) + ")");
     if (m.points[static_cast<size_t>(line.fairlead_index)].type != "body")
       l.fail("fairlead", "expected a point of type body, got \"" + line.fairlead + "\" of type fixed");
     if (find_by_name(m.lines, line.name) >= 0) l.fail("name", "expected a unique line name");
@@ -537,8 +548,8 @@ SimulationDescription read_simulation(const InputNode& node) {
   if (fixed_step) {
     s.dt = node.positive("dt", "time step, s");
     if (!(s.duration / s.dt <= max_time_steps))
-      node.fail("dt", "expected at most 1e9 time steps over simulation.duration = " + number_text(s.duration) +
-                          " s, got dt = " + number_text(s.dt) + " s");
+      node.fail_with("dt", "duration", "expected at most 1e9 time steps over simulation.duration = " +
+                                           number_text(s.duration) + " s, got dt = " + number_text(s.dt) + " s");
     s.output_dt = node.positive("output_dt", s.dt, "output interval, s");
     if (!is_multiple(s.output_dt, s.dt))
       node.fail("output_dt", "expected a multiple of simulation.dt = " + number_text(s.dt) + " s");
@@ -547,8 +558,9 @@ SimulationDescription read_simulation(const InputNode& node) {
     s.output_dt = node.positive("output_dt", "output interval, s");
   }
   if (!(s.duration / s.output_dt <= max_output_rows))
-    node.fail("output_dt", "expected at most 1e8 output rows over simulation.duration = " +
-                               number_text(s.duration) + " s, got output_dt = " + number_text(s.output_dt) + " s");
+    node.fail_with("output_dt", "duration", "expected at most 1e8 output rows over simulation.duration = " +
+                                                number_text(s.duration) + " s, got output_dt = " +
+                                                number_text(s.output_dt) + " s");
   if (!is_multiple(s.duration, s.output_dt))
     node.fail("duration", "expected a multiple of simulation.output_dt = " + number_text(s.output_dt) + " s");
   if (const auto nm = node.optional_child("newmark")) {

@@ -387,6 +387,14 @@ void InputNode::fail(const std::string& key, const std::string& expected) const 
   throw InputError(source_of(*log_, at), at, expected);
 }
 
+std::string InputNode::source(const std::string& key) const { return source_of(*log_, join(path_, key)); }
+
+void InputNode::fail_with(const std::string& key, const std::string& other_key, const std::string& expected) const {
+  const std::string other = source(other_key);
+  if (other == source(key)) fail(key, expected);
+  fail(key, expected + " (" + join(path_, other_key) + " from " + other + ")");
+}
+
 YAML::Node InputNode::lookup(const std::string& key) const {
   if (!node_.IsMap()) fail("", "expected a map, got " + describe(node_));
   log_->asked[path_].insert(key);

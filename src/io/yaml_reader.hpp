@@ -77,6 +77,11 @@ class InputNode {
 
   // InputError at path.key (at this node's path when key is empty; key "[3]" gives path[3]).
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
+  // The file or --set assignment that the value at path.key came from (what fail would name).
+  std::string source(const std::string& key) const;
+  // fail(key, ...) for a value that is wrong only together with other_key's: the message also names where
+  // other_key's value came from when that is another file or --set (an extends chain may split the two).
+  [[noreturn]] void fail_with(const std::string& key, const std::string& other_key, const std::string& expected) const;
 
   // Every key of this map that nothing asked for -> InputError, with "did you mean" when one of the
   // asked-for keys is within a small edit distance.

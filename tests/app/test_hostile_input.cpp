@@ -250,11 +250,34 @@ TEST_F(HostileInput, MissingKeyInAMergedSectionNamesTheFileLaidOver) {
 }
 
 TEST_F(HostileInput, ModelBuilderErrorInABaseFileNamesTheBaseFile) {
-  // A line far too long for its span has no catenary equilibrium at rest (found while building).
+  // A quasi-static line far too long for its span has no catenary equilibrium at rest (found while building).
   const fs::path base =
       write("base.yaml", replaced(deck(), "length: 8.0, anchor: anchor1", "length: 80.0, anchor: anchor1"));
-  const fs::path m = write("m.yaml", "extends: base.yaml\nname: derived\n");
+  const fs::path m = write("m.yaml", "extends: base.yaml\nname: derived\nmooring: {model: quasi-static}\n");
   expect_refused(m, base.string() + ": mooring.lines[0].length:", {"no catenary equilibrium"});
+}
+
+// A value wrong only with another one from a different file names both files (fuzzer classes: a derived
+// deck's duration against its base's dt; a derived deck emptying the line types its base's lines refer to).
+TEST_F(HostileInput, AStepCountErrorNamesTheFilesOfBothValues) {
+  const fs::path m = write("m.yaml", "extends: " + base_deck + "\nsimulation: {duration: 1.0e20}\n");
+  expect_refused(m, base_deck + ": simulation.dt: expected at most 1e9 time steps",
+                 {"(simulation.duration from " + m.string() + ")"});
+}
+
+TEST_F(HostileInput, AnUnknownLineTypeNamesTheFileOfTheTypeList) {
+  const fs::path m = write("m.yaml", "extends: " + base_deck + "\nmooring: {line_types: []}\n");
+  expect_refused(m, base_deck + ": mooring.lines[0].type: unknown line type",
+                 {"(defined: none; mooring.line_types from " + m.string() + ")"});
+}
+
+TEST_F(HostileInput, AWaveComponentCountBeyondMemoryIsAnInputError) {
+  // Two billion components ran out of memory (exit 1) instead of being refused.
+  const fs::path m = write("m.yaml", "extends: " + base_deck + "\n");
+  expect_refused(m, "--set environment.waves.components=2000000000: environment.waves.components:",
+                 {"expected 1 to 100000 wave components"},
+                 " --set environment.waves.type=irregular --set environment.waves.hs=0.05 --set environment.waves.tp=1.3"
+                 " --set environment.waves.components=2000000000");
 }
 
 TEST_F(HostileInput, SetErrorsNameTheAssignment) {

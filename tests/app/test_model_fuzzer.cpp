@@ -478,9 +478,21 @@ bool internal_text(const std::string& err) {
   return std::any_of(markers.begin(), markers.end(), [&](const std::string& m) { return err.find(m) != std::string::npos; });
 }
 
+// An unrestrained mode's period is printed as "inf s" (check's documented output for a free coordinate);
+// any other nan or inf is a computed value gone wrong.
 bool reads_nan_or_inf(const std::string& out) {
+  static const std::regex infinite_period(R"(\binf s\b)");
   static const std::regex pattern(R"((^|[^A-Za-z_])-?(nan|inf)([^A-Za-z_]|$))", std::regex::icase);
-  return std::regex_search(out, pattern);
+  return std::regex_search(std::regex_replace(out, infinite_period, "period"), pattern);
+}
+
+// Lines on stderr other than warnings (a warning, e.g. past the breaking limit, may precede the one error line).
+long error_lines(const std::string& err) {
+  long lines = 0;
+  std::istringstream in(err);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("floatdyn: warning:", 0) != 0) ++lines;
+  return lines;
 }
 
 bool partial_file_left(const fs::path& dir) {
@@ -491,7 +503,7 @@ bool partial_file_left(const fs::path& dir) {
 
 // "" if the outcome keeps the contract, else the failure class.
 std::string judge(const std::string& command, const Outcome& o, const fs::path& mutant, const fs::path& output) {
-  const long lines = std::count(o.err.begin(), o.err.end(), '\n');
+  const long lines = error_lines(o.err);
   const std::string shape = message_shape(o.err, mutant.string());
   if (o.hung) return command + ": hang (no answer in the time limit)";
   if (o.signal) return command + ": killed by signal " + std::to_string(o.signal) + ": " + shape;
