@@ -29,22 +29,41 @@ struct Dual {
     return x;
   }
 
-  Dual& operator+=(const Dual& o) { v += o.v; d += o.d; return *this; }
-  Dual& operator-=(const Dual& o) { v -= o.v; d -= o.d; return *this; }
-  Dual& operator*=(const Dual& o) { d = d * o.v + o.d * v; v *= o.v; return *this; }
-  Dual& operator/=(const Dual& o) {
+  // The arithmetic loops over the derivatives by hand: Eigen's expression templates for these fixed-size
+  // vectors were not inlined by GCC and took ~40 % of an irregular-sea run.
+  Dual& operator+=(const Dual& o) {
+    v += o.v;
+    for (int k = 0; k < N; ++k) d[k] += o.d[k];
+    return *this;
+  }
+  Dual& operator-=(const Dual& o) {
+    v -= o.v;
+    for (int k = 0; k < N; ++k) d[k] -= o.d[k];
+    return *this;
+  }
+  Dual& operator*=(const Dual& o) {  // d(ab) = a db + b da
+    for (int k = 0; k < N; ++k) d[k] = d[k] * o.v + o.d[k] * v;
+    v *= o.v;
+    return *this;
+  }
+  Dual& operator/=(const Dual& o) {  // d(a/b) = (da - (a/b) db) / b
     const double inv = 1.0 / o.v;
-    d = (d - o.d * (v * inv)) * inv;
-    v *= inv;
+    const double ratio = v * inv;
+    for (int k = 0; k < N; ++k) d[k] = (d[k] - o.d[k] * ratio) * inv;
+    v = ratio;
     return *this;
   }
   Dual& operator+=(double o) { v += o; return *this; }
   Dual& operator-=(double o) { v -= o; return *this; }
-  Dual& operator*=(double o) { v *= o; d *= o; return *this; }
-  Dual& operator/=(double o) { v /= o; d /= o; return *this; }
+  Dual& operator*=(double o) {
+    v *= o;
+    for (int k = 0; k < N; ++k) d[k] *= o;
+    return *this;
+  }
+  Dual& operator/=(double o) { return *this *= 1.0 / o; }
 };
 
-template <int N> Dual<N> operator-(const Dual<N>& a) { return Dual<N>(-a.v, -a.d); }
+template <int N> Dual<N> operator-(const Dual<N>& a) { return a * -1.0; }
 template <int N> Dual<N> operator+(const Dual<N>& a) { return a; }
 template <int N> Dual<N> operator+(Dual<N> a, const Dual<N>& b) { return a += b; }
 template <int N> Dual<N> operator-(Dual<N> a, const Dual<N>& b) { return a -= b; }
@@ -55,11 +74,11 @@ template <int N> Dual<N> operator-(Dual<N> a, double b) { return a -= b; }
 template <int N> Dual<N> operator*(Dual<N> a, double b) { return a *= b; }
 template <int N> Dual<N> operator/(Dual<N> a, double b) { return a /= b; }
 template <int N> Dual<N> operator+(double a, Dual<N> b) { return b += a; }
-template <int N> Dual<N> operator-(double a, const Dual<N>& b) { return Dual<N>(a - b.v, -b.d); }
+template <int N> Dual<N> operator-(double a, const Dual<N>& b) { return (b * -1.0) += a; }
 template <int N> Dual<N> operator*(double a, Dual<N> b) { return b *= a; }
 template <int N> Dual<N> operator/(double a, const Dual<N>& b) {
   const double inv = 1.0 / b.v;
-  return Dual<N>(a * inv, b.d * (-a * inv * inv));
+  return chain(b, a * inv, -a * inv * inv);
 }
 
 template <int N> bool operator<(const Dual<N>& a, const Dual<N>& b) { return a.v < b.v; }
@@ -78,7 +97,11 @@ template <int N> bool operator<=(double a, const Dual<N>& b) { return a <= b.v; 
 template <int N> bool operator>=(double a, const Dual<N>& b) { return a >= b.v; }
 
 // f(a) with f' = df: the chain rule for every elementary function below.
-template <int N> Dual<N> chain(const Dual<N>& a, double f, double df) { return Dual<N>(f, a.d * df); }
+template <int N> Dual<N> chain(const Dual<N>& a, double f, double df) {
+  Dual<N> r(f);
+  for (int k = 0; k < N; ++k) r.d[k] = a.d[k] * df;
+  return r;
+}
 
 template <int N> Dual<N> sqrt(const Dual<N>& a) { const double s = std::sqrt(a.v); return chain(a, s, 0.5 / s); }
 template <int N> Dual<N> sin(const Dual<N>& a) { return chain(a, std::sin(a.v), std::cos(a.v)); }

@@ -141,6 +141,16 @@ class WaveField {
     return eta * ramp(t);
   }
 
+  // eta for dual coordinates: the sum and its horizontal gradient in double, then the chain rule once
+  // (d eta = eta_x dx + eta_y dy), instead of dual arithmetic in every component.
+  template <int N>
+  Dual<N> elevation(const Dual<N>& x, const Dual<N>& y, double t) const {
+    const SurfaceSlope s = surface_slope(x.v, y.v, t);
+    Dual<N> eta(s.eta);
+    for (int k = 0; k < N; ++k) eta.d[k] = s.eta_x * x.d[k] + s.eta_y * y.d[k];
+    return eta;
+  }
+
   // Kinematics at p = (x, y, z); see the header comment for the profile above the SWL.
   template <class T>
   FlowAt<T> flow(const Vec3<T>& p, double t) const {
@@ -175,6 +185,38 @@ class WaveField {
  private:
   template <class T>
   FlowSample<T> sample_with(const Vec3<T>& p, double t, wave_detail::PhaseValue* phases) const;
+  // For dual positions: the sums and their partial derivatives in double (FlowPartials), then the chain
+  // rule once per output. Same values and derivatives as the generic form, ~4x cheaper for Dual<6>.
+  template <int N>
+  FlowSample<Dual<N>> sample_with(const Vec3<Dual<N>>& p, double t, wave_detail::PhaseValue* phases) const;
+
+  // eta = r sum_j a_j cos(theta_j) (m) and its horizontal gradient (1), in double; phases receives each
+  // component's cos and sin when not null.
+  struct SurfaceSlope {
+    double eta, eta_x, eta_y;
+  };
+  SurfaceSlope surface_slope(double x, double y, double t, wave_detail::PhaseValue* phases = nullptr) const {
+    double eta = 0.0, eta_x = 0.0, eta_y = 0.0;
+    for (std::size_t j = 0; j < terms_.size(); ++j) {
+      const wave_detail::Term& term = terms_[j];
+      const wave_detail::PhaseValue ph =
+          wave_detail::phase_value(x * term.kx + y * term.ky + (term.phase - term.omega * t));
+      if (phases) phases[j] = ph;
+      eta += term.amplitude * ph.c;
+      eta_x -= term.amplitude * term.kx * ph.s;  // d eta / dx = -a k_x sin(theta)
+      eta_y -= term.amplitude * term.ky * ph.s;
+    }
+    const double r = ramp(t);
+    return {eta * r, eta_x * r, eta_y * r};
+  }
+
+  // The unramped Airy sums at (x, y, z') and their partial derivatives with respect to x, y and the profile
+  // height z' (through theta = k_x x + k_y y - w t + phase and through the depth ratios), in the order
+  // u, v, w (m/s), du/dt, dv/dt, dw/dt (m/s^2), p_d (Pa).
+  struct FlowPartials {
+    std::array<double, 7> value{}, d_x{}, d_y{}, d_z{};
+  };
+  FlowPartials flow_partials(double zp, const wave_detail::PhaseValue* phases) const;
 
   WaveSettings settings_{};
   std::vector<WaveComponent> components_;
@@ -227,6 +269,66 @@ FlowSample<T> WaveField::sample_with(const Vec3<T>& p, double t, wave_detail::Ph
   FlowAt<T> f{Vec3<T>(u * r, v * r, w * r),
               Vec3<T>(du * r + u * dr, dv * r + v * dr, dw * r + w * dr), pd * r};
   return {f, eta, zp, true};
+}
+
+inline WaveField::FlowPartials WaveField::flow_partials(double zp, const wave_detail::PhaseValue* phases) const {
+  FlowPartials out;
+  for (std::size_t j = 0; j < terms_.size(); ++j) {
+    const wave_detail::Term& term = terms_[j];
+    const double e1 = std::exp(zp * term.k);                  // e^{k z'}
+    const double e2 = term.e2kh > 0.0 ? term.e2kh / e1 : 0.0;  // e^{-k (z' + 2h)}
+    const double ch = (e1 + e2) * term.inv_sinh;              // cosh(k(z'+h)) / sinh(kh); d/dz' = k sh
+    const double sh = (e1 - e2) * term.inv_sinh;              // sinh(k(z'+h)) / sinh(kh); d/dz' = k ch
+    const double c = phases[j].c, s = phases[j].s;            // d c / d theta = -s, d s / d theta = c
+    // Per output: the value, its derivative in theta, its derivative in z'.
+    const std::array<double, 7> v{ch * c * term.u_x,  ch * c * term.u_y,  sh * s * term.a_omega,
+                                  ch * s * term.du_x, ch * s * term.du_y, -sh * c * term.a_omega2,
+                                  ch * c * term.rho_g_a_tanh};
+    const std::array<double, 7> v_theta{-ch * s * term.u_x, -ch * s * term.u_y, sh * c * term.a_omega,
+                                        ch * c * term.du_x, ch * c * term.du_y, sh * s * term.a_omega2,
+                                        -ch * s * term.rho_g_a_tanh};
+    const double k = term.k;
+    const std::array<double, 7> v_z{k * sh * c * term.u_x,  k * sh * c * term.u_y,  k * ch * s * term.a_omega,
+                                    k * sh * s * term.du_x, k * sh * s * term.du_y, -k * ch * c * term.a_omega2,
+                                    k * sh * c * term.rho_g_a_tanh};
+    for (int i = 0; i < 7; ++i) {
+      out.value[i] += v[i];
+      out.d_x[i] += v_theta[i] * term.kx;
+      out.d_y[i] += v_theta[i] * term.ky;
+      out.d_z[i] += v_z[i];
+    }
+  }
+  return out;
+}
+
+template <int N>
+FlowSample<Dual<N>> WaveField::sample_with(const Vec3<Dual<N>>& p, double t, wave_detail::PhaseValue* phases) const {
+  using D = Dual<N>;
+  const SurfaceSlope slope = surface_slope(p[0].v, p[1].v, t, phases);
+  D eta(slope.eta);
+  for (int k = 0; k < N; ++k) eta.d[k] = slope.eta_x * p[0].d[k] + slope.eta_y * p[1].d[k];
+  if (p[2].v > eta.v) return {FlowAt<D>::zero(), eta, D(0.0), false};
+
+  const D zp = profile_z(p[2], eta);
+  const FlowPartials f = flow_partials(zp.v, phases);
+  // Ramped: U = r U_airy, dU/dt = r dU_airy/dt + r' U_airy, p_d = r p_airy; then the chain rule
+  // d out = out_x dx + out_y dy + out_z' dz'.
+  const double r = ramp(t), dr = ramp_rate(t);
+  const auto output = [&](int i, double scale, int rate_of = -1, double rate_scale = 0.0) {
+    double value = f.value[i] * scale, dx = f.d_x[i] * scale, dy = f.d_y[i] * scale, dz = f.d_z[i] * scale;
+    if (rate_of >= 0) {
+      value += f.value[rate_of] * rate_scale;
+      dx += f.d_x[rate_of] * rate_scale;
+      dy += f.d_y[rate_of] * rate_scale;
+      dz += f.d_z[rate_of] * rate_scale;
+    }
+    D out(value);
+    for (int k = 0; k < N; ++k) out.d[k] = dx * p[0].d[k] + dy * p[1].d[k] + dz * zp.d[k];
+    return out;
+  };
+  FlowAt<D> flow{Vec3<D>(output(0, r), output(1, r), output(2, r)),
+                 Vec3<D>(output(3, r, 0, dr), output(4, r, 1, dr), output(5, r, 2, dr)), output(6, r)};
+  return {flow, eta, zp, true};
 }
 
 }  // namespace floatdyn

@@ -317,11 +317,13 @@ TEST(WaveField, RampScalesAmplitudeAndAccelerationIsDerivative) {
 }
 
 // Dual derivatives of elevation and flow with respect to x, y, z (BodyDual slots 0-2) against
-// central differences; with and without stretching.
+// central differences; with and without stretching, and during a ramp (whose rate enters the acceleration).
 TEST(WaveField, DualDerivativesMatchFiniteDifferences) {
   const auto cs = three_components();
-  for (bool stretching : {false, true}) {
-    const WaveField field(settings(stretching), cs);
+  for (const auto& [stretching, ramp_time] : {std::pair{false, 0.0}, {true, 0.0}, {true, 100.0}}) {
+    WaveSettings ws = settings(stretching);
+    ws.ramp_time = ramp_time;
+    const WaveField field(ws, cs);
     const Scales sc = scales(cs, depth);
     double k_max = 0.0;
     for (const WaveComponent& c : cs) k_max = std::max(k_max, c.wave_number);
