@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace floatdyn {
@@ -36,7 +37,12 @@ void require(bool condition, const char* setting, const char* rule, double value
 }
 
 NewtonSettings newton_settings(const NewmarkSettings& s) {
-  return {s.newton_tolerance, s.max_newton_iterations, s.jacobian_update_interval};
+  NewtonSettings settings;
+  settings.tolerance = s.newton_tolerance;
+  settings.max_iterations = s.max_newton_iterations;
+  settings.jacobian_update_interval = s.reuse_jacobian ? std::numeric_limits<int>::max() : 1;
+  settings.reuse = {s.reuse_jacobian, s.jacobian_max_rate, s.jacobian_max_age};
+  return settings;
 }
 
 // Advice on what a user can change, for the failures of a time step that a setting may cure.
@@ -50,6 +56,15 @@ std::string hint(const NewtonReport& report) {
     default:
       return {};
   }
+}
+
+// A failed solve that began with a J kept from an earlier step deserves a retry with a fresh J, unless
+// it failed for good (fatal) or before the J was used (the residual at the predictor).
+bool kept_jacobian_may_be_to_blame(const NewtonReport& report) {
+  if (!report.jacobian_reused || report.outcome == NewtonOutcome::fatal) return false;
+  const bool predictor_failed = report.iterations == 1 && (report.outcome == NewtonOutcome::non_finite_residual ||
+                                                           report.outcome == NewtonOutcome::recoverable);
+  return !predictor_failed;
 }
 
 }  // namespace
@@ -71,8 +86,9 @@ void NewmarkSettings::validate() const {
   require(newton_tolerance > 0.0 && std::isfinite(newton_tolerance), "newton_tolerance",
           "must be positive and finite", newton_tolerance);
   require(max_newton_iterations >= 1, "max_newton_iterations", "must be at least 1", max_newton_iterations);
-  require(jacobian_update_interval >= 1, "jacobian_update_interval", "must be at least 1",
-          jacobian_update_interval);
+  require(jacobian_max_rate > 0.0 && jacobian_max_rate <= 0.5, "jacobian_max_rate", "must be in (0, 1/2]",
+          jacobian_max_rate);
+  require(jacobian_max_age >= 1, "jacobian_max_age", "must be at least 1", jacobian_max_age);
   require(max_step_halvings >= 0, "max_step_halvings", "must not be negative", max_step_halvings);
 }
 
@@ -259,7 +275,7 @@ NewtonReport NewmarkIntegrator::try_step(double t_start, double h) {
   }
   step_system_->predict(t_start, h);
   NewtonReport report = newton_->solve(*step_system_, statistics_);
-  if (!report.converged() && report.jacobian_reused && report.outcome != NewtonOutcome::fatal) {
+  if (!report.converged() && kept_jacobian_may_be_to_blame(report)) {
     step_system_->predict(t_start, h);  // again, with a fresh Jacobian (the failed solve dropped the old one)
     report = newton_->solve(*step_system_, statistics_);
   }

@@ -12,6 +12,12 @@
 // gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4 is second order and damps high frequencies, with
 // spectral radius (1 + alpha) / (1 - alpha) as omega h -> infinity.
 // The initial acceleration comes from equilibrium, R(t0, q0, v0, a0) = 0 (else the order drops to 1).
+// Newton is modified Newton by default: the factorised J is kept across iterations and steps while
+// the corrections contract at a rate rho <= jacobian_max_rate, and re-formed when they do not, after
+// jacobian_max_age steps, when the step size changes (halving), at initialise() (a restart after an
+// event changes the problem) and after a failed solve, which is then retried once with a fresh J. The
+// convergence test accounts for the rate (rho / (1 - rho)) |dq|_w <= 1, see newton_solver.hpp, so the
+// answer is within the Newton tolerance of full Newton's (reuse_jacobian = false).
 #pragma once
 
 #include <memory>
@@ -31,7 +37,9 @@ struct NewmarkSettings {
   double alpha = 0.0;               // HHT alpha in [-1/3, 0]; 0 = plain Newmark
   double newton_tolerance = 1e-10;  // |dq_i| <= tol (1 + |q_i|), with the residual finite
   int max_newton_iterations = 25;
-  int jacobian_update_interval = 1;  // 1 = full Newton; k > 1 = reuse J for k iterations (across steps)
+  bool reuse_jacobian = true;        // modified Newton; false = full Newton (a fresh J every iteration)
+  double jacobian_max_rate = 0.3;    // re-form J when rho = |dq_k| / |dq_k-1| exceeds this; in (0, 1/2]
+  int jacobian_max_age = 20;         // steps one J serves at most
   int max_step_halvings = 4;         // a recoverable failure retries the step as halves, at most this deep
 
   // HHT-alpha with its second-order, dissipative parameters gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4.

@@ -36,6 +36,9 @@ void validate(const NewtonSettings& settings) {
   if (settings.max_iterations < 1) throw std::invalid_argument("NewtonSettings: max_iterations must be at least 1");
   if (settings.jacobian_update_interval < 1)
     throw std::invalid_argument("NewtonSettings: jacobian_update_interval must be at least 1");
+  if (!(settings.reuse.max_rate > 0.0 && settings.reuse.max_rate <= 0.5))
+    throw std::invalid_argument("NewtonSettings: reuse.max_rate must be in (0, 1/2]");
+  if (settings.reuse.max_age < 1) throw std::invalid_argument("NewtonSettings: reuse.max_age must be at least 1");
 }
 
 NewtonSolver::NewtonSolver(const SparsePattern& pattern, const NewtonSettings& settings)
@@ -109,14 +112,36 @@ bool NewtonSolver::refresh_jacobian(NonlinearSystem& system, SolverStatistics& s
   }
   statistics.factorizations += numeric_factorizations(klu_) - before;
   jacobian_current_ = true;
+  jacobian_from_this_solve_ = true;
   iterations_since_jacobian_ = 0;
+  solves_with_jacobian_ = 0;
   return true;
 }
 
-bool NewtonSolver::correction_small(const Eigen::VectorXd& x) const {
+double NewtonSolver::weighted_norm(const Eigen::VectorXd& x) const {
+  double norm = 0.0;
   for (Index i = 0; i < dx_.size(); ++i)
-    if (!(std::abs(dx_[i]) <= settings_.tolerance * (1.0 + std::abs(x[i])))) return false;
-  return true;
+    norm = std::max(norm, std::abs(dx_[i]) / (settings_.tolerance * (1.0 + std::abs(x[i]))));
+  return norm;
+}
+
+NewtonSolver::Verdict NewtonSolver::plain_test(double norm) {
+  return norm <= 1.0 ? Verdict::converged : Verdict::iterate;
+}
+
+NewtonSolver::Verdict NewtonSolver::rate_test(int k, double norm, double previous_norm,
+                                                  NewtonReport& report) {
+  if (k == 1) return plain_test(norm);
+  const double rho = norm / previous_norm;  // previous_norm > 1, else iteration k - 1 had converged
+  report.convergence_rate = rho;
+  if (rho < 1.0 && rho / (1.0 - rho) * norm <= 1.0) return Verdict::converged;
+  if (rho >= 1.0 && !jacobian_from_this_solve_) {
+    report.detail = "the corrections grew (rate " + format_number("%.3g", rho) +
+                    ") with an iteration matrix kept from an earlier step";
+    return Verdict::diverged;
+  }
+  if (rho > settings_.reuse.max_rate) jacobian_current_ = false;
+  return Verdict::iterate;
 }
 
 bool NewtonSolver::iterate(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report) {
@@ -137,15 +162,24 @@ bool NewtonSolver::iterate(NonlinearSystem& system, SolverStatistics& statistics
 
 NewtonReport NewtonSolver::solve(NonlinearSystem& system, SolverStatistics& statistics) {
   NewtonReport report;
+  const bool reuse = settings_.reuse.enabled;
+  if (reuse && solves_with_jacobian_ >= settings_.reuse.max_age) jacobian_current_ = false;
   report.jacobian_reused = !jacobian_due();
+  jacobian_from_this_solve_ = false;
   report.outcome = NewtonOutcome::not_converged;
+  double previous_norm = 0.0;
   for (int k = 1; k <= settings_.max_iterations; ++k) {
     report.iterations = k;
     if (!iterate(system, statistics, report)) break;
-    if (correction_small(system.unknowns())) {
+    const double norm = weighted_norm(system.unknowns());
+    const Verdict verdict = reuse ? rate_test(k, norm, previous_norm, report) : plain_test(norm);
+    if (verdict == Verdict::converged) {
       report.outcome = NewtonOutcome::converged;
+      ++solves_with_jacobian_;
       return report;
     }
+    if (verdict == Verdict::diverged) break;
+    previous_norm = norm;
   }
   ++statistics.newton_failures;
   jacobian_current_ = false;

@@ -1,9 +1,18 @@
 // Newton-Raphson on a sparse nonlinear system F(x) = 0 with the iteration matrix factorised by KLU.
 //
-// Each iteration solves J dx = -F(x) and corrects x <- x + dx; it has converged when the correction is
-// small in the weighted max-norm |dx_i| <= tol (1 + |x_i|) and the residual it came from was finite.
+// Each iteration solves J dx = -F(x) and corrects x <- x + dx. Corrections are measured in the weighted
+// max-norm |dx|_w = max_i |dx_i| / (tol (1 + |x_i|)), in which the tolerance is 1.
 // J is evaluated afresh every jacobian_update_interval iterations (1 = full Newton); a J may be kept
 // from one solve to the next (modified Newton) until invalidate_jacobian() says it no longer applies.
+//
+// Plain test (reuse off): converged when |dx_k|_w <= 1 and the residual it came from was finite.
+// Rate-controlled reuse (reuse.enabled; IDA, CVODE, Hairer & Wanner IV.8): with the contraction rate
+// rho_k = |dx_k|_w / |dx_{k-1}|_w the error left after iteration k is about rho_k / (1 - rho_k) |dx_k|_w,
+// so the test is rho_k / (1 - rho_k) |dx_k|_w <= 1 (k >= 2). At k = 1, with no rate yet, the test is
+// |dx_1|_w <= 1, which is the rate test for any rho <= 1/2 (the rate limit keeps rho there). J is
+// re-formed for the next iteration when rho_k > reuse.max_rate, and at the start of a solve once it has
+// served reuse.max_age solves; corrections that grow (rho_k >= 1) with a J kept from an earlier solve end
+// the solve as not converged (the caller retries with a fresh J).
 #pragma once
 
 #include <string>
@@ -33,10 +42,18 @@ class NonlinearSystem {
   virtual std::string last_error() const { return {}; }
 };
 
+// Modified Newton with the rate-controlled convergence test (see above); off by default.
+struct JacobianReuse {
+  bool enabled = false;
+  double max_rate = 0.3;  // re-form J when rho_k exceeds this; in (0, 1/2]
+  int max_age = 20;       // solves one J serves at most (the solve that formed it included)
+};
+
 struct NewtonSettings {
   double tolerance = 1e-10;          // |dx_i| <= tolerance (1 + |x_i|)
   int max_iterations = 25;
   int jacobian_update_interval = 1;  // evaluate J every this many iterations; 1 = full Newton
+  JacobianReuse reuse;
 };
 // Throws std::invalid_argument naming the offending setting.
 void validate(const NewtonSettings& settings);
@@ -59,6 +76,7 @@ struct NewtonReport {
   Index worst = -1;             // row of the largest (or first non-finite) |F_i|, or J's column at fault
   double worst_residual = 0.0;  // F_worst
   bool jacobian_reused = false; // the first iteration used a J kept from an earlier solve
+  double convergence_rate = 0.0;  // rho of the last iteration (0 before the second; reuse only)
   std::string detail;           // the linear solver's message or the system's last_error()
   bool converged() const { return outcome == NewtonOutcome::converged; }
 };
@@ -83,7 +101,13 @@ class NewtonSolver {
   bool refresh_jacobian(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
   // One correction x <- x - J^-1 F(x); false (with report.outcome set) if it could not be made.
   bool iterate(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
-  bool correction_small(const Eigen::VectorXd& x) const;
+  // |dx|_w, the correction in units of the tolerance.
+  double weighted_norm(const Eigen::VectorXd& x) const;
+  // The test after iteration k with |dx_k|_w = norm: plain, or rate-controlled (which may ask for a
+  // fresh J or stop the solve).
+  enum class Verdict { converged, iterate, diverged };
+  static Verdict plain_test(double norm);
+  Verdict rate_test(int k, double norm, double previous_norm, NewtonReport& report);
 
   NewtonSettings settings_;
   SparseMatrix J_;
@@ -91,7 +115,9 @@ class NewtonSolver {
   Eigen::VectorXd r_;
   Eigen::VectorXd dx_;
   bool jacobian_current_ = false;
+  bool jacobian_from_this_solve_ = false;
   int iterations_since_jacobian_ = 0;
+  int solves_with_jacobian_ = 0;  // solves that used the current J
 };
 
 // One Newton solve with a solver of its own (a static equilibrium, say). statistics may be null.

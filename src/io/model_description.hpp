@@ -115,6 +115,9 @@ struct NewmarkDescription {
   double alpha = -0.1;             // used by the hht integrator only
   double newton_tolerance = 1e-10;
   int max_newton_iterations = 25;
+  bool jacobian_reuse = true;      // modified Newton (NewmarkSettings::reuse_jacobian)
+  double jacobian_max_rate = 0.3;  // re-form J when the corrections contract slower than this
+  int jacobian_max_age = 20;       // steps
 };
 
 // IDA and CVODE settings. Absolute tolerances scale with rtol: atol = rtol * length_scale for lengths (m),

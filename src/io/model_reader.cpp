@@ -432,6 +432,15 @@ bool is_multiple(double value, double step) {
   return n >= 1.0 && std::abs(value - n * step) <= 1e-9 * step * std::max(1.0, n);
 }
 
+// Modified-Newton keys of simulation.newmark and simulation.hht, defaulting to what n holds.
+void read_jacobian_reuse(const InputNode& node, NewmarkDescription& n) {
+  n.jacobian_reuse = node.boolean("jacobian_reuse", n.jacobian_reuse);
+  n.jacobian_max_rate = node.positive("jacobian_max_rate", n.jacobian_max_rate, "Newton rate that re-forms J");
+  if (n.jacobian_max_rate > 0.5) node.fail("jacobian_max_rate", "expected a rate in (0, 0.5]");
+  n.jacobian_max_age = node.integer("jacobian_max_age", n.jacobian_max_age);
+  if (n.jacobian_max_age < 1) node.fail("jacobian_max_age", "expected at least 1 (steps)");
+}
+
 AdaptiveDescription read_adaptive(const InputNode& node, bool ida) {
   AdaptiveDescription a;
   a.rtol = node.positive("rtol", 1e-6, "relative tolerance");
@@ -495,6 +504,7 @@ SimulationDescription read_simulation(const InputNode& node) {
     s.newmark.newton_tolerance = nm->positive("newton_tolerance", 1e-10, "Newton tolerance");
     s.newmark.max_newton_iterations = nm->integer("max_newton_iterations", 25);
     if (s.newmark.max_newton_iterations < 1) nm->fail("max_newton_iterations", "expected at least 1");
+    read_jacobian_reuse(*nm, s.newmark);
     nm->reject_unknown_keys();
   }
   if (const auto hht = node.optional_child("hht")) {
@@ -503,6 +513,7 @@ SimulationDescription read_simulation(const InputNode& node) {
       hht->fail("alpha", "expected alpha in [-1/3, 0]");
     s.newmark.newton_tolerance = hht->positive("newton_tolerance", s.newmark.newton_tolerance, "Newton tolerance");
     s.newmark.max_newton_iterations = hht->integer("max_newton_iterations", s.newmark.max_newton_iterations);
+    read_jacobian_reuse(*hht, s.newmark);
     hht->reject_unknown_keys();
   }
   if (const auto ida = node.optional_child("ida")) s.ida = read_adaptive(*ida, true);

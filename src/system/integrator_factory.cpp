@@ -52,6 +52,9 @@ std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, 
   }
   settings.newton_tolerance = s.newmark.newton_tolerance;
   settings.max_newton_iterations = s.newmark.max_newton_iterations;
+  settings.reuse_jacobian = s.newmark.jacobian_reuse;
+  settings.jacobian_max_rate = s.newmark.jacobian_max_rate;
+  settings.jacobian_max_age = s.newmark.jacobian_max_age;
   return std::make_unique<NewmarkIntegrator>(problem, settings);
 }
 

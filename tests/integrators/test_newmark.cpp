@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -322,8 +323,13 @@ TEST(Newmark, ValidatesItsSettings) {
   s.max_newton_iterations = 0;
   expect_rejected(s, "max_newton_iterations");
   s = newmark(0.01);
-  s.jacobian_update_interval = 0;
-  expect_rejected(s, "jacobian_update_interval");
+  s.jacobian_max_rate = 0.6;
+  expect_rejected(s, "jacobian_max_rate");
+  s.jacobian_max_rate = 0.0;
+  expect_rejected(s, "jacobian_max_rate");
+  s = newmark(0.01);
+  s.jacobian_max_age = 0;
+  expect_rejected(s, "jacobian_max_age");
   EXPECT_NO_THROW(NewmarkIntegrator(problem, NewmarkSettings::hht(-1.0 / 3.0, 0.01)));
 }
 
@@ -331,7 +337,8 @@ TEST(Newmark, ValidatesItsSettings) {
 // one correction and confirms it with a second, tiny one; a wrong coefficient would need more.
 TEST(Newmark, CountsTheWorkOfFullNewton) {
   DampedOscillator problem(2.0 * pi, 0.05);
-  for (const Scheme& scheme : second_order_schemes()) {
+  for (Scheme scheme : second_order_schemes()) {
+    scheme.settings.reuse_jacobian = false;
     NewmarkIntegrator integrator(problem, scheme.settings);
     integrator.initialise(0.0, vector_of({1.0}), vector_of({0.5}));
     integrator.advance_to(1.0);
@@ -349,15 +356,40 @@ TEST(Newmark, CountsTheWorkOfFullNewton) {
   }
 }
 
+// Modified Newton (the default) on the same linear problem: the same two iterations per solve, but J is
+// formed for the initial acceleration (other coefficients), at the first step, and again every
+// jacobian_max_age = 20 steps: 1 + 100 / 20 evaluations for 100 steps.
+TEST(Newmark, ModifiedNewtonFormsTheJacobianOncePerMaxAge) {
+  DampedOscillator problem(2.0 * pi, 0.05);
+  for (const Scheme& scheme : second_order_schemes()) {
+    ASSERT_TRUE(scheme.settings.reuse_jacobian);
+    ASSERT_EQ(scheme.settings.jacobian_max_age, 20);
+    NewmarkIntegrator integrator(problem, scheme.settings);
+    integrator.initialise(0.0, vector_of({1.0}), vector_of({0.5}));
+    integrator.advance_to(1.0);
+    const SolverStatistics& s = integrator.statistics();
+    const long solves = 100 + 1;
+    EXPECT_EQ(s.steps, 100) << scheme.name;
+    EXPECT_EQ(s.newton_iterations, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.residual_evaluations, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.jacobian_evaluations, 1 + 100 / 20) << scheme.name;
+    EXPECT_EQ(s.factorizations, 1 + 100 / 20) << scheme.name;
+    EXPECT_EQ(s.linear_solves, 2 * solves) << scheme.name;
+    EXPECT_EQ(s.newton_failures, 0) << scheme.name;
+  }
+}
+
 // The iteration matrix of a linear problem is constant for a fixed step, so modified Newton that keeps
-// it across steps needs one factorisation for the run (plus one for the initial acceleration) and
-// reaches the same solution.
+// it across all steps needs one factorisation for the run (plus one for the initial acceleration) and
+// reaches the same solution as full Newton.
 TEST(Newmark, ModifiedNewtonKeepsTheJacobianAcrossSteps) {
   StiffTwoDof problem(1.0, 1.0e4, 0.02, 1.0e-5);
   const Eigen::Vector2d q0(1.0, 1.01), v0(0.0, 0.3);
   NewmarkSettings settings = NewmarkSettings::hht(-0.1, 1e-3);
+  settings.reuse_jacobian = false;
   const State full = run(problem, settings, q0, v0, 0.5);
-  settings.jacobian_update_interval = 1000000;
+  settings.reuse_jacobian = true;
+  settings.jacobian_max_age = 1000000;
   NewmarkIntegrator integrator(problem, settings);
   integrator.initialise(0.0, q0, v0);
   integrator.advance_to(0.5);
@@ -367,19 +399,87 @@ TEST(Newmark, ModifiedNewtonKeepsTheJacobianAcrossSteps) {
   EXPECT_LT((integrator.v() - full.v).lpNorm<Eigen::Infinity>(), 1e-9);
 }
 
-// On a nonlinear problem a kept Jacobian converges linearly, to the same discrete solution.
+// Largest |x_i - y_i| / (1 + |y_i|): differences in the units of the Newton test, per unit tolerance.
+double weighted_difference(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  return ((x - y).cwiseAbs().array() / (1.0 + y.cwiseAbs().array())).maxCoeff();
+}
+
+// A smooth nonlinear problem (Duffing, q'' + q + q^3 = 0, amplitude 1: the cubic term changes the
+// stiffness by up to 300 % over a period): the kept J converges linearly at a small rate, so far fewer
+// Jacobians than steps are formed, and the solution is that of full Newton (reuse off) to within the
+// Newton tolerance, accumulated over the 500 steps (each step's error is at most tol (1 + |q|)).
 TEST(Newmark, ModifiedNewtonOnDuffingMatchesFullNewton) {
   DuffingOscillator problem;
   const Eigen::VectorXd q0 = vector_of({1.0}), v0 = vector_of({0.0});
-  NewmarkSettings settings = newmark(0.01);
-  const State full = run(problem, settings, q0, v0, 5.0);
-  settings.jacobian_update_interval = 4;
-  NewmarkIntegrator integrator(problem, settings);
-  integrator.initialise(0.0, q0, v0);
-  integrator.advance_to(5.0);
-  EXPECT_LT(std::abs(integrator.q()[0] - full.q[0]), 1e-8);
-  EXPECT_LT(std::abs(integrator.v()[0] - full.v[0]), 1e-8);
-  EXPECT_LT(integrator.statistics().factorizations, integrator.statistics().newton_iterations);
+  for (Scheme scheme : second_order_schemes()) {
+    NewmarkSettings& settings = scheme.settings;
+    settings.newton_tolerance = 1e-10;
+    settings.reuse_jacobian = false;
+    const State full = run(problem, settings, q0, v0, 5.0);
+    settings.reuse_jacobian = true;
+    NewmarkIntegrator integrator(problem, settings);
+    integrator.initialise(0.0, q0, v0);
+    integrator.advance_to(5.0);
+    const SolverStatistics& s = integrator.statistics();
+    std::printf("[ reuse    ] Duffing, %s: %ld steps, %ld Jacobians, %ld residuals, |q - q_full|_w = %.2e\n",
+                scheme.name.c_str(), s.steps, s.jacobian_evaluations, s.residual_evaluations,
+                weighted_difference(integrator.q(), full.q));
+    EXPECT_EQ(s.newton_failures, 0) << scheme.name;
+    EXPECT_LE(s.jacobian_evaluations, s.steps / 10) << scheme.name;
+    EXPECT_LT(weighted_difference(integrator.q(), full.q), 500 * settings.newton_tolerance) << scheme.name;
+    EXPECT_LT(weighted_difference(integrator.v(), full.v), 500 * settings.newton_tolerance / settings.step)
+        << scheme.name;
+  }
+}
+
+// q'' + q = 0 against a stiff wall at q = gap: R = a + q + k_wall max(0, q - gap) (m/s^2), dR/dq jumps
+// by k_wall when the mass touches. A J kept from free flight (or from contact) contracts at
+// rho = k_wall / (c_a + k_wall) with c_a = 1 / (beta h^2); at omega_wall h = 5 that is 0.86, far too slow
+// to reach the tolerance in max_newton_iterations.
+class WallContact : public analytic::OneDofProblem {
+ public:
+  WallContact(double gap, double k_wall) : OneDofProblem("contact.q"), gap_(gap), k_wall_(k_wall) {}
+  Status residual(double /*t*/, const Eigen::VectorXd& q, const Eigen::VectorXd& /*v*/, const Eigen::VectorXd& a,
+                  Eigen::VectorXd& r) override {
+    r[0] = a[0] + q[0] + k_wall_ * std::max(0.0, q[0] - gap_);
+    return Status::ok;
+  }
+  Status jacobian(double /*t*/, const Eigen::VectorXd& q, const Eigen::VectorXd& /*v*/, const Eigen::VectorXd& /*a*/,
+                  double c_q, double /*c_v*/, double c_a, SparseMatrix& J) override {
+    J.coeffRef(0, 0) += c_q * (1.0 + (q[0] > gap_ ? k_wall_ : 0.0)) + c_a;
+    return Status::ok;
+  }
+
+ private:
+  double gap_, k_wall_;
+};
+
+// Each touch and release makes the kept J poor: the rate test must re-form it within the step (no failed
+// solve, no retry), while between contacts J is still kept. Over two bounces (8 s) the solution is full
+// Newton's to within the tolerance (later bounces amplify tolerance-level differences, as any impact does).
+TEST(Newmark, ModifiedNewtonReformsTheJacobianAtAContactSwitch) {
+  const double h = 0.01, omega_wall = 5.0 / h, t_end = 8.0;
+  WallContact problem(0.5, omega_wall * omega_wall);
+  const Eigen::VectorXd q0 = vector_of({0.0}), v0 = vector_of({1.0});
+  for (Scheme scheme : second_order_schemes()) {
+    NewmarkSettings& settings = scheme.settings;
+    settings.step = h;
+    settings.reuse_jacobian = false;
+    const State full = run(problem, settings, q0, v0, t_end);
+    settings.reuse_jacobian = true;
+    NewmarkIntegrator integrator(problem, settings);
+    integrator.initialise(0.0, q0, v0);
+    integrator.advance_to(t_end);
+    const SolverStatistics& s = integrator.statistics();
+    std::printf("[ reuse    ] wall contact, %s: %ld steps, %ld Jacobians, %ld iterations, %ld failures, "
+                "|q - q_full|_w = %.2e, |v - v_full|_w = %.2e\n",
+                scheme.name.c_str(), s.steps, s.jacobian_evaluations, s.newton_iterations, s.newton_failures,
+                weighted_difference(integrator.q(), full.q), weighted_difference(integrator.v(), full.v));
+    EXPECT_EQ(s.newton_failures, 0) << scheme.name;
+    EXPECT_LT(s.jacobian_evaluations, s.steps / 10) << scheme.name;
+    EXPECT_LT(weighted_difference(integrator.q(), full.q), 10 * settings.newton_tolerance) << scheme.name;
+    EXPECT_LT(weighted_difference(integrator.v(), full.v), 10 * settings.newton_tolerance) << scheme.name;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------------
