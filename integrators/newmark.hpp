@@ -38,7 +38,7 @@ struct NewmarkSettings {
   double newton_tolerance = 1e-10;  // |dq_i| <= tol (1 + |q_i|), with the residual finite
   int max_newton_iterations = 25;
   bool reuse_jacobian = true;        // modified Newton; false = full Newton (a fresh J every iteration)
-  double jacobian_max_rate = 0.3;    // re-form J when rho = |dq_k| / |dq_k-1| exceeds this; in (0, 1/2]
+  double jacobian_max_rate = 0.2;    // re-form J when rho = |dq_k| / |dq_k-1| exceeds this; in (0, 1/2]
   int jacobian_max_age = 20;         // steps one J serves at most
   int max_step_halvings = 4;         // a recoverable failure retries the step as halves, at most this deep
 

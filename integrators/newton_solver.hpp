@@ -45,7 +45,7 @@ class NonlinearSystem {
 // Modified Newton with the rate-controlled convergence test (see above); off by default.
 struct JacobianReuse {
   bool enabled = false;
-  double max_rate = 0.3;  // re-form J when rho_k exceeds this; in (0, 1/2]
+  double max_rate = 0.2;  // re-form J when rho_k exceeds this; in (0, 1/2]
   int max_age = 20;       // solves one J serves at most (the solve that formed it included)
 };
 

@@ -116,7 +116,7 @@ struct NewmarkDescription {
   double newton_tolerance = 1e-10;
   int max_newton_iterations = 25;
   bool jacobian_reuse = true;      // modified Newton (NewmarkSettings::reuse_jacobian)
-  double jacobian_max_rate = 0.3;  // re-form J when the corrections contract slower than this
+  double jacobian_max_rate = 0.2;  // re-form J when the corrections contract slower than this
   int jacobian_max_age = 20;       // steps
 };
 

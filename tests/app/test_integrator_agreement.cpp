@@ -2,21 +2,27 @@
 // platform motion; CVODE at 1e-8 too; and the fixed-step error falls as dt^2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include "src/io/model_reader.hpp"
 #include "src/system/convergence_study.hpp"
+#include "src/system/simulation.hpp"
 
 namespace floatdyn {
 namespace {
 
 const std::string oc4 = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi-regular.yaml";
 
-ModelDescription short_run() {
+ModelDescription short_run(const std::vector<std::string>& settings = {}) {
   YamlReader reader = YamlReader::from_file(oc4);
   reader.set("simulation.duration=30");
   reader.set("simulation.output_dt=0.1");
   reader.set("environment.waves.ramp_time=10");
+  for (const std::string& setting : settings) reader.set(setting);
   return read_model(reader);
 }
 
@@ -36,6 +42,42 @@ TEST(IntegratorAgreement, NewmarkIsSecondOrderOnOc4) {
     const double order = std::log2(s.runs[0].error_max[dof] / s.runs[1].error_max[dof]);
     EXPECT_NEAR(order, 2.0, 0.05) << s.signals[dof];
   }
+}
+
+// Issue 11: the default modified Newton (Jacobian kept across steps) against full Newton, selected by the model
+// key simulation.newmark.jacobian_reuse: full Newton forms a Jacobian at every iteration, modified Newton at
+// most one per jacobian_max_age = 20 steps here (and a few for slow contraction). Each step's answer is within
+// the Newton tolerance (1e-10 (1 + |q|)) of full Newton's; the dynamics carry such differences on (an error
+// dq in q1 comes with 2 dq / h in v1), so over the run they are compared with the motion's amplitude: below
+// 1e-6 of it, 100 times below the 1e-4 the study's accuracy target and the step's own error are at.
+TEST(IntegratorAgreement, NewmarkJacobianReuseMatchesFullNewtonOnOc4) {
+  RunOptions options;
+  options.keep_series = true;
+  const RunSummary full = run_simulation(short_run({"simulation.newmark.jacobian_reuse=false"}), options);
+  const RunSummary reuse = run_simulation(short_run({"simulation.newmark.jacobian_max_age=20"}), options);
+  const long steps = 600;
+  ASSERT_EQ(full.statistics.steps, steps);
+  ASSERT_EQ(reuse.statistics.steps, steps);
+  EXPECT_EQ(full.statistics.jacobian_evaluations, full.statistics.newton_iterations);
+  EXPECT_LE(reuse.statistics.jacobian_evaluations, 1 + steps / 20 + steps / 100);
+  EXPECT_EQ(reuse.statistics.newton_failures, 0);
+  ASSERT_EQ(full.series.position.size(), reuse.series.position.size());
+  for (int dof : {0, 2, 4}) {  // surge, heave, pitch: the coordinates the wave moves
+    double low = full.series.position[0][dof], high = low, difference = 0.0;
+    for (size_t k = 0; k < full.series.position.size(); ++k) {
+      const double q = full.series.position[k][dof];
+      low = std::min(low, q);
+      high = std::max(high, q);
+      difference = std::max(difference, std::abs(reuse.series.position[k][dof] - q));
+    }
+    const double amplitude = (high - low) / 2.0;
+    std::printf("[ reuse    ] OC4 30 s, coordinate %d: max |q - q_full| = %.3g (%.3g of the amplitude %.3g)\n", dof,
+                difference, difference / amplitude, amplitude);
+    EXPECT_LT(difference, 1e-6 * amplitude) << "coordinate " << dof;
+  }
+  std::printf("[ reuse    ] OC4 30 s: Jacobians %ld (full Newton %ld), residuals %ld (%ld)\n",
+              reuse.statistics.jacobian_evaluations, full.statistics.jacobian_evaluations,
+              reuse.statistics.residual_evaluations, full.statistics.residual_evaluations);
 }
 
 }  // namespace
