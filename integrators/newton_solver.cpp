@@ -129,11 +129,9 @@ NewtonSolver::Verdict NewtonSolver::plain_test(double norm) {
   return norm <= 1.0 ? Verdict::converged : Verdict::iterate;
 }
 
-NewtonSolver::Verdict NewtonSolver::rate_test(int k, double norm, double previous_norm,
-                                                  NewtonReport& report) {
+NewtonSolver::Verdict NewtonSolver::rate_test(int k, double norm, double previous_norm, NewtonReport& report) {
   if (k == 1) return plain_test(norm);
-  const double rho = norm / previous_norm;  // previous_norm > 1, else iteration k - 1 had converged
-  report.convergence_rate = rho;
+  const double rho = norm / previous_norm;  // previous_norm > 0: a zero correction has converged
   if (rho < 1.0 && rho / (1.0 - rho) * norm <= 1.0) return Verdict::converged;
   if (rho >= 1.0 && !jacobian_from_this_solve_) {
     report.detail = "the corrections grew (rate " + format_number("%.3g", rho) +

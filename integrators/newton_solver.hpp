@@ -76,7 +76,6 @@ struct NewtonReport {
   Index worst = -1;             // row of the largest (or first non-finite) |F_i|, or J's column at fault
   double worst_residual = 0.0;  // F_worst
   bool jacobian_reused = false; // the first iteration used a J kept from an earlier solve
-  double convergence_rate = 0.0;  // rho of the last iteration (0 before the second; reuse only)
   std::string detail;           // the linear solver's message or the system's last_error()
   bool converged() const { return outcome == NewtonOutcome::converged; }
 };
