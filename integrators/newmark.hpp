@@ -16,8 +16,8 @@
 // the corrections contract at a rate rho <= jacobian_max_rate, and re-formed when they do not, after
 // jacobian_max_age steps, when the step size changes (halving), at initialise() (a restart after an
 // event changes the problem) and after a failed solve, which is then retried once with a fresh J. The
-// convergence test accounts for the rate (rho / (1 - rho)) |dq|_w <= 1, see newton_solver.hpp, so the
-// answer is within the Newton tolerance of full Newton's (reuse_jacobian = false).
+// convergence test accounts for the rate (rho / (1 - rho)) |dq|_w <= 1, see newton_solver.hpp, so each
+// step's answer is within the Newton tolerance of full Newton's (reuse_jacobian = false).
 #pragma once
 
 #include <memory>
