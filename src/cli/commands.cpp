@@ -128,6 +128,14 @@ std::pair<ModelDescription, std::string> load_model(const std::string& path, con
 
 // Linear (Airy) waves past Miche's breaking limit are outside the model: one warning on stderr, and the run
 // goes on.
+// A natural period for the text tables: "free" for an unrestrained coordinate's infinite period (JSON: null).
+std::string period_text(double period) {
+  if (std::isinf(period)) return "free";
+  std::ostringstream out;
+  out << period;
+  return out.str();
+}
+
 bool past_breaking(const ModelDescription& model, double height, double period) {
   return height > breaking_height(period, model.environment.depth, model.environment.g);
 }
@@ -381,16 +389,15 @@ int command_check(Arguments& args) {
     out << std::left << std::setw(8) << names[i] << std::right << std::setw(14) << c.mass_matrix(i, i) + 0.0
         << std::setw(17) << c.hydrostatic_stiffness(i, i) + 0.0 << std::setw(17) << c.gravity_stiffness(i, i) + 0.0
         << std::setw(17) << c.mooring_stiffness(i, i) + 0.0 << std::setw(17) << c.total_stiffness(i, i) + 0.0
-        << std::setw(11)
-        << c.natural_periods[i] << "\n";
+        << std::setw(11) << period_text(c.natural_periods[i]) << "\n";
   out << "(K in N/m for surge, sway, heave and N m/rad for roll, pitch, yaw; T = 2 pi sqrt((M + A)_ii / K_ii), "
          "uncoupled)\n";
   if (!c.unrestrained.empty())
     out << "unrestrained (no restoring stiffness, infinite period): " << unrestrained_list(c.unrestrained) << "\n";
   out << "coupled rigid-body modes of K phi = w^2 (M + A) phi (shape: m and rad per unit of the dominant DOF):\n";
   for (const CoupledMode& m : c.coupled_modes) {
-    out << "  " << std::left << std::setw(7) << names[m.dominant_dof] << std::right << std::setw(11) << m.period
-        << " s  shape";
+    out << "  " << std::left << std::setw(7) << names[m.dominant_dof] << std::right << std::setw(11)
+        << period_text(m.period) << (std::isinf(m.period) ? "    shape" : " s  shape");
     for (int i = 0; i < 6; ++i) out << std::setw(12) << m.shape[i] + 0.0;
     out << "\n";
   }

@@ -661,7 +661,8 @@ ModelDescription read_model(YamlReader& reader) {
   if (model.mooring.seabed.contact == "constraint" && model.simulation.integrator != "ida")
     throw InputError(model.source_of("mooring.seabed.contact"), "mooring.seabed.contact",
                      "expected simulation.integrator: ida with contact: constraint (its algebraic rows need a DAE "
-                     "integrator), got " + model.simulation.integrator);
+                     "integrator), got " + model.simulation.integrator + " (simulation.integrator from " +
+                         model.source_of("simulation.integrator") + ")");
   if (model.simulation.prescribed.type != "none" && model.simulation.force_components)
     throw InputError(model.source_of("simulation.output.force_components"), "simulation.output.force_components",
                      "expected false with a prescribed motion (no platform is modelled, so it has no forces)");

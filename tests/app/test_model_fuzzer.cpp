@@ -478,12 +478,9 @@ bool internal_text(const std::string& err) {
   return std::any_of(markers.begin(), markers.end(), [&](const std::string& m) { return err.find(m) != std::string::npos; });
 }
 
-// An unrestrained mode's period is printed as "inf s" (check's documented output for a free coordinate);
-// any other nan or inf is a computed value gone wrong.
 bool reads_nan_or_inf(const std::string& out) {
-  static const std::regex infinite_period(R"(\binf s\b)");
   static const std::regex pattern(R"((^|[^A-Za-z_])-?(nan|inf)([^A-Za-z_]|$))", std::regex::icase);
-  return std::regex_search(std::regex_replace(out, infinite_period, "period"), pattern);
+  return std::regex_search(out, pattern);
 }
 
 // Lines on stderr other than warnings (a warning, e.g. past the breaking limit, may precede the one error line).

@@ -134,7 +134,7 @@ TEST_F(OutOfRange, JonswapGammaBeyondTwentyIsRefused) {
 
 // Item 8: these used to run (dt 1e-300: 241 identical rows; duration 1e300: one row), or start 1e12 steps.
 TEST_F(OutOfRange, StepRowAndStripCountsAreBounded) {
-  EXPECT_NE(input_error("oc4-semi.yaml", {"simulation.dt=1e-300"}).find("oc4-semi.yaml: simulation.dt: expected at most 1e9"),
+  EXPECT_NE(input_error("oc4-semi.yaml", {"simulation.dt=1e-300"}).find("--set simulation.dt=1e-300: simulation.dt: expected at most 1e9"),
             std::string::npos);
   EXPECT_NE(input_error("oc4-semi.yaml", {"simulation.duration=1e300"}).find("simulation.dt"), std::string::npos);
   EXPECT_NE(input_error("oc4-semi.yaml", {"simulation.dt=1e-12", "simulation.output_dt=0.25"}).find("simulation.dt"),
@@ -155,7 +155,7 @@ TEST_F(OutOfRange, StepRowAndStripCountsAreBounded) {
 // Item 9: physically impossible rigid masses and magnitudes beyond any structure.
 TEST_F(OutOfRange, InertiaMustBeAPhysicalTensor) {
   const std::string inertia = "platform.rigid_masses[0].inertia=";
-  const std::string key = "oc4-semi.yaml: platform.rigid_masses[0].inertia";
+  const std::string key = ": platform.rigid_masses[0].inertia";  // after "--set <assignment>"
   // Positive diagonal, but Ixy = 2e9 > sqrt(Ixx Iyy): a principal moment of -1e9.
   EXPECT_NE(input_error("oc4-semi.yaml", {inertia + "[1e9, 1e9, 1.5e9, 2e9, 0, 0]"}).find(key + ": expected a positive semi-definite"),
             std::string::npos);
@@ -261,7 +261,8 @@ TEST_F(OutOfRange, FreeFloatingPlatformHasUnrestrainedSurgeSwayYaw) {
   EXPECT_NE(check.out.find("\"natural_periods\":[null,null,"), std::string::npos) << check.out;
   EXPECT_FALSE(std::regex_search(check.out, std::regex("\"shape\":\\[[^\\]]*null"))) << check.out;
   const Result text_check = run("check " + free);
-  EXPECT_FALSE(std::regex_search(text_check.out, std::regex("[ (]-?nan"))) << text_check.out;
+  EXPECT_FALSE(std::regex_search(text_check.out, std::regex("[ (]-?(nan|inf)\\b"))) << text_check.out;
+  EXPECT_NE(text_check.out.find("  surge         free    shape"), std::string::npos) << text_check.out;
   EXPECT_NE(text_check.out.find("unrestrained (no restoring stiffness, infinite period): surge, sway, yaw"),
             std::string::npos);
   // Heave, roll and pitch keep their restoring: finite positive coupled periods.
@@ -274,7 +275,7 @@ TEST_F(OutOfRange, FreeFloatingPlatformHasUnrestrainedSurgeSwayYaw) {
 }
 
 TEST_F(OutOfRange, PlatformWithoutMembersIsAnInputError) {
-  EXPECT_NE(input_error("oc4-semi.yaml", {"platform.members=[]"}).find("oc4-semi.yaml: platform.members: expected at least one member"),
+  EXPECT_NE(input_error("oc4-semi.yaml", {"platform.members=[]"}).find("--set platform.members=[]: platform.members: expected at least one member"),
             std::string::npos);
 }
 
