@@ -99,6 +99,38 @@ void check_unbalanced(SecondOrderProblem& p, double t, const StaticResult& resul
     }
 }
 
+// Factors J; if it is singular, as at an iterate where a line element is slack and a node has no stiffness in
+// some direction, factors J + mu diag(s_i) instead, s_i = max(|J_ii|, median |J_ii|), for the smallest mu of
+// 1e-8 ... 1e-2 that KLU accepts (Levenberg-Marquardt: a short step along the stiffness-free directions). Only
+// the step changes: convergence is still judged on the residual of the unshifted problem.
+void factor_or_shift(KluSolver& solver, SparseMatrix& J, SecondOrderProblem& problem, int iteration,
+                     const Eigen::VectorXd& r) {
+  try {
+    solver.factor(J);
+    return;
+  } catch (const std::exception& e) {
+    std::vector<double> diagonal;
+    for (Eigen::Index i = 0; i < J.rows(); ++i)
+      if (J.coeff(i, i) != 0.0) diagonal.push_back(std::abs(J.coeff(i, i)));
+    if (diagonal.empty())
+      fail(problem, std::string("singular stiffness matrix (is a coordinate unrestrained?): ") + e.what(), iteration, r);
+    std::nth_element(diagonal.begin(), diagonal.begin() + diagonal.size() / 2, diagonal.end());
+    const double median = diagonal[diagonal.size() / 2];
+    const SparseMatrix unshifted = J;
+    for (double mu = 1e-8; mu <= 1e-2 * (1.0 + 1e-9); mu *= 100.0) {
+      J = unshifted;
+      for (Eigen::Index i = 0; i < J.rows(); ++i)
+        J.coeffRef(i, i) += (J.coeff(i, i) < 0.0 ? -mu : mu) * std::max(std::abs(unshifted.coeff(i, i)), median);
+      try {
+        solver.factor(J);
+        return;
+      } catch (const std::exception&) {
+      }
+    }
+    fail(problem, std::string("singular stiffness matrix (is a coordinate unrestrained?): ") + e.what(), iteration, r);
+  }
+}
+
 }  // namespace
 
 StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::VectorXd& q_guess,
@@ -131,12 +163,7 @@ StaticResult solve_static_equilibrium(SecondOrderProblem& problem, const Eigen::
     hold_rows(J, held);
     if (it == 1)
       for (Eigen::Index i = 0; i < n; ++i) row_scale[i] = 1.0 / std::max(std::abs(J.coeff(i, i)), 1e-300);
-    try {
-      solver.factor(J);
-    } catch (const std::exception& e) {
-      fail(problem, std::string("singular stiffness matrix (is a coordinate unrestrained?): ") + e.what(), it,
-           current.r);
-    }
+    factor_or_shift(solver, J, problem, it, current.r);
     Eigen::VectorXd step = -current.r;
     solver.solve(step);
     const double largest = step.cwiseAbs().maxCoeff();

@@ -274,6 +274,18 @@ TEST_F(OutOfRange, FreeFloatingPlatformHasUnrestrainedSurgeSwayYaw) {
   EXPECT_EQ(run("run " + free + " --quiet -o free.h5 --set simulation.duration=1").status, 0);
 }
 
+// Item 11: `elements: 2` (the documented minimum) on the tank deck ended in "singular stiffness matrix": on the way
+// to equilibrium an element went slack and its node had no stiffness in some direction. Statics now takes a
+// Levenberg-Marquardt step there and reaches an equilibrium of the unshifted problem (force balance to rounding).
+TEST_F(OutOfRange, TwoAndThreeElementLinesReachTheirStaticEquilibrium) {
+  for (const int elements : {2, 3}) {
+    const Result r = run("statics " + cases + "mirai-1to50.yaml --json --set mooring.lines[0].elements=" +
+                         std::to_string(elements));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_LT(json_number(r.out, "residual"), 1e-8) << r.out;  // N and N m; the lines pull ~5 N
+  }
+}
+
 TEST_F(OutOfRange, PlatformWithoutMembersIsAnInputError) {
   EXPECT_NE(input_error("oc4-semi.yaml", {"platform.members=[]"}).find("--set platform.members=[]: platform.members: expected at least one member"),
             std::string::npos);
