@@ -16,6 +16,11 @@ foreach(layer integrators models app)
       add_dependencies(test_app floatdyn)
     endif()
     # The ctest names are the gtest names (each parameterised suite names its cases), without the printed value.
+    if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+      # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++'s <regex> under the
+      # sanitizers' instrumentation (scripts/test --sanitize builds with -Werror).
+      target_compile_options(test_${layer} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 900)
     list(APPEND FLOATDYN_TEST_BINARIES $<TARGET_FILE:test_${layer}>)
   endif()
