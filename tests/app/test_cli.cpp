@@ -210,6 +210,11 @@ class EndedRun : public Cli {
       const std::string file = out.string();
       const std::string err = (dir_ / "stderr").string();
       std::freopen(err.c_str(), "w", stderr);
+      // As at a terminal: a suite started from a non-interactive shell's background job inherits SIGINT ignored,
+      // and floatdyn rightly keeps an ignored signal ignored (ctest's own launcher resets them; a bare test
+      // binary does not).
+      signal(SIGINT, SIG_DFL);
+      signal(SIGTERM, SIG_DFL);
       execl(binary.c_str(), binary.c_str(), "run", model.c_str(), "-o", file.c_str(), "--quiet", "--set",
             "simulation.duration=3000", static_cast<char*>(nullptr));
       _exit(127);
