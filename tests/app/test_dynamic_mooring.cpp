@@ -13,18 +13,12 @@
 #include "src/system/simulation.hpp"
 #include "tests/support/finite_difference.hpp"
 #include "tests/support/hanging_catenary.hpp"
+#include "tests/support/validation_deck.hpp"
 
 namespace floatdyn {
 namespace {
 
-// A deck of validation/cases with --set style overrides.
-ModelDescription deck(const std::string& file, const std::vector<std::string>& sets) {
-  YamlReader reader = YamlReader::from_file(std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/" + file);
-  for (const std::string& s : sets) reader.set(s);
-  return read_model(reader);
-}
-
-ModelDescription model(const std::vector<std::string>& sets) { return deck("oc4-semi-regular.yaml", sets); }
+ModelDescription model(const std::vector<std::string>& sets) { return validation_deck("oc4-semi-regular.yaml", sets); }
 
 std::vector<std::string> dynamic(int elements) {
   std::vector<std::string> sets = {"mooring.model=dynamic"};
@@ -102,7 +96,7 @@ TEST(DynamicMooring, CoupledStaticsHangsAJumperOnItsCatenary) {
              ", elements: 30}, ";
   }
   sets.push_back(lines + "{name: jumper, type: chain, length: 200, anchor: hang, fairlead: top, elements: 30}]");
-  const ModelDescription m = deck("oc4-semi.yaml", sets);
+  const ModelDescription m = validation_deck("oc4-semi.yaml", sets);
   ASSERT_EQ(m.mooring.lines.size(), 4u);
   BuiltModel built = build_model(m, SeaCondition::still_water);
   const Eigen::VectorXd q = built.system->solve_equilibrium(Vector6::Zero());
@@ -126,7 +120,7 @@ TEST(DynamicMooring, CoupledStaticsHangsAJumperOnItsCatenary) {
 // so they start with the catenary tensions of the offset pose (the quasi-static model's, independently), not
 // with the whole offset as stretch in their first elements; and the released run does not whip them.
 TEST(DynamicMooring, DecayStartsWithTheLinesSettledAtTheOffset) {
-  const auto still_model = [](const std::vector<std::string>& sets) { return deck("oc4-semi.yaml", sets); };
+  const auto still_model = [](const std::vector<std::string>& sets) { return validation_deck("oc4-semi.yaml", sets); };
   BuiltModel qs = build_model(still_model({}), SeaCondition::still_water);
   BuiltModel dyn = build_model(still_model(dynamic(50)), SeaCondition::still_water);
   Vector6 offset = dyn.system->solve_equilibrium(Vector6::Zero()).head<6>();
@@ -166,7 +160,7 @@ TEST(DynamicMooring, StiffChainStaticsAgreesWithTheCatenary) {
       sets.push_back("mooring.seabed={contact: constraint}");
       sets.push_back("simulation.integrator=ida");  // constraint contact needs IDA (an input error otherwise)
     }
-    return deck("mirai-1to50.yaml", sets);
+    return validation_deck("mirai-1to50.yaml", sets);
   };
   BuiltModel qs = build_model(tank_model("quasi-static"), SeaCondition::still_water);
   BuiltModel dyn = build_model(tank_model("dynamic"), SeaCondition::still_water);

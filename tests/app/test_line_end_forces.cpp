@@ -15,15 +15,10 @@
 #include "src/system/model_builder.hpp"
 #include "src/system/simulation.hpp"
 #include "tests/support/hanging_catenary.hpp"
+#include "tests/support/validation_deck.hpp"
 
 namespace floatdyn {
 namespace {
-
-ModelDescription deck(const std::string& file, const std::vector<std::string>& sets) {
-  YamlReader reader = YamlReader::from_file(std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/" + file);
-  for (const std::string& s : sets) reader.set(s);
-  return read_model(reader);
-}
 
 // Row `row` of every column of a dataset.
 std::vector<double> row_of(const std::string& file, const std::string& dataset, size_t row) {
@@ -48,7 +43,7 @@ void expect_fairlead_forces_add_up_to_the_mooring_force(const std::vector<std::s
   std::vector<std::string> all = {"simulation.duration=0.5", "simulation.output_dt=0.25",
                                   "simulation.output.force_components=true"};
   all.insert(all.end(), sets.begin(), sets.end());
-  const ModelDescription m = deck("oc4-semi.yaml", all);
+  const ModelDescription m = validation_deck("oc4-semi.yaml", all);
   const std::string file = run_to_file(m, name);
   const std::vector<std::string> lines = {"line1", "line2", "line3"};
   for (size_t row : {size_t{0}, size_t{2}}) {
@@ -81,7 +76,7 @@ TEST(LineEndForces, DynamicFairleadForcesAddUpToTheMooringForce) {
 // A quasi-static line resting on a frictionless seabed: the anchor is pulled along the seabed, towards its
 // fairlead, by the fairlead's horizontal tension H, with no vertical force.
 TEST(LineEndForces, QuasiStaticRestingLineCarriesHToItsAnchor) {
-  const ModelDescription m = deck("oc4-semi.yaml", {"simulation.duration=0.25", "simulation.output_dt=0.25"});
+  const ModelDescription m = validation_deck("oc4-semi.yaml", {"simulation.duration=0.25", "simulation.output_dt=0.25"});
   const std::string file = run_to_file(m, "floatdyn-end-forces-anchor.h5");
   for (size_t k = 0; k < 3; ++k) {
     const std::string line = "line" + std::to_string(k + 1);
@@ -105,7 +100,7 @@ TEST(LineEndForces, QuasiStaticRestingLineCarriesHToItsAnchor) {
 // against the hanging elastic catenary, H at both ends (equal and opposite) and each end's vertical tension, to
 // the truss's O(l^2).
 TEST(LineEndForces, HangingJumperHasTheCatenaryForcesAtBothEnds) {
-  const ModelDescription m = deck("oc4-line-surge.yaml",
+  const ModelDescription m = validation_deck("oc4-line-surge.yaml",
                                   {"mooring.points=[{name: anchor1, type: fixed, position: [-140.868, 0, -60]}, "
                                    "{name: fairlead1, type: body, position: [-40.868, 0, -14]}]",
                                    "mooring.lines[0].length=180", "mooring.lines[0].elements=40",
