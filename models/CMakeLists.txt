@@ -3,3 +3,4 @@ file(GLOB_RECURSE FLOATDYN_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_library(floatdyn_models ${FLOATDYN_MODEL_SOURCES})
 target_include_directories(floatdyn_models PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(floatdyn_models PUBLIC Eigen3::Eigen)
+target_compile_options(floatdyn_models PRIVATE -fopenmp-simd)  # "#pragma omp simd" loops (no OpenMP runtime)

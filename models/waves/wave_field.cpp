@@ -55,6 +55,8 @@ WaveField::WaveField(WaveSettings settings, std::vector<WaveComponent> component
     if (!(c.wave_number > 0.0)) c.wave_number = wave_number(c.omega, settings_.depth, settings_.g);
     terms_.push_back(make_term(c, settings_));
   }
+  if (settings_.series_kinematics && components_.size() >= WaveSettings::series_min_components)
+    series_ = SeriesKinematics(components_, settings_.depth, settings_.rho, settings_.g);
 }
 
 WaveField WaveField::regular(const WaveSettings& s, double height, double period, double heading,

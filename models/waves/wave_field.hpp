@@ -30,10 +30,12 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "models/common/dual.hpp"
 #include "models/common/vec.hpp"
+#include "models/waves/series_kinematics.hpp"
 
 namespace floatdyn {
 
@@ -51,6 +53,10 @@ struct WaveSettings {
   double rho = 1025.0;                                      // kg/m^3
   bool wheeler_stretching = true;
   double ramp_time = 0.0;  // s; amplitudes scaled by r(t) = (1 - cos(pi t / T_r)) / 2 for t < T_r
+  // Sums of many components by lattice power series (series_kinematics.hpp, exact to ~1e-13 of each sum's
+  // amplitude) instead of component by component; used from series_min_components components on.
+  bool series_kinematics = true;
+  static constexpr std::size_t series_min_components = 8;
 };
 
 template <class T>
@@ -128,6 +134,7 @@ class WaveField {
   const WaveSettings& settings() const { return settings_; }
   const std::vector<WaveComponent>& components() const { return components_; }
   bool still() const { return components_.empty(); }
+  const SeriesKinematics& series() const { return series_; }  // empty when the sums are direct
   double ramp(double t) const;       // r(t), 0 for t <= 0, 1 for t >= T_r
   double ramp_rate(double t) const;  // dr/dt = pi / (2 T_r) sin(pi t / T_r) for 0 < t < T_r, 1/s
 
@@ -135,6 +142,10 @@ class WaveField {
   template <class T>
   T elevation(const T& x, const T& y, double t) const {
     using std::cos;
+    if constexpr (std::is_same_v<T, double>) {
+      wave_detail::SurfaceSums sums;
+      if (!series_.empty() && series_.surface(x, y, t, sums)) return sums.eta * ramp(t);
+    }
     T eta(0.0);
     for (const wave_detail::Term& term : terms_)
       eta += term.amplitude * cos(x * term.kx + y * term.ky + (term.phase - term.omega * t));
@@ -196,6 +207,10 @@ class WaveField {
     double eta, eta_x, eta_y;
   };
   SurfaceSlope surface_slope(double x, double y, double t, wave_detail::PhaseValue* phases = nullptr) const {
+    if (wave_detail::SurfaceSums sums; !series_.empty() && series_.surface(x, y, t, sums)) {
+      const double r = ramp(t);
+      return {sums.eta * r, sums.eta_x * r, sums.eta_y * r};
+    }
     double eta = 0.0, eta_x = 0.0, eta_y = 0.0;
     for (std::size_t j = 0; j < terms_.size(); ++j) {
       const wave_detail::Term& term = terms_[j];
@@ -213,20 +228,40 @@ class WaveField {
   // The unramped Airy sums at (x, y, z') and their partial derivatives with respect to x, y and the profile
   // height z' (through theta = k_x x + k_y y - w t + phase and through the depth ratios), in the order
   // u, v, w (m/s), du/dt, dv/dt, dw/dt (m/s^2), p_d (Pa).
-  struct FlowPartials {
-    std::array<double, 7> value{}, d_x{}, d_y{}, d_z{};
-  };
+  using FlowPartials = wave_detail::FlowPartials;
   FlowPartials flow_partials(double zp, const wave_detail::PhaseValue* phases) const;
+  // The same by series at (x, y, z') when the series are in use, else from the phases of the direct sum.
+  FlowPartials flow_partials(double x, double y, double zp, double t, const wave_detail::PhaseValue* phases) const {
+    if (FlowPartials f; !series_.empty() && series_.flow(x, y, zp, t, true, f)) return f;
+    return flow_partials(zp, phases);
+  }
 
   WaveSettings settings_{};
   std::vector<WaveComponent> components_;
   std::vector<wave_detail::Term> terms_;
+  SeriesKinematics series_;  // empty: direct sums
 };
 
 template <class T>
 FlowSample<T> WaveField::sample_with(const Vec3<T>& p, double t, wave_detail::PhaseValue* phases) const {
   using std::exp;
   const double r = ramp(t);
+  if constexpr (std::is_same_v<T, double>) {
+    wave_detail::SurfaceSums sums;
+    if (!series_.empty() && series_.surface(p[0], p[1], t, sums)) {
+      const double eta = sums.eta * r;
+      if (p[2] > eta) return {FlowAt<T>::zero(), eta, 0.0, false};
+      const double zp = profile_z(p[2], eta);
+      wave_detail::FlowPartials f;
+      if (series_.flow(p[0], p[1], zp, t, false, f)) {
+        const std::array<double, 7>& q = f.value;  // u, v, w, du, dv, dw, p_d, unramped
+        const double dr = ramp_rate(t);
+        FlowAt<T> out{Vec3<T>(q[0] * r, q[1] * r, q[2] * r),
+                      Vec3<T>(q[3] * r + q[0] * dr, q[4] * r + q[1] * dr, q[5] * r + q[2] * dr), q[6] * r};
+        return {out, eta, zp, true};
+      }
+    }
+  }
   const auto theta = [&](const wave_detail::Term& term) {
     return T(p[0] * term.kx + p[1] * term.ky + (term.phase - term.omega * t));
   };
@@ -310,7 +345,7 @@ FlowSample<Dual<N>> WaveField::sample_with(const Vec3<Dual<N>>& p, double t, wav
   if (p[2].v > eta.v) return {FlowAt<D>::zero(), eta, D(0.0), false};
 
   const D zp = profile_z(p[2], eta);
-  const FlowPartials f = flow_partials(zp.v, phases);
+  const FlowPartials f = flow_partials(p[0].v, p[1].v, zp.v, t, phases);
   // Ramped: U = r U_airy, dU/dt = r dU_airy/dt + r' U_airy, p_d = r p_airy; then the chain rule
   // d out = out_x dx + out_y dy + out_z' dz'.
   const double r = ramp(t), dr = ramp_rate(t);

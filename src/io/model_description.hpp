@@ -20,6 +20,7 @@ struct WaveDescription {
   double heading = 0.0;            // rad, direction of travel
   double phase = 0.0;              // rad
   bool wheeler_stretching = true;
+  std::string kinematics = "series";  // series | direct (models/waves/series_kinematics.hpp)
   double ramp_time = 0.0;          // s
   // irregular: a spectrum synthesised into components
   std::string spectrum = "jonswap";  // jonswap | pierson_moskowitz | table

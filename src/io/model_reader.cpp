@@ -361,6 +361,7 @@ EnvironmentDescription read_environment(const InputNode& node) {
     if (w.type == "irregular") read_irregular(*waves, w);
     if (w.type == "record") read_record(*waves, w);
     w.wheeler_stretching = waves->boolean("wheeler_stretching", true);
+    w.kinematics = waves->choice("kinematics", {"series", "direct"}, "series");
     w.ramp_time = waves->non_negative("ramp_time", 0.0, "ramp-in time, s");
     waves->reject_unknown_keys();
   }

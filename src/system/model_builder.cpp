@@ -38,6 +38,7 @@ std::shared_ptr<const SeaState> make_sea(const EnvironmentDescription& env, SeaC
   settings.g = env.g;
   settings.rho = env.rho;
   settings.wheeler_stretching = env.waves.wheeler_stretching;
+  settings.series_kinematics = env.waves.kinematics == "series";
   settings.ramp_time = env.waves.ramp_time;
   auto sea = std::make_shared<SeaState>();
   const WaveDescription& w = env.waves;

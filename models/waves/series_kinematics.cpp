@@ -1,0 +1,340 @@
+#include "models/waves/series_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "models/waves/wave_field.hpp"
+
+namespace floatdyn {
+namespace {
+
+constexpr int max_order = 60;           // (k r)^61 / 61! < 1e-70 for k r = 3: never reached
+constexpr std::size_t max_nodes = 20000;  // the cache is cleared beyond this (a far-drifting body)
+constexpr double max_index = 1073741824.0;  // 2^30 lattice spacings
+
+std::uint64_t key_of(std::size_t group, long row, long column) {
+  return (static_cast<std::uint64_t>(group) << 56) ^ (static_cast<std::uint64_t>(row & 0xffffff) << 32) ^
+         static_cast<std::uint64_t>(static_cast<std::uint32_t>(column));
+}
+
+}  // namespace
+
+SeriesKinematics::SeriesKinematics(const std::vector<WaveComponent>& components, double depth, double rho,
+                                   double g)
+    : depth_(depth), component_count_(components.size()) {
+  // Group by heading, each group by increasing wave number (deep nodes then use a prefix of it).
+  std::map<double, std::vector<const WaveComponent*>> by_heading;
+  for (const WaveComponent& c : components) by_heading[c.heading].push_back(&c);
+  const bool deep = std::isinf(depth);
+  std::size_t first = 0;
+  for (auto& [heading, members] : by_heading) {
+    std::stable_sort(members.begin(), members.end(),
+                     [](const WaveComponent* a, const WaveComponent* b) { return a->wave_number < b->wave_number; });
+    Group grp;
+    grp.cos_b = std::cos(heading);
+    grp.sin_b = std::sin(heading);
+    for (const WaveComponent* c : members) {
+      const double two_kh = 2.0 * c->wave_number * depth;
+      const double mirror = deep ? 0.0 : std::exp(-two_kh);
+      const double inv_sinh = deep ? 1.0 : 1.0 / -std::expm1(-two_kh);  // 1 / (1 - e^{-2kh})
+      const double tanh_kh = deep ? 1.0 : -std::expm1(-two_kh) / (1.0 + mirror);
+      const double a_omega = c->amplitude * c->omega;
+      grp.k.push_back(c->wave_number);
+      grp.omega.push_back(c->omega);
+      grp.phase.push_back(c->phase);
+      grp.mirror.push_back(mirror);
+      grp.w[0].push_back(a_omega * inv_sinh);
+      grp.w[1].push_back(a_omega * c->omega * inv_sinh);
+      grp.w[2].push_back(rho * g * c->amplitude * tanh_kh * inv_sinh);
+      grp.w[3].push_back(c->amplitude);
+    }
+    for (int f = 0; f < families; ++f)
+      for (double w : grp.w[f]) grp.scale[f] += std::abs(w);
+    grp.radius = reach / grp.k.back();
+    grp.spacing = std::sqrt(2.0) * grp.radius;
+    grp.first = first;
+    first += members.size();
+    groups_.push_back(std::move(grp));
+  }
+}
+
+SeriesKinematics::SeriesKinematics(const SeriesKinematics& other)
+    : groups_(other.groups_), depth_(other.depth_), component_count_(other.component_count_) {}
+
+SeriesKinematics& SeriesKinematics::operator=(const SeriesKinematics& other) {
+  if (this != &other) *this = SeriesKinematics(other);
+  return *this;
+}
+
+// C_j(t) = exp(i (phase_j - w_j t)) for every component, kept for the two most recent times.
+int SeriesKinematics::phasors(double t) const {
+  for (int s = 0; s < 2; ++s)
+    if (phasor_filled_[s] && phasor_time_[s] == t) return s;
+  const int slot = 1 - phasor_newest_;
+  std::vector<double>& re = phasor_re_[slot];
+  std::vector<double>& im = phasor_im_[slot];
+  re.resize(component_count_);
+  im.resize(component_count_);
+  for (const Group& grp : groups_)
+    for (std::size_t j = 0; j < grp.k.size(); ++j) {
+      const double arg = grp.phase[j] - grp.omega[j] * t;
+      re[grp.first + j] = std::cos(arg);
+      im[grp.first + j] = std::sin(arg);
+    }
+  phasor_time_[slot] = t;
+  phasor_filled_[slot] = true;
+  phasor_newest_ = slot;
+  return slot;
+}
+
+// The components of a node's A functions (mirror: its B functions) above the truncation bound (a prefix of
+// the group, up to the last one that is not negligible), their time-independent factors e^{k c}
+// (e^{-2kh} e^{k c~}) and the order N.
+SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc, double xic, bool mirror) const {
+  Series s;
+  const double r = g.radius;
+  const std::size_t count = g.k.size();
+  // Each component may leave out tolerance / (2 count) of each scale, either whole (negligible at this node)
+  // or as the tail of its series.
+  const double share = tolerance / (2.0 * static_cast<double>(count));
+  std::vector<double> magnitude(count);  // e^{k Re c}; for B, e^{-2kh} e^{-k zc} = e^{-k (2h + zc)}
+  int order = -1;
+  for (std::size_t j = 0; j < count; ++j) {
+    magnitude[j] = mirror ? g.mirror[j] * std::exp(-g.k[j] * zc) : std::exp(g.k[j] * zc);
+    const double kr = g.k[j] * r;
+    double largest = 0.0;  // max over families of |W_fj| / scale_f
+    for (int f = 0; f < families; ++f)
+      if (g.scale[f] > 0.0) largest = std::max(largest, std::abs(g.w[f][j]) / g.scale[f]);
+    const double bound = largest * magnitude[j] * std::exp(kr);  // of the component's terms over |delta| <= 1
+    if (!(bound > share)) continue;
+    s.count = static_cast<int>(j) + 1;
+    double term = 1.0;  // (k r)^n / n!
+    int n = 0;
+    while (n < max_order && bound * term * kr / (n + 1) > share) {
+      term *= kr / (n + 1);
+      ++n;
+    }
+    order = std::max(order, n);
+  }
+  s.order = order;
+  s.base_re.resize(s.count);
+  s.base_im.resize(s.count);
+  for (int j = 0; j < s.count; ++j) {
+    const double phase = g.k[j] * xic;  // e^{k c} = e^{k Re c} (cos k xic + i sin k xic)
+    s.base_re[j] = magnitude[j] * std::cos(phase);
+    s.base_im[j] = magnitude[j] * std::sin(phase);
+  }
+  return s;
+}
+
+// mu_n = sum_j W_fj C_j(t) base_j (k_j r)^n / n! for the first `families_used` families, into slot `slot`.
+// The sums over j are written as SIMD reductions (#pragma omp simd, compiled with -fopenmp-simd).
+void SeriesKinematics::form_moments(const Group& g, int families_used, double t, int slot, Series& s) const {
+  const int terms = (s.order + 1) * families;
+  std::vector<double>& mr = s.mu_re[slot];
+  std::vector<double>& mi = s.mu_im[slot];
+  mr.assign(terms, 0.0);
+  mi.assign(terms, 0.0);
+  if (s.order < 0) return;
+  const int p = phasors(t);
+  const double* cr = phasor_re_[p].data() + g.first;
+  const double* ci = phasor_im_[p].data() + g.first;
+  const int count = s.count;
+  work_re_.resize(count);
+  work_im_.resize(count);
+  double* er = work_re_.data();
+  double* ei = work_im_.data();
+  const double* br = s.base_re.data();
+  const double* bi = s.base_im.data();
+#pragma omp simd
+  for (int j = 0; j < count; ++j) {  // C_j base_j
+    er[j] = cr[j] * br[j] - ci[j] * bi[j];
+    ei[j] = cr[j] * bi[j] + ci[j] * br[j];
+  }
+  const double* k = g.k.data();
+  const double* w0 = g.w[0].data();
+  const double* w1 = g.w[1].data();
+  const double* w2 = g.w[2].data();
+  const double* w3 = g.w[3].data();
+  for (int n = 0; n <= s.order; ++n) {
+    double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
+    if (families_used == families) {
+#pragma omp simd reduction(+ : r0, r1, r2, r3, i0, i1, i2, i3)
+      for (int j = 0; j < count; ++j) {
+        r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
+        r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
+        r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
+        r3 += w3[j] * er[j], i3 += w3[j] * ei[j];
+      }
+    } else {
+#pragma omp simd reduction(+ : r0, r1, r2, i0, i1, i2)
+      for (int j = 0; j < count; ++j) {
+        r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
+        r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
+        r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
+      }
+    }
+    double* re = mr.data() + n * families;
+    double* im = mi.data() + n * families;
+    re[0] = r0, re[1] = r1, re[2] = r2, re[3] = r3;
+    im[0] = i0, im[1] = i1, im[2] = i2, im[3] = i3;
+    const double step = g.radius / (n + 1);  // times k_j r / (n + 1)
+#pragma omp simd
+    for (int j = 0; j < count; ++j) {
+      er[j] *= k[j] * step;
+      ei[j] *= k[j] * step;
+    }
+  }
+  ++moment_sets_;
+}
+
+int SeriesKinematics::moments_for(const Group& g, Node& n, double t) const {
+  for (int s = 0; s < 2; ++s)
+    if (n.filled[s] && n.time[s] == t) return s;
+  const int slot = 1 - n.newest;
+  form_moments(g, n.families_used, t, slot, n.a);
+  form_moments(g, n.families_used, t, slot, n.b);
+  n.time[slot] = t;
+  n.filled[slot] = true;
+  n.newest = slot;
+  return slot;
+}
+
+SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp) const {
+  const Group& g = groups_[group];
+  const long row = std::max(0L, std::lround(-zp / g.spacing));
+  const long column = std::lround(xi / g.spacing);
+  const std::uint64_t key = key_of(group, row, column);
+  if (const auto it = nodes_.find(key); it != nodes_.end()) return it->second;
+  if (nodes_.size() >= max_nodes) nodes_.clear();
+  Node n;
+  n.zc = -static_cast<double>(row) * g.spacing;
+  n.xic = static_cast<double>(column) * g.spacing;
+  n.families_used = row == 0 ? families : families - 1;
+  n.a = make_series(g, n.zc, n.xic, false);
+  if (std::isfinite(depth_)) n.b = make_series(g, n.zc, n.xic, true);
+  return nodes_.emplace(key, std::move(n)).first->second;
+}
+
+namespace {
+
+// Horner sums of families First..First+Count-1 of one series (moments stored [n * Stride + f]) at
+// delta = dr + i di: values v_f = sum mu_n delta^n and, when asked, the derivatives with respect to delta,
+// d_f = sum n mu_n delta^(n-1).
+template <int First, int Count, int Stride>
+void horner(const double* mr, const double* mi, int order, double dr, double di, bool derivative,
+            std::array<double, Count>& vr, std::array<double, Count>& vi, std::array<double, Count>& pr,
+            std::array<double, Count>& pi) {
+  vr.fill(0.0);
+  vi.fill(0.0);
+  pr.fill(0.0);
+  pi.fill(0.0);
+  for (int n = order; n >= 0; --n) {
+    const double* re = mr + n * Stride + First;
+    const double* im = mi + n * Stride + First;
+    for (int f = 0; f < Count; ++f) {
+      if (derivative) {  // p = p delta + v
+        const double r = pr[f] * dr - pi[f] * di + vr[f];
+        pi[f] = pr[f] * di + pi[f] * dr + vi[f];
+        pr[f] = r;
+      }
+      const double r = vr[f] * dr - vi[f] * di + re[f];  // v = v delta + mu_n
+      vi[f] = vr[f] * di + vi[f] * dr + im[f];
+      vr[f] = r;
+    }
+  }
+}
+
+}  // namespace
+
+bool SeriesKinematics::surface(double x, double y, double t, wave_detail::SurfaceSums& out) const {
+  out = {};
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    const Group& g = groups_[gi];
+    const double xi = x * g.cos_b + y * g.sin_b;
+    if (!(std::abs(xi) < max_index * g.spacing)) return false;
+  }
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    const Group& g = groups_[gi];
+    const double xi = x * g.cos_b + y * g.sin_b;
+    Node& n = node(static_cast<int>(gi), xi, 0.0);
+    if (n.a.order < 0) continue;
+    const int slot = moments_for(g, n, t);
+    std::array<double, 1> vr, vi, pr, pi;
+    horner<3, 1, families>(n.a.mu_re[slot].data(), n.a.mu_im[slot].data(), n.a.order, 0.0,
+                           (xi - n.xic) / g.radius, true, vr, vi, pr, pi);
+    // eta = Re S; d eta / d xi = Re(i S') = -Im S' with S' = dS/dzeta = (dS/ddelta) / r.
+    out.eta += vr[0];
+    const double eta_xi = -pi[0] / g.radius;
+    out.eta_x += eta_xi * g.cos_b;
+    out.eta_y += eta_xi * g.sin_b;
+  }
+  return true;
+}
+
+bool SeriesKinematics::flow(double x, double y, double zp, double t, bool partials,
+                            wave_detail::FlowPartials& out) const {
+  out = {};
+  for (const Group& g : groups_)
+    if (!(std::abs(x * g.cos_b + y * g.sin_b) < max_index * g.spacing)) return false;
+  if (!std::isfinite(zp)) {  // a NaN position gives NaN sums, as the direct sums would
+    out.value.fill(zp);
+    out.d_x.fill(zp);
+    out.d_y.fill(zp);
+    out.d_z.fill(zp);
+    return true;
+  }
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    const Group& g = groups_[gi];
+    const double xi = x * g.cos_b + y * g.sin_b;
+    Node& n = node(static_cast<int>(gi), xi, zp);
+    const int slot = moments_for(g, n, t);
+    const double di = (xi - n.xic) / g.radius;
+    std::array<double, 3> ar{}, ai{}, apr{}, api{}, br{}, bi{}, bpr{}, bpi{};
+    if (n.a.order >= 0)
+      horner<0, 3, families>(n.a.mu_re[slot].data(), n.a.mu_im[slot].data(), n.a.order, (zp - n.zc) / g.radius,
+                             di, partials, ar, ai, apr, api);
+    if (n.b.order >= 0)  // B at zeta~ = -z' + i xi about c~ = -zc + i xic
+      horner<0, 3, families>(n.b.mu_re[slot].data(), n.b.mu_im[slot].data(), n.b.order, -(zp - n.zc) / g.radius,
+                             di, partials, br, bi, bpr, bpi);
+    // Each output is Re(alpha A + beta B) for a family f; its partials are Re(alpha A' - beta B') in z' and
+    // Re(i alpha A' + i beta B') in xi, with A' = (dA/ddelta) / r.
+    struct Output {
+      int family;
+      double alpha_re, alpha_im, beta_re, beta_im;
+    };
+    static constexpr std::array<Output, 5> outputs{{
+        {0, 1, 0, 1, 0},    // u_h = Re(A_v + B_v)
+        {0, 0, -1, 0, 1},   // w = Re(-i A_v + i B_v)
+        {1, 0, -1, 0, -1},  // du_h/dt = Re(-i A_a - i B_a)
+        {1, -1, 0, 1, 0},   // dw/dt = Re(-A_a + B_a)
+        {2, 1, 0, 1, 0},    // p_d = Re(A_p + B_p)
+    }};
+    std::array<double, 5> value{}, d_z{}, d_xi{};
+    const double inv_r = 1.0 / g.radius;
+    for (int o = 0; o < 5; ++o) {
+      const Output& q = outputs[o];
+      const int f = q.family;
+      value[o] = q.alpha_re * ar[f] - q.alpha_im * ai[f] + q.beta_re * br[f] - q.beta_im * bi[f];
+      if (!partials) continue;
+      const double a1r = apr[f] * inv_r, a1i = api[f] * inv_r, b1r = bpr[f] * inv_r, b1i = bpi[f] * inv_r;
+      d_z[o] = (q.alpha_re * a1r - q.alpha_im * a1i) - (q.beta_re * b1r - q.beta_im * b1i);
+      // Re(i alpha A') = -Im(alpha A') = -(alpha_re a1i + alpha_im a1r)
+      d_xi[o] = -(q.alpha_re * a1i + q.alpha_im * a1r) - (q.beta_re * b1i + q.beta_im * b1r);
+    }
+    // Outputs in the order u, v, w, du, dv, dw, p_d: the horizontal ones split along the heading.
+    const std::array<int, 7> source{0, 0, 1, 2, 2, 3, 4};
+    const std::array<double, 7> along{g.cos_b, g.sin_b, 1.0, g.cos_b, g.sin_b, 1.0, 1.0};
+    for (int i = 0; i < 7; ++i) {
+      const double s = along[i];
+      out.value[i] += s * value[source[i]];
+      out.d_z[i] += s * d_z[source[i]];
+      out.d_x[i] += s * d_xi[source[i]] * g.cos_b;
+      out.d_y[i] += s * d_xi[source[i]] * g.sin_b;
+    }
+  }
+  return true;
+}
+
+}  // namespace floatdyn

@@ -1,0 +1,135 @@
+// The Airy sums of a wave field evaluated by power series about the nodes of a lattice, exact to a stated
+// tolerance and an order of magnitude cheaper than summing every component at every point (MODEL §3; the
+// direct sums are in wave_field.hpp).
+//
+// For the components of one heading b, with xi = x cos b + y sin b the distance along it, the profile height
+// z' and C_j(t) = exp(i (phase_j - w_j t)), every sum the wave field needs is the real part of an entire
+// function of one complex variable, zeta = z' + i xi, or of its mirror in the seabed, zeta~ = -z' + i xi:
+//
+//     A_f(zeta)  = sum_j W_fj C_j exp(k_j zeta),    B_f(zeta~) = sum_j W_fj e^{-2 k_j h} C_j exp(k_j zeta~),
+//     S(i xi)    = sum_j a_j C_j exp(i k_j xi)      (the surface, zeta on z' = 0),
+//
+// with the weights W_v = a w / (1 - e^{-2kh}) (velocity), W_a = a w^2 / (1 - e^{-2kh}) (acceleration) and
+// W_p = rho g a tanh(kh) / (1 - e^{-2kh}) (pressure), because e^{k z'} e^{i theta} = C exp(k zeta) and
+// e^{-k (z' + 2h)} e^{i theta} = e^{-2kh} C exp(k zeta~):
+//
+//     u_h = Re(A_v + B_v)        w     = Re(-i A_v + i B_v)     eta = Re S
+//     du_h/dt = Re(-i A_a - i B_a)   dw/dt = Re(-A_a + B_a)   p_d = Re(A_p + B_p)
+//
+// (u = u_h cos b, v = u_h sin b). About a lattice node c, with r the lattice's covering radius and
+// delta = (zeta - c) / r, |delta| <= 1,
+//
+//     A(zeta) = sum_{n <= N} mu_n delta^n,   mu_n = sum_j W_j C_j e^{k_j c} (k_j r)^n / n!,
+//
+// and the partial derivatives follow from A'(zeta): d/dz' = A', d/dxi = i A' (for B: d/dz' = -B', d/dxi = i B').
+// The order N of each node is the least for which the remainder bound
+//     sum_j |W_j| e^{k_j Re c} (k_j r)^{N+1} / (N+1)! e^{k_j r}  <=  tolerance * sum_j |W_j|
+// holds for every weight (tolerance 1e-13: the series agree with the direct sums to ~1e-13 of the
+// amplitude of each sum), and components below that bound at the node (deep nodes, the seabed mirror) are
+// left out of its moments. The moments depend on t only through C_j(t): they are formed once per node and
+// per time at which the field is asked (Newton iterations and Jacobian columns at one time share them), and
+// each point then costs a Horner evaluation of degree N.
+//
+// Lattice: nodes c = -m s + i n s (m >= 0 rows below the surface, n columns along the heading), spacing
+// s = sqrt(2) k r with k r = 3 at the group's largest wave number; a point uses its nearest node. The
+// moments of the nodes in use are cached (mutable state: one SeriesKinematics must not be evaluated from two
+// threads at once; copies start with an empty cache).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace floatdyn {
+
+struct WaveComponent;
+
+namespace wave_detail {
+
+// eta (m) and its horizontal gradient, unramped.
+struct SurfaceSums {
+  double eta = 0.0, eta_x = 0.0, eta_y = 0.0;
+};
+
+// The unramped Airy sums at (x, y, z') and their partial derivatives with respect to x, y and the profile
+// height z', in the order u, v, w (m/s), du/dt, dv/dt, dw/dt (m/s^2), p_d (Pa).
+struct FlowPartials {
+  std::array<double, 7> value{}, d_x{}, d_y{}, d_z{};
+};
+
+}  // namespace wave_detail
+
+class SeriesKinematics {
+ public:
+  static constexpr double tolerance = 1e-13;  // of sum_j |W_j| for every sum
+  static constexpr double reach = 3.0;        // k_max r, the radius of each node's series in wave numbers
+
+  SeriesKinematics() = default;
+  // components with wave numbers set; depth h (m, infinite: deep), rho (kg/m^3), g (m/s^2).
+  SeriesKinematics(const std::vector<WaveComponent>& components, double depth, double rho, double g);
+  SeriesKinematics(const SeriesKinematics& other);
+  SeriesKinematics& operator=(const SeriesKinematics& other);
+  SeriesKinematics(SeriesKinematics&&) noexcept = default;
+  SeriesKinematics& operator=(SeriesKinematics&&) noexcept = default;
+
+  bool empty() const { return groups_.empty(); }
+
+  // The unramped surface sums at (x, y) at time t; false (nothing written) when (x, y) is beyond the
+  // lattice (|xi| / s > 2^30 or not finite), where the caller sums directly.
+  bool surface(double x, double y, double t, wave_detail::SurfaceSums& out) const;
+  // The unramped flow sums at (x, y, z'), z' in [-h, 0] (NaN: NaN sums), with their partials when `partials`;
+  // false as above.
+  bool flow(double x, double y, double zp, double t, bool partials, wave_detail::FlowPartials& out) const;
+
+  // Number of lattice nodes whose moments were formed, and of (node, time) moment sets formed (for tests
+  // and benchmarks).
+  std::size_t nodes() const { return nodes_.size(); }
+  std::size_t moment_sets() const { return moment_sets_; }
+
+ private:
+  static constexpr int families = 4;  // v, a, p, and the surface weights a_j (used on row 0)
+
+  struct Group {  // the components of one heading, by increasing wave number (SoA)
+    double cos_b = 1.0, sin_b = 0.0;
+    double spacing = 0.0;  // s, m
+    double radius = 0.0;   // r = s / sqrt(2), m
+    std::vector<double> k, omega, phase, mirror;    // 1/m, rad/s, rad, e^{-2kh} (0 in deep water)
+    std::array<std::vector<double>, families> w;    // W_v, W_a, W_p, a
+    std::array<double, families> scale{};           // sum_j |W_fj|
+    std::size_t first = 0;                          // index of its first component in the phasor cache
+  };
+  struct Series {  // one node's A (or B) functions
+    int order = -1;                        // N (-1: no component)
+    int count = 0;                         // components 0..count-1 of the group (the rest are negligible here)
+    std::vector<double> base_re, base_im;  // e^{k_j c} (B: e^{-2 k_j h} e^{k_j c~}), time-independent
+    std::array<std::vector<double>, 2> mu_re, mu_im;  // moments [n * families + f], per time slot
+  };
+  struct Node {
+    double zc = 0.0, xic = 0.0;  // node c = zc + i xic
+    int families_used = families - 1;  // the surface family only on row 0
+    Series a, b;
+    std::array<double, 2> time{};  // the time of each moment slot
+    std::array<bool, 2> filled{};
+    int newest = 0;
+  };
+
+  Node& node(int group, double xi, double zp) const;  // the nearest lattice node, formed on first use
+  int moments_for(const Group& g, Node& n, double t) const;  // slot index holding the moments at t
+  void form_moments(const Group& g, int families_used, double t, int slot, Series& s) const;
+  Series make_series(const Group& g, double zc, double xic, bool mirror) const;
+  int phasors(double t) const;  // the slot of phasor_re_/phasor_im_ holding C_j(t) for every component
+
+  std::vector<Group> groups_;
+  double depth_ = 0.0;
+  mutable std::unordered_map<std::uint64_t, Node> nodes_;
+  mutable std::array<double, 2> phasor_time_{};
+  mutable std::array<std::vector<double>, 2> phasor_re_{}, phasor_im_{};
+  mutable std::vector<double> work_re_, work_im_;  // C_j base_j (k_j r)^n / n! while forming moments
+  mutable std::array<bool, 2> phasor_filled_{};
+  mutable int phasor_newest_ = 0;
+  mutable std::size_t moment_sets_ = 0;
+  std::size_t component_count_ = 0;
+};
+
+}  // namespace floatdyn
