@@ -18,6 +18,43 @@ std::uint64_t key_of(std::size_t group, long row, long column) {
          static_cast<std::uint64_t>(static_cast<std::uint32_t>(column));
 }
 
+// mu_n[f] = sum_j w_f[j] e_j, e_j <- e_j k_j r / (n + 1), for n = 0..order: the moments of form_moments (e_j
+// enters as C_j base_j). Built for AVX2 with FMA as well as for the baseline, chosen when the program loads.
+__attribute__((target_clones("arch=haswell", "default"))) void accumulate_moments(
+    const double* k, const double* w0, const double* w1, const double* w2, const double* w3, int count, int order,
+    double radius, bool surface, double* er, double* ei, double* mr, double* mi) {
+  constexpr int stride = 4;
+  for (int n = 0; n <= order; ++n) {
+    double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
+    if (surface) {
+#pragma omp simd reduction(+ : r0, r1, r2, r3, i0, i1, i2, i3)
+      for (int j = 0; j < count; ++j) {
+        r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
+        r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
+        r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
+        r3 += w3[j] * er[j], i3 += w3[j] * ei[j];
+      }
+    } else {
+#pragma omp simd reduction(+ : r0, r1, r2, i0, i1, i2)
+      for (int j = 0; j < count; ++j) {
+        r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
+        r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
+        r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
+      }
+    }
+    double* re = mr + n * stride;
+    double* im = mi + n * stride;
+    re[0] = r0, re[1] = r1, re[2] = r2, re[3] = r3;
+    im[0] = i0, im[1] = i1, im[2] = i2, im[3] = i3;
+    const double step = radius / (n + 1);  // times k_j r / (n + 1)
+#pragma omp simd
+    for (int j = 0; j < count; ++j) {
+      er[j] *= k[j] * step;
+      ei[j] *= k[j] * step;
+    }
+  }
+}
+
 }  // namespace
 
 SeriesKinematics::SeriesKinematics(const std::vector<WaveComponent>& components, double depth, double rho,
@@ -61,6 +98,26 @@ SeriesKinematics::SeriesKinematics(const std::vector<WaveComponent>& components,
 
 SeriesKinematics::SeriesKinematics(const SeriesKinematics& other)
     : groups_(other.groups_), depth_(other.depth_), component_count_(other.component_count_) {}
+
+SeriesKinematics::SeriesKinematics(SeriesKinematics&& other) noexcept : SeriesKinematics() {
+  groups_ = std::move(other.groups_);
+  depth_ = other.depth_;
+  component_count_ = other.component_count_;
+  other = SeriesKinematics();
+}
+
+SeriesKinematics& SeriesKinematics::operator=(SeriesKinematics&& other) noexcept {
+  if (this != &other) {
+    groups_ = std::move(other.groups_);
+    depth_ = other.depth_;
+    component_count_ = other.component_count_;
+    nodes_.clear();
+    last_node_ = nullptr;
+    phasor_filled_ = {};
+    moment_sets_ = 0;
+  }
+  return *this;
+}
 
 SeriesKinematics& SeriesKinematics::operator=(const SeriesKinematics& other) {
   if (this != &other) *this = SeriesKinematics(other);
@@ -152,40 +209,8 @@ void SeriesKinematics::form_moments(const Group& g, int families_used, double t,
     er[j] = cr[j] * br[j] - ci[j] * bi[j];
     ei[j] = cr[j] * bi[j] + ci[j] * br[j];
   }
-  const double* k = g.k.data();
-  const double* w0 = g.w[0].data();
-  const double* w1 = g.w[1].data();
-  const double* w2 = g.w[2].data();
-  const double* w3 = g.w[3].data();
-  for (int n = 0; n <= s.order; ++n) {
-    double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
-    if (families_used == families) {
-#pragma omp simd reduction(+ : r0, r1, r2, r3, i0, i1, i2, i3)
-      for (int j = 0; j < count; ++j) {
-        r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
-        r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
-        r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
-        r3 += w3[j] * er[j], i3 += w3[j] * ei[j];
-      }
-    } else {
-#pragma omp simd reduction(+ : r0, r1, r2, i0, i1, i2)
-      for (int j = 0; j < count; ++j) {
-        r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
-        r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
-        r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
-      }
-    }
-    double* re = mr.data() + n * families;
-    double* im = mi.data() + n * families;
-    re[0] = r0, re[1] = r1, re[2] = r2, re[3] = r3;
-    im[0] = i0, im[1] = i1, im[2] = i2, im[3] = i3;
-    const double step = g.radius / (n + 1);  // times k_j r / (n + 1)
-#pragma omp simd
-    for (int j = 0; j < count; ++j) {
-      er[j] *= k[j] * step;
-      ei[j] *= k[j] * step;
-    }
-  }
+  accumulate_moments(g.k.data(), g.w[0].data(), g.w[1].data(), g.w[2].data(), g.w[3].data(), count, s.order,
+                     g.radius, families_used == families, er, ei, mr.data(), mi.data());
   ++moment_sets_;
 }
 
@@ -195,6 +220,14 @@ int SeriesKinematics::moments_for(const Group& g, Node& n, double t) const {
   const int slot = 1 - n.newest;
   form_moments(g, n.families_used, t, slot, n.a);
   form_moments(g, n.families_used, t, slot, n.b);
+  if (n.families_used == families) {  // row 0: Re(i^n mu_n) of the surface family, i^n = 1, i, -1, -i
+    std::vector<double>& c = n.surface_re[slot];
+    c.resize(n.a.order + 1);
+    for (int k = 0; k <= n.a.order; ++k) {
+      const double re = n.a.mu_re[slot][k * families + 3], im = n.a.mu_im[slot][k * families + 3];
+      c[k] = k % 4 == 0 ? re : k % 4 == 1 ? -im : k % 4 == 2 ? -re : im;
+    }
+  }
   n.time[slot] = t;
   n.filled[slot] = true;
   n.newest = slot;
@@ -203,10 +236,15 @@ int SeriesKinematics::moments_for(const Group& g, Node& n, double t) const {
 
 SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp) const {
   const Group& g = groups_[group];
-  const long row = std::max(0L, std::lround(-zp / g.spacing));
-  const long column = std::lround(xi / g.spacing);
+  const long row = std::max(0L, static_cast<long>(std::floor(-zp / g.spacing + 0.5)));
+  const long column = static_cast<long>(std::floor(xi / g.spacing + 0.5));
   const std::uint64_t key = key_of(group, row, column);
-  if (const auto it = nodes_.find(key); it != nodes_.end()) return it->second;
+  if (last_node_ && key == last_key_) return *last_node_;  // most queries follow one at the same node
+  if (const auto it = nodes_.find(key); it != nodes_.end()) {
+    last_key_ = key;
+    last_node_ = &it->second;
+    return it->second;
+  }
   if (nodes_.size() >= max_nodes) nodes_.clear();
   Node n;
   n.zc = -static_cast<double>(row) * g.spacing;
@@ -214,7 +252,9 @@ SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp) 
   n.families_used = row == 0 ? families : families - 1;
   n.a = make_series(g, n.zc, n.xic, false);
   if (std::isfinite(depth_)) n.b = make_series(g, n.zc, n.xic, true);
-  return nodes_.emplace(key, std::move(n)).first->second;
+  last_key_ = key;
+  last_node_ = &nodes_.emplace(key, std::move(n)).first->second;  // unordered_map keeps references on rehash
+  return *last_node_;
 }
 
 namespace {
@@ -248,7 +288,7 @@ void horner(const double* mr, const double* mi, int order, double dr, double di,
 
 }  // namespace
 
-bool SeriesKinematics::surface(double x, double y, double t, wave_detail::SurfaceSums& out) const {
+bool SeriesKinematics::surface(double x, double y, double t, bool slope, wave_detail::SurfaceSums& out) const {
   out = {};
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     const Group& g = groups_[gi];
@@ -261,12 +301,21 @@ bool SeriesKinematics::surface(double x, double y, double t, wave_detail::Surfac
     Node& n = node(static_cast<int>(gi), xi, 0.0);
     if (n.a.order < 0) continue;
     const int slot = moments_for(g, n, t);
-    std::array<double, 1> vr, vi, pr, pi;
-    horner<3, 1, families>(n.a.mu_re[slot].data(), n.a.mu_im[slot].data(), n.a.order, 0.0,
-                           (xi - n.xic) / g.radius, true, vr, vi, pr, pi);
-    // eta = Re S; d eta / d xi = Re(i S') = -Im S' with S' = dS/dzeta = (dS/ddelta) / r.
-    out.eta += vr[0];
-    const double eta_xi = -pi[0] / g.radius;
+    // On the surface delta = i d, d = (xi - xic) / r, and eta = Re S = sum_n Re(i^n mu_n) d^n: a real
+    // polynomial whose coefficients moments_for keeps (surface_re); d eta / d xi = (d eta / d d) / r.
+    const double* c = n.surface_re[slot].data();
+    const double d = (xi - n.xic) / g.radius;
+    double eta = 0.0, eta_d = 0.0;
+    if (slope) {
+      for (int k = n.a.order; k >= 0; --k) {
+        eta_d = eta_d * d + eta;
+        eta = eta * d + c[k];
+      }
+    } else {
+      for (int k = n.a.order; k >= 0; --k) eta = eta * d + c[k];
+    }
+    out.eta += eta;
+    const double eta_xi = eta_d / g.radius;
     out.eta_x += eta_xi * g.cos_b;
     out.eta_y += eta_xi * g.sin_b;
   }

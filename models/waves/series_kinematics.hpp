@@ -31,7 +31,7 @@
 // each point then costs a Horner evaluation of degree N.
 //
 // Lattice: nodes c = -m s + i n s (m >= 0 rows below the surface, n columns along the heading), spacing
-// s = sqrt(2) k r with k r = 3 at the group's largest wave number; a point uses its nearest node. The
+// s = sqrt(2) r with k r = 5 at the group's largest wave number; a point uses its nearest node. The
 // moments of the nodes in use are cached (mutable state: one SeriesKinematics must not be evaluated from two
 // threads at once; copies start with an empty cache).
 #pragma once
@@ -63,21 +63,21 @@ struct FlowPartials {
 class SeriesKinematics {
  public:
   static constexpr double tolerance = 1e-13;  // of sum_j |W_j| for every sum
-  static constexpr double reach = 3.0;        // k_max r, the radius of each node's series in wave numbers
+  static constexpr double reach = 5.0;        // k_max r, the radius of each node's series in wave numbers
 
   SeriesKinematics() = default;
   // components with wave numbers set; depth h (m, infinite: deep), rho (kg/m^3), g (m/s^2).
   SeriesKinematics(const std::vector<WaveComponent>& components, double depth, double rho, double g);
   SeriesKinematics(const SeriesKinematics& other);
   SeriesKinematics& operator=(const SeriesKinematics& other);
-  SeriesKinematics(SeriesKinematics&&) noexcept = default;
-  SeriesKinematics& operator=(SeriesKinematics&&) noexcept = default;
+  SeriesKinematics(SeriesKinematics&& other) noexcept;  // the moved-from object is left empty
+  SeriesKinematics& operator=(SeriesKinematics&& other) noexcept;
 
   bool empty() const { return groups_.empty(); }
 
-  // The unramped surface sums at (x, y) at time t; false (nothing written) when (x, y) is beyond the
-  // lattice (|xi| / s > 2^30 or not finite), where the caller sums directly.
-  bool surface(double x, double y, double t, wave_detail::SurfaceSums& out) const;
+  // The unramped surface sums at (x, y) at time t, with the gradient when `slope` (else eta_x = eta_y = 0);
+  // false when (x, y) is beyond the lattice (|xi| / s > 2^30 or not finite), where the caller sums directly.
+  bool surface(double x, double y, double t, bool slope, wave_detail::SurfaceSums& out) const;
   // The unramped flow sums at (x, y, z'), z' in [-h, 0] (NaN: NaN sums), with their partials when `partials`;
   // false as above.
   bool flow(double x, double y, double zp, double t, bool partials, wave_detail::FlowPartials& out) const;
@@ -109,6 +109,7 @@ class SeriesKinematics {
     double zc = 0.0, xic = 0.0;  // node c = zc + i xic
     int families_used = families - 1;  // the surface family only on row 0
     Series a, b;
+    std::array<std::vector<double>, 2> surface_re;  // row 0: Re(i^n mu_n) of the surface family, per slot
     std::array<double, 2> time{};  // the time of each moment slot
     std::array<bool, 2> filled{};
     int newest = 0;
@@ -123,6 +124,8 @@ class SeriesKinematics {
   std::vector<Group> groups_;
   double depth_ = 0.0;
   mutable std::unordered_map<std::uint64_t, Node> nodes_;
+  mutable std::uint64_t last_key_ = 0;  // the node of the last query
+  mutable Node* last_node_ = nullptr;
   mutable std::array<double, 2> phasor_time_{};
   mutable std::array<std::vector<double>, 2> phasor_re_{}, phasor_im_{};
   mutable std::vector<double> work_re_, work_im_;  // C_j base_j (k_j r)^n / n! while forming moments

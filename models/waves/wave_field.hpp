@@ -144,7 +144,7 @@ class WaveField {
     using std::cos;
     if constexpr (std::is_same_v<T, double>) {
       wave_detail::SurfaceSums sums;
-      if (!series_.empty() && series_.surface(x, y, t, sums)) return sums.eta * ramp(t);
+      if (!series_.empty() && series_.surface(x, y, t, false, sums)) return sums.eta * ramp(t);
     }
     T eta(0.0);
     for (const wave_detail::Term& term : terms_)
@@ -207,7 +207,7 @@ class WaveField {
     double eta, eta_x, eta_y;
   };
   SurfaceSlope surface_slope(double x, double y, double t, wave_detail::PhaseValue* phases = nullptr) const {
-    if (wave_detail::SurfaceSums sums; !series_.empty() && series_.surface(x, y, t, sums)) {
+    if (wave_detail::SurfaceSums sums; !series_.empty() && series_.surface(x, y, t, true, sums)) {
       const double r = ramp(t);
       return {sums.eta * r, sums.eta_x * r, sums.eta_y * r};
     }
@@ -248,7 +248,7 @@ FlowSample<T> WaveField::sample_with(const Vec3<T>& p, double t, wave_detail::Ph
   const double r = ramp(t);
   if constexpr (std::is_same_v<T, double>) {
     wave_detail::SurfaceSums sums;
-    if (!series_.empty() && series_.surface(p[0], p[1], t, sums)) {
+    if (!series_.empty() && series_.surface(p[0], p[1], t, false, sums)) {
       const double eta = sums.eta * r;
       if (p[2] > eta) return {FlowAt<T>::zero(), eta, 0.0, false};
       const double zp = profile_z(p[2], eta);
