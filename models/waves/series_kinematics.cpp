@@ -23,17 +23,13 @@ std::uint64_t key_of(std::size_t group, long row, long column) {
 __attribute__((target_clones("arch=haswell", "default"))) void accumulate_moments(
     const double* k, const double* w0, const double* w1, const double* w2, const double* w3, int count, int order,
     double radius, bool surface, double* er, double* ei, double* mr, double* mi) {
+  // surface: the surface family (w3) only; else the flow families w0, w1, w2.
   constexpr int stride = 4;
   for (int n = 0; n <= order; ++n) {
     double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
     if (surface) {
-#pragma omp simd reduction(+ : r0, r1, r2, r3, i0, i1, i2, i3)
-      for (int j = 0; j < count; ++j) {
-        r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
-        r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
-        r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
-        r3 += w3[j] * er[j], i3 += w3[j] * ei[j];
-      }
+#pragma omp simd reduction(+ : r3, i3)
+      for (int j = 0; j < count; ++j) r3 += w3[j] * er[j], i3 += w3[j] * ei[j];
     } else {
 #pragma omp simd reduction(+ : r0, r1, r2, i0, i1, i2)
       for (int j = 0; j < count; ++j) {
@@ -148,7 +144,8 @@ int SeriesKinematics::phasors(double t) const {
 // The components of a node's A functions (mirror: its B functions) above the truncation bound (a prefix of
 // the group, up to the last one that is not negligible), their time-independent factors e^{k c}
 // (e^{-2kh} e^{k c~}) and the order N.
-SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc, double xic, bool mirror) const {
+SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc, double xic, bool mirror,
+                                                       bool surface) const {
   Series s;
   const double r = g.radius;
   const std::size_t count = g.k.size();
@@ -161,7 +158,7 @@ SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc
     magnitude[j] = mirror ? g.mirror[j] * std::exp(-g.k[j] * zc) : std::exp(g.k[j] * zc);
     const double kr = g.k[j] * r;
     double largest = 0.0;  // max over families of |W_fj| / scale_f
-    for (int f = 0; f < families; ++f)
+    for (int f = surface ? families - 1 : 0; f < (surface ? families : families - 1); ++f)
       if (g.scale[f] > 0.0) largest = std::max(largest, std::abs(g.w[f][j]) / g.scale[f]);
     const double bound = largest * magnitude[j] * std::exp(kr);  // of the component's terms over |delta| <= 1
     if (!(bound > share)) continue;
@@ -185,9 +182,9 @@ SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc
   return s;
 }
 
-// mu_n = sum_j W_fj C_j(t) base_j (k_j r)^n / n! for the first `families_used` families, into slot `slot`.
+// mu_n = sum_j W_fj C_j(t) base_j (k_j r)^n / n! for the node's families (surface or flow), into slot `slot`.
 // The sums over j are written as SIMD reductions (#pragma omp simd, compiled with -fopenmp-simd).
-void SeriesKinematics::form_moments(const Group& g, int families_used, double t, int slot, Series& s) const {
+void SeriesKinematics::form_moments(const Group& g, bool surface, double t, int slot, Series& s) const {
   const int terms = (s.order + 1) * families;
   std::vector<double>& mr = s.mu_re[slot];
   std::vector<double>& mi = s.mu_im[slot];
@@ -210,7 +207,7 @@ void SeriesKinematics::form_moments(const Group& g, int families_used, double t,
     ei[j] = cr[j] * bi[j] + ci[j] * br[j];
   }
   accumulate_moments(g.k.data(), g.w[0].data(), g.w[1].data(), g.w[2].data(), g.w[3].data(), count, s.order,
-                     g.radius, families_used == families, er, ei, mr.data(), mi.data());
+                     g.radius, surface, er, ei, mr.data(), mi.data());
   ++moment_sets_;
 }
 
@@ -218,9 +215,9 @@ int SeriesKinematics::moments_for(const Group& g, Node& n, double t) const {
   for (int s = 0; s < 2; ++s)
     if (n.filled[s] && n.time[s] == t) return s;
   const int slot = 1 - n.newest;
-  form_moments(g, n.families_used, t, slot, n.a);
-  form_moments(g, n.families_used, t, slot, n.b);
-  if (n.families_used == families) {  // row 0: Re(i^n mu_n) of the surface family, i^n = 1, i, -1, -i
+  form_moments(g, n.surface, t, slot, n.a);
+  if (!n.surface) form_moments(g, false, t, slot, n.b);
+  if (n.surface) {  // Re(i^n mu_n) of the surface family, i^n = 1, i, -1, -i
     std::vector<double>& c = n.surface_re[slot];
     c.resize(n.a.order + 1);
     for (int k = 0; k <= n.a.order; ++k) {
@@ -234,10 +231,14 @@ int SeriesKinematics::moments_for(const Group& g, Node& n, double t) const {
   return slot;
 }
 
-SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp) const {
+SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp, bool surface) const {
   const Group& g = groups_[group];
-  const long row = std::max(0L, static_cast<long>(std::floor(-zp / g.spacing + 0.5)));
-  const long column = static_cast<long>(std::floor(xi / g.spacing + 0.5));
+  // Flow nodes on the square lattice of spacing s; surface nodes on z' = 0 every 2 r (the surface is only
+  // asked on that line, where |delta| <= 1 needs no more), keyed by a row of their own.
+  constexpr long surface_row = 0xffffff;
+  const long row = surface ? surface_row : std::max(0L, static_cast<long>(std::floor(-zp / g.spacing + 0.5)));
+  const double spacing = surface ? 2.0 * g.radius : g.spacing;
+  const long column = static_cast<long>(std::floor(xi / spacing + 0.5));
   const std::uint64_t key = key_of(group, row, column);
   if (last_node_ && key == last_key_) return *last_node_;  // most queries follow one at the same node
   if (const auto it = nodes_.find(key); it != nodes_.end()) {
@@ -247,11 +248,11 @@ SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp) 
   }
   if (nodes_.size() >= max_nodes) nodes_.clear();
   Node n;
-  n.zc = -static_cast<double>(row) * g.spacing;
-  n.xic = static_cast<double>(column) * g.spacing;
-  n.families_used = row == 0 ? families : families - 1;
-  n.a = make_series(g, n.zc, n.xic, false);
-  if (std::isfinite(depth_)) n.b = make_series(g, n.zc, n.xic, true);
+  n.surface = surface;
+  n.zc = surface ? 0.0 : -static_cast<double>(row) * g.spacing;
+  n.xic = static_cast<double>(column) * spacing;
+  n.a = make_series(g, n.zc, n.xic, false, surface);
+  if (!surface && std::isfinite(depth_)) n.b = make_series(g, n.zc, n.xic, true, false);
   last_key_ = key;
   last_node_ = &nodes_.emplace(key, std::move(n)).first->second;  // unordered_map keeps references on rehash
   return *last_node_;
@@ -298,7 +299,7 @@ bool SeriesKinematics::surface(double x, double y, double t, bool slope, wave_de
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     const Group& g = groups_[gi];
     const double xi = x * g.cos_b + y * g.sin_b;
-    Node& n = node(static_cast<int>(gi), xi, 0.0);
+    Node& n = node(static_cast<int>(gi), xi, 0.0, true);
     if (n.a.order < 0) continue;
     const int slot = moments_for(g, n, t);
     // On the surface delta = i d, d = (xi - xic) / r, and eta = Re S = sum_n Re(i^n mu_n) d^n: a real
@@ -337,7 +338,7 @@ bool SeriesKinematics::flow(double x, double y, double zp, double t, bool partia
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     const Group& g = groups_[gi];
     const double xi = x * g.cos_b + y * g.sin_b;
-    Node& n = node(static_cast<int>(gi), xi, zp);
+    Node& n = node(static_cast<int>(gi), xi, zp, false);
     const int slot = moments_for(g, n, t);
     const double di = (xi - n.xic) / g.radius;
     std::array<double, 3> ar{}, ai{}, apr{}, api{}, br{}, bi{}, bpr{}, bpi{};

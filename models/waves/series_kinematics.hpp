@@ -30,8 +30,9 @@
 // per time at which the field is asked (Newton iterations and Jacobian columns at one time share them), and
 // each point then costs a Horner evaluation of degree N.
 //
-// Lattice: nodes c = -m s + i n s (m >= 0 rows below the surface, n columns along the heading), spacing
-// s = sqrt(2) r with k r = 5 at the group's largest wave number; a point uses its nearest node. The
+// Lattice: flow nodes c = -m s + i n s (m >= 0 rows below the surface, n columns along the heading), spacing
+// s = sqrt(2) r with k r = 5 at the group's largest wave number, carry A_v, A_a, A_p and the B's; surface
+// nodes c = i 2 n r on z' = 0 carry S alone (eta is asked on that line only). A point uses its nearest node. The
 // moments of the nodes in use are cached (mutable state: one SeriesKinematics must not be evaluated from two
 // threads at once; copies start with an empty cache).
 #pragma once
@@ -88,7 +89,7 @@ class SeriesKinematics {
   std::size_t moment_sets() const { return moment_sets_; }
 
  private:
-  static constexpr int families = 4;  // v, a, p, and the surface weights a_j (used on row 0)
+  static constexpr int families = 4;  // v, a, p (flow nodes), and the surface weights a_j (surface nodes)
 
   struct Group {  // the components of one heading, by increasing wave number (SoA)
     double cos_b = 1.0, sin_b = 0.0;
@@ -107,18 +108,18 @@ class SeriesKinematics {
   };
   struct Node {
     double zc = 0.0, xic = 0.0;  // node c = zc + i xic
-    int families_used = families - 1;  // the surface family only on row 0
+    bool surface = false;  // a surface node (the surface family on z' = 0) or a flow node (v, a, p; A and B)
     Series a, b;
-    std::array<std::vector<double>, 2> surface_re;  // row 0: Re(i^n mu_n) of the surface family, per slot
+    std::array<std::vector<double>, 2> surface_re;  // surface node: Re(i^n mu_n), per slot
     std::array<double, 2> time{};  // the time of each moment slot
     std::array<bool, 2> filled{};
     int newest = 0;
   };
 
-  Node& node(int group, double xi, double zp) const;  // the nearest lattice node, formed on first use
+  Node& node(int group, double xi, double zp, bool surface) const;  // the nearest node, formed on first use
   int moments_for(const Group& g, Node& n, double t) const;  // slot index holding the moments at t
-  void form_moments(const Group& g, int families_used, double t, int slot, Series& s) const;
-  Series make_series(const Group& g, double zc, double xic, bool mirror) const;
+  void form_moments(const Group& g, bool surface, double t, int slot, Series& s) const;
+  Series make_series(const Group& g, double zc, double xic, bool mirror, bool surface) const;
   int phasors(double t) const;  // the slot of phasor_re_/phasor_im_ holding C_j(t) for every component
 
   std::vector<Group> groups_;
