@@ -260,31 +260,34 @@ SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp, 
 
 namespace {
 
-// Horner sums of families First..First+Count-1 of one series (moments stored [n * Stride + f]) at
-// delta = dr + i di: values v_f = sum mu_n delta^n and, when asked, the derivatives with respect to delta,
-// d_f = sum n mu_n delta^(n-1).
-template <int First, int Count, int Stride>
-void horner(const double* mr, const double* mi, int order, double dr, double di, bool derivative,
-            std::array<double, Count>& vr, std::array<double, Count>& vi, std::array<double, Count>& pr,
-            std::array<double, Count>& pi) {
-  vr.fill(0.0);
-  vi.fill(0.0);
-  pr.fill(0.0);
-  pi.fill(0.0);
+// Horner sums of the four families of one series (moments stored [n * 4 + f]) at delta = dr + i di: values
+// v_f = sum mu_n delta^n and, when asked, the derivatives with respect to delta, d_f = sum n mu_n delta^(n-1).
+// The families run in the SIMD lanes (AVX2 with FMA where the machine has it).
+__attribute__((target_clones("arch=haswell", "default"))) void horner(const double* mr, const double* mi, int order,
+                                                                       double dr, double di, bool derivative,
+                                                                       double* vr, double* vi, double* pr,
+                                                                       double* pi) {
+  constexpr int F = 4;
+  double ar[F] = {}, ai[F] = {}, br[F] = {}, bi[F] = {};
   for (int n = order; n >= 0; --n) {
-    const double* re = mr + n * Stride + First;
-    const double* im = mi + n * Stride + First;
-    for (int f = 0; f < Count; ++f) {
-      if (derivative) {  // p = p delta + v
-        const double r = pr[f] * dr - pi[f] * di + vr[f];
-        pi[f] = pr[f] * di + pi[f] * dr + vi[f];
-        pr[f] = r;
+    const double* re = mr + n * F;
+    const double* im = mi + n * F;
+    if (derivative) {
+#pragma omp simd
+      for (int f = 0; f < F; ++f) {  // p = p delta + v
+        const double r = br[f] * dr - bi[f] * di + ar[f];
+        bi[f] = br[f] * di + bi[f] * dr + ai[f];
+        br[f] = r;
       }
-      const double r = vr[f] * dr - vi[f] * di + re[f];  // v = v delta + mu_n
-      vi[f] = vr[f] * di + vi[f] * dr + im[f];
-      vr[f] = r;
+    }
+#pragma omp simd
+    for (int f = 0; f < F; ++f) {  // v = v delta + mu_n
+      const double r = ar[f] * dr - ai[f] * di + re[f];
+      ai[f] = ar[f] * di + ai[f] * dr + im[f];
+      ar[f] = r;
     }
   }
+  for (int f = 0; f < F; ++f) vr[f] = ar[f], vi[f] = ai[f], pr[f] = br[f], pi[f] = bi[f];
 }
 
 }  // namespace
@@ -341,13 +344,13 @@ bool SeriesKinematics::flow(double x, double y, double zp, double t, bool partia
     Node& n = node(static_cast<int>(gi), xi, zp, false);
     const int slot = moments_for(g, n, t);
     const double di = (xi - n.xic) / g.radius;
-    std::array<double, 3> ar{}, ai{}, apr{}, api{}, br{}, bi{}, bpr{}, bpi{};
+    std::array<double, families> ar{}, ai{}, apr{}, api{}, br{}, bi{}, bpr{}, bpi{};
     if (n.a.order >= 0)
-      horner<0, 3, families>(n.a.mu_re[slot].data(), n.a.mu_im[slot].data(), n.a.order, (zp - n.zc) / g.radius,
-                             di, partials, ar, ai, apr, api);
+      horner(n.a.mu_re[slot].data(), n.a.mu_im[slot].data(), n.a.order, (zp - n.zc) / g.radius, di, partials,
+             ar.data(), ai.data(), apr.data(), api.data());
     if (n.b.order >= 0)  // B at zeta~ = -z' + i xi about c~ = -zc + i xic
-      horner<0, 3, families>(n.b.mu_re[slot].data(), n.b.mu_im[slot].data(), n.b.order, -(zp - n.zc) / g.radius,
-                             di, partials, br, bi, bpr, bpi);
+      horner(n.b.mu_re[slot].data(), n.b.mu_im[slot].data(), n.b.order, -(zp - n.zc) / g.radius, di, partials,
+             br.data(), bi.data(), bpr.data(), bpi.data());
     // Each output is Re(alpha A + beta B) for a family f; its partials are Re(alpha A' - beta B') in z' and
     // Re(i alpha A' + i beta B') in xi, with A' = (dA/ddelta) / r.
     struct Output {
