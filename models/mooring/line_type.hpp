@@ -15,7 +15,8 @@ struct LineType {
   double diameter = 0.0;         // m, volume-equivalent d: displaced volume per length pi d^2 / 4
   double mass_per_length = 0.0;  // kg/m, in air
   double axial_stiffness = 0.0;  // N, EA
-  double axial_damping = 0.0;    // N s, BA: damping tension BA de/dt with e the strain
+  double axial_damping = 0.0;    // N s, BA: damping tension BA de/dt with e the strain (resolved, >= 0;
+                                 // axial_damping_for_ratio gives it from a fraction of critical)
 
   double added_mass_normal = 0.0;      // -, Can: added mass rho Can V on the normal relative acceleration
   double added_mass_tangential = 0.0;  // -, Cat: on the tangential relative acceleration
@@ -30,6 +31,26 @@ struct LineType {
   // Weight per unit length in water, (m - rho pi d^2 / 4) g (N/m); rho in kg/m^3, g in m/s^2.
   double weight_in_water(double rho, double g) const { return (mass_per_length - rho * area()) * g; }
 };
+
+// Axial damping as a fraction of critical damping of the element's axial mode (MoorDyn's convention, where an
+// input BA < 0 means -zeta; MoorDyn documentation, "Model Stability and Segment Damping",
+// https://moordyn.readthedocs.io, troubleshooting page). In the highest axial mode of a lumped-mass chain of
+// elements of unstretched length L_e = L / N, adjacent nodes move in opposition and each element's midpoint
+// stands still; a node then has mass m = w L_e, stiffness k = 2 EA / (L_e / 2) = 4 EA / L_e and damping
+// c = 4 BA / L_e (the damping tension BA de/dt acts like the elastic one with EA -> BA), so
+//   omega_n = sqrt(k / m) = (2 / L_e) sqrt(EA / w)                                       rad/s
+//   zeta = c / (2 sqrt(k m)) = BA / (L_e sqrt(EA w)),   BA = zeta L_e sqrt(EA w)          N s
+// with w the mass per unstretched length (kg/m, in air, as MoorDyn's MassDen). The damping matrix is then
+// BA / EA times the axial stiffness matrix (stiffness-proportional), so in a chain with fixed ends the axial
+// mode j of N - 1 (lumped mass, omega_j = omega_n sin(j pi / (2 N))) has zeta_j = zeta sin(j pi / (2 N)):
+// the highest resolved mode gets nearly zeta, the slow modes of interest little.
+inline double axial_damping_for_ratio(double zeta, double element_length, const LineType& t) {
+  return zeta * element_length * std::sqrt(t.axial_stiffness * t.mass_per_length);
+}
+// The inverse: the fraction of critical damping of the element's axial mode for t.axial_damping (-).
+inline double axial_damping_ratio(const LineType& t, double element_length) {
+  return t.axial_damping / (element_length * std::sqrt(t.axial_stiffness * t.mass_per_length));
+}
 
 // Throws std::invalid_argument naming the first property that is not finite or out of range
 // (diameter, mass and EA must be > 0, every coefficient >= 0).

@@ -366,6 +366,18 @@ int command_check(Arguments& args) {
     w.end_array();
     w.key("radiation_damping").array(std::vector<double>(c.radiation_damping.data(), c.radiation_damping.data() + 6));
     w.key("rayleigh_damping_diagonal").array(diagonal(c.rayleigh_damping));
+    w.key("lines").begin_array();
+    for (const LineCheck& l : c.lines) {
+      w.begin_object().key("name").string(l.name).key("fairlead_tension").number(l.fairlead_tension);
+      w.key("anchor_tension").number(l.anchor_tension).key("seabed_length").number(l.seabed_length);
+      if (l.elements > 0) {
+        w.key("elements").number(l.elements).key("element_length").number(l.element_length);
+        w.key("axial_damping").number(l.axial_damping).key("axial_damping_ratio").number(l.axial_damping_ratio);
+        w.key("axial_mode_frequency").number(l.axial_mode_frequency);
+      }
+      w.end_object();
+    }
+    w.end_array();
     if (current > 0.0) {
       w.key("equivalent_drag").begin_object().key("current").number(drag.current);
       w.key("projected_area").number(drag.projected_area).key("platform_cd").number(drag.platform_cd);
@@ -418,6 +430,10 @@ int command_check(Arguments& args) {
     const ForceUnit unit = force_unit(l.fairlead_tension);
     out << "line " << l.name << ": fairlead " << l.fairlead_tension / unit.scale << " " << unit.name << ", anchor "
         << l.anchor_tension / unit.scale << " " << unit.name << ", " << l.seabed_length << " m on the seabed\n";
+    if (l.elements > 0)
+      out << "  " << l.elements << " elements of " << l.element_length << " m; axial damping BA " << l.axial_damping
+          << " N s = " << l.axial_damping_ratio << " of critical for the element's axial mode ("
+          << l.axial_mode_frequency << " Hz)\n";
   }
   std::cout << out.str();
   return exit_ok;

@@ -62,7 +62,9 @@ struct LineTypeDescription {
   double axial_stiffness = 0.0;    // N, EA
   double seabed_friction = 0.0;    // CB (quasi-static); default of the dynamic friction coefficients
   // dynamic model only
-  double axial_damping = 0.0;      // N s, BA
+  double axial_damping = 0.0;      // N s, BA; a negative value is -zeta, the fraction of critical damping of
+                                   // the element's axial mode (MoorDyn's convention), resolved per line by
+                                   // the builder (axial_damping_for_ratio, models/mooring/line_type.hpp)
   double added_mass_normal = 1.0;  // Can
   double added_mass_tangential = 0.0;  // Cat
   double drag_normal = 1.2;        // Cdn, on d L

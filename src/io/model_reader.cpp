@@ -29,6 +29,7 @@ constexpr double max_linear_coefficient = 1e15;    // platform.linear matrices, 
 constexpr double max_axial_stiffness = 1e13;       // N
 constexpr double max_mass_per_length = 1e5;        // kg/m
 constexpr double max_line_diameter = 10.0;         // m
+constexpr double max_axial_damping_ratio = 10.0;   // -, zeta of a negative axial_damping
 constexpr int max_line_elements = 100000;
 
 // A number as a user wrote it: shortest round form ("-6.5", not "-6.500000").
@@ -429,7 +430,13 @@ MooringDescription read_mooring(const InputNode& node) {
       t.fail("diameter", "expected a line diameter up to 10 m, got " + number_text(lt.diameter));
     lt.seabed_friction = t.non_negative("seabed_friction", 0.0, "seabed friction coefficient CB");
     if (dynamic) {
-      lt.axial_damping = t.non_negative("axial_damping", 0.0, "axial damping BA, N s");
+      // BA >= 0 in N s, or MoorDyn's -zeta (fraction of critical damping of the element's axial mode). The bound
+      // on zeta catches a BA in N s written with the wrong sign.
+      lt.axial_damping = t.number("axial_damping", 0.0);
+      if (lt.axial_damping < -max_axial_damping_ratio)
+        t.fail("axial_damping", "expected an axial damping BA >= 0 N s, or -zeta with a damping ratio 0 < zeta <= " +
+                                    number_text(max_axial_damping_ratio) +
+                                    " of the element's axial mode, got " + number_text(lt.axial_damping));
       lt.added_mass_normal = t.non_negative("Can", 1.0, "normal added-mass coefficient");
       lt.added_mass_tangential = t.non_negative("Cat", 0.0, "tangential added-mass coefficient");
       lt.drag_normal = t.non_negative("Cdn", 1.2, "normal drag coefficient");

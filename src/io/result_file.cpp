@@ -116,6 +116,25 @@ void ResultFile::set_root_attribute(const std::string& name, double value) {
   hdf5::write_attribute(file_, name, value);
 }
 
+namespace {
+
+hdf5::Object object_at(const hdf5::File& file, const std::string& path) {
+  if (!hdf5::exists(file, path)) hdf5::Group::create(file, path);
+  return hdf5::Object::open(file, path);
+}
+
+}  // namespace
+
+void ResultFile::set_attribute(const std::string& object_path, const std::string& name, double value) {
+  require(Stage::declaring, "set_attribute");
+  hdf5::write_attribute(object_at(file_, object_path), name, value);
+}
+
+void ResultFile::set_attribute(const std::string& object_path, const std::string& name, const std::string& value) {
+  require(Stage::declaring, "set_attribute");
+  hdf5::write_attribute(object_at(file_, object_path), name, value);
+}
+
 int ResultFile::declare(const Column& column) {
   require(Stage::declaring, "declare");
   if (column.width < 1) throw std::invalid_argument("ResultFile::declare: width < 1 for " + column.path);

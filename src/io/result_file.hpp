@@ -48,6 +48,9 @@ class ResultFile {
   // Before start(); replaces an attribute of the same name.
   void set_root_attribute(const std::string& name, const std::string& value);
   void set_root_attribute(const std::string& name, double value);
+  // Before start(); a scalar attribute on the group or dataset at object_path, a group created if missing.
+  void set_attribute(const std::string& object_path, const std::string& name, double value);
+  void set_attribute(const std::string& object_path, const std::string& name, const std::string& value);
   // Before start(); returns the id for append().
   int declare(const Column& column);
   void start();  // SWMR writing from here on; the file is renamed onto its path

@@ -103,12 +103,15 @@ std::unique_ptr<QuasiStaticMooring> make_mooring(const ModelDescription& model, 
   return std::make_unique<QuasiStaticMooring>(std::move(lines));
 }
 
-LineType line_type_of(const LineTypeDescription& t) {
+// The line type of a line whose elements are element_length long (m): a negative axial_damping is -zeta and
+// resolves to BA = zeta L_e sqrt(EA w) (N s, axial_damping_for_ratio), so it depends on the line's L / N.
+LineType line_type_of(const LineTypeDescription& t, double element_length) {
   LineType out;
   out.diameter = t.diameter;
   out.mass_per_length = t.mass_per_length;
   out.axial_stiffness = t.axial_stiffness;
   out.axial_damping = t.axial_damping;
+  if (t.axial_damping < 0.0) out.axial_damping = axial_damping_for_ratio(-t.axial_damping, element_length, out);
   out.added_mass_normal = t.added_mass_normal;
   out.added_mass_tangential = t.added_mass_tangential;
   out.drag_normal = t.drag_normal;
@@ -143,7 +146,7 @@ std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
     check_line_ends(model, l, type, false);
     const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
     try {
-      DynamicLine line({{line_type_of(type), l.length, l.elements}}, anchor, seabed_for(model, type), settings);
+      DynamicLine line({{line_type_of(type, l.length / l.elements), l.length, l.elements}}, anchor, seabed_for(model, type), settings);
       out.push_back({{l.name, std::move(line)}, m.points[static_cast<size_t>(l.fairlead_index)].position});
     } catch (const std::invalid_argument& e) {
       const std::string path = "mooring.lines[" + std::to_string(i) + "]";

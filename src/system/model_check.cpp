@@ -118,6 +118,19 @@ ModelCheck check_model(const ModelDescription& model) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(state.size());
   for (const LineOutput& l : line_outputs(built, 0.0, state, zero, zero))
     c.lines.push_back({l.name, l.fairlead_tension, l.anchor_tension, l.seabed_length});
+  const LineAssembly& dynamic = built.system->lines();
+  for (LineCheck& l : c.lines)
+    for (int k = 0; k < dynamic.count(); ++k) {
+      if (dynamic.name(k) != l.name) continue;
+      const DynamicLine& line = dynamic.line(k);
+      const LineType& type = line.element_type(0);  // the application builds one section per line
+      l.elements = line.elements();
+      l.element_length = line.element_length(0);
+      l.axial_damping = type.axial_damping;
+      l.axial_damping_ratio = axial_damping_ratio(type, l.element_length);
+      l.axial_mode_frequency =
+          2.0 / l.element_length * std::sqrt(type.axial_stiffness / type.mass_per_length) / (2.0 * std::numbers::pi);
+    }
   return c;
 }
 

@@ -17,6 +17,14 @@ struct LineCheck {
   double fairlead_tension = 0.0;  // N
   double anchor_tension = 0.0;    // N
   double seabed_length = 0.0;     // m
+  // Dynamic lines (elements > 0): the element length L_e = L / N, the resolved axial damping BA (an input
+  // -zeta resolved for this line's L_e), its fraction of critical damping zeta = BA / (L_e sqrt(EA w)) and the
+  // frequency (2 / L_e) sqrt(EA / w) / (2 pi) of the element's axial mode (models/mooring/line_type.hpp).
+  int elements = 0;
+  double element_length = 0.0;        // m
+  double axial_damping = 0.0;         // N s
+  double axial_damping_ratio = 0.0;   // -
+  double axial_mode_frequency = 0.0;  // Hz
 };
 
 // One undamped rigid-body mode of K phi = w^2 (M + A) phi at equilibrium.

@@ -69,6 +69,17 @@ RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, con
                            : "; its norm is anchor_tension")});
     c.seabed = file_->declare({base + "seabed_length", 1, "m", "unstretched length resting on the seabed"});
     if (line.dynamic) {
+      // The line's discretisation and its resolved axial damping (an input -zeta becomes N s for this L / N).
+      const DynamicLine& d = *line.dynamic;
+      const std::string group = "mooring/" + line.name;
+      file_->set_attribute(group, "elements", d.elements());
+      file_->set_attribute(group, "element_length", d.element_length(0));
+      file_->set_attribute(group, "axial_damping", d.element_type(0).axial_damping);
+      file_->set_attribute(group, "axial_damping_ratio", axial_damping_ratio(d.element_type(0), d.element_length(0)));
+      file_->set_attribute(group, "properties",
+                           "elements (-), element_length L_e (m, unstretched), axial_damping BA (N s, damping tension "
+                           "BA de/dt), axial_damping_ratio BA / (L_e sqrt(EA w)): fraction of critical damping of the "
+                           "element's axial mode");
       c.contacts = file_->declare({base + "nodes_in_contact", 1, "-", "nodes touching or held on the seabed"});
       if (simulation_.line_tensions)
         c.tensions = file_->declare({base + "element_tension", line.dynamic->elements(), "N",

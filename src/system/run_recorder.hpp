@@ -1,6 +1,8 @@
 // The HDF5 layout of a run and one row of it: time, platform motion, wave elevation at the origin, and per
 // mooring line its tensions and end force vectors, length on the seabed and (dynamic lines) contact count, element tensions and node
-// positions on request. Root attributes: the effective model text, command line, version, creation time.
+// positions on request; on a dynamic line's group the attributes elements, element_length (m), axial_damping (N s,
+// resolved) and axial_damping_ratio (-). Root attributes: the effective model text, command line, version,
+// creation time.
 #pragma once
 
 #include <memory>

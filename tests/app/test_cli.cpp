@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -111,6 +112,52 @@ TEST_F(Cli, MooringAndIntegratorShortcuts) {
   const Result badi = run("statics " + cases + "oc4-semi.yaml --integrator euler");
   EXPECT_EQ(badi.status, 2);
   EXPECT_NE(badi.err.find("--integrator"), std::string::npos) << badi.err;
+}
+
+// MoorDyn's axial damping convention: BA = -0.8 on the chain resolves per line to 0.8 L_e sqrt(EA w) (N s,
+// models/mooring/line_type.hpp), so lines of 50 and 20 elements get different BA; `check` prints it and its
+// fraction of critical, a run stores both on the line's group. A zeta beyond 10 and a non-number exit 2 naming
+// the key.
+TEST_F(Cli, NegativeAxialDampingIsAFractionOfCriticalResolvedPerLine) {
+  const std::string deck = cases + "oc4-semi.yaml --mooring dynamic --set mooring.line_types[0].axial_damping=-0.8 "
+                                   "--set mooring.lines[1].elements=20";
+  const Result r = run("check " + deck + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double ea = 7.536e8, w = 113.35, length = 835.5;
+  for (int line = 0; line < 3; ++line) {
+    const int n = line == 1 ? 20 : 50;
+    EXPECT_EQ(json_number(r.out, "elements", line), n);
+    EXPECT_NEAR(json_number(r.out, "axial_damping", line), 0.8 * length / n * std::sqrt(ea * w),
+                1e-5 * 0.8 * length / n * std::sqrt(ea * w));
+    EXPECT_NEAR(json_number(r.out, "axial_damping_ratio", line), 0.8, 1e-5);
+    EXPECT_NEAR(json_number(r.out, "axial_mode_frequency", line), 2.0 / (length / n) * std::sqrt(ea / w) / (2 * std::numbers::pi),
+                1e-4);
+  }
+  const Result text = run("check " + deck);
+  EXPECT_NE(text.out.find("20 elements of 41.775 m; axial damping BA"), std::string::npos) << text.out;
+  const Result made = run("run " + deck + " --quiet -o " + (dir_ / "r.h5").string() + " --set simulation.duration=0.25");
+  ASSERT_EQ(made.status, 0) << made.err;
+  const hdf5::File file = hdf5::open_for_reading((dir_ / "r.h5").string());
+  const auto attribute = [&](const std::string& line, const std::string& name) {
+    double x = 0.0;
+    const hdf5::Attribute a = hdf5::Attribute::open(hdf5::Object::open(file, "mooring/" + line), name);
+    EXPECT_GE(H5Aread(a.id(), H5T_NATIVE_DOUBLE, &x), 0);
+    return x;
+  };
+  EXPECT_EQ(attribute("line2", "elements"), 20);
+  EXPECT_NEAR(attribute("line2", "axial_damping"), 0.8 * length / 20 * std::sqrt(ea * w), 1e-3);
+  EXPECT_NEAR(attribute("line1", "axial_damping"), 0.8 * length / 50 * std::sqrt(ea * w), 1e-3);
+  EXPECT_NEAR(attribute("line1", "axial_damping_ratio"), 0.8, 1e-12);
+  for (const std::string value : {"-10.5", "abc", "-1.2e7"}) {
+    const fs::path bad_deck =
+        write("bad.yaml", "extends: " + cases + "oc4-line-surge.yaml\nmooring:\n  line_types:\n    - {name: chain, "
+                          "diameter: 0.0766, mass_per_length: 113.35, EA: 7.536e8, axial_damping: " + value + "}\n");
+    const Result bad = run("check " + bad_deck.string());
+    EXPECT_EQ(bad.status, 2) << value;
+    EXPECT_NE(bad.err.find("bad.yaml"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("mooring.line_types[0].axial_damping"), std::string::npos) << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  }
 }
 
 // MODEL §6 linear hydrostatic and mooring stiffness of OC4 [Robertson et al. 2014] from `check --json`.

@@ -367,6 +367,65 @@ double tension_deviation(const LineRun& run, const LineRun& reference, size_t ra
   return deviation;
 }
 
+// A small axial release of a short taut line (4 elements, fixed ends, neutrally buoyant, no hydrodynamic
+// load) with MoorDyn's BA = -zeta (zeta 0.1 of critical for the element's axial mode, line_type.hpp): the
+// free nodes start displaced along the line in the shape sin(j pi i / N) of the highest axial mode j = 3
+// of the mass-spring chain, at rest. The modal coordinate then rings as one damped oscillator whose
+// successive peaks fall by exp(-2 pi zeta_j / sqrt(1 - zeta_j^2)), zeta_j = zeta sin(j pi / (2 N)) (the chain
+// mode's closed form), and whose damped period is 2 pi / (omega_j sqrt(1 - zeta_j^2)) with
+// omega_j = (2 / L_e) sqrt(EA / w) sin(j pi / (2 N)). Newmark with 400 steps per period (its trapezoidal rule
+// shifts the decay rate by about (omega h)^2 / 12 = 2e-5 of itself).
+TEST(LineProblem, AxialReleaseDecaysAtTheRequestedFractionOfCritical) {
+  LineType t;
+  t.diameter = 0.1;
+  t.mass_per_length = rho * pi * 0.01 / 4;
+  t.axial_stiffness = 1e7;
+  const int n = 4, j = 3;
+  const double L = 100.0, D = 100.5, zeta = 0.1, Le = L / n;
+  t.axial_damping = axial_damping_for_ratio(zeta, Le, t);
+  const Vector3 anchor(0.0, 0.0, -50.0), fairlead = anchor + Vector3(D, 0.0, 0.0);
+  std::vector<DrivenLine> lines;
+  lines.push_back({"line1", DynamicLine({LineSection{t, L, n}}, anchor, Seabed()), PrescribedMotion::fixed(fairlead)});
+  LineProblem problem(std::move(lines), still_water());
+  const double omega = 2.0 / Le * std::sqrt(t.axial_stiffness / t.mass_per_length) * std::sin(j * pi / (2 * n));
+  const double zeta_j = zeta * std::sin(j * pi / (2 * n));
+  const double period = 2 * pi / (omega * std::sqrt(1 - zeta_j * zeta_j));
+  Eigen::VectorXd q0(problem.size()), shape(problem.size());
+  for (int i = 1; i < n; ++i) {
+    shape.segment<3>(3 * (i - 1)) = Vector3(std::sin(j * pi * i / n), 0.0, 0.0);
+    q0.segment<3>(3 * (i - 1)) = anchor + Vector3(D * i / n, 0.0, 0.0);
+  }
+  const Eigen::VectorXd rest = q0;
+  q0 += 1e-3 * shape;  // m
+  const double h = period / 400;
+  NewmarkSettings settings;
+  settings.step = h;
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, q0, Eigen::VectorXd::Zero(problem.size()));
+  std::vector<double> u;  // modal coordinate (m)
+  u.push_back(1e-3);
+  for (int k = 1; k <= 1600; ++k) {
+    integrator.advance_to(k * h);
+    u.push_back((integrator.q() - rest).dot(shape) / shape.squaredNorm());
+  }
+  // Peaks by a parabola through each sampled local maximum.
+  std::vector<double> peak_time, peak_value;
+  for (size_t k = 1; k + 1 < u.size(); ++k)
+    if (u[k] > u[k - 1] && u[k] >= u[k + 1]) {
+      const double d = 0.5 * (u[k - 1] - u[k + 1]) / (u[k - 1] - 2 * u[k] + u[k + 1]);
+      peak_time.push_back((static_cast<double>(k) + d) * h);
+      peak_value.push_back(u[k] - 0.25 * (u[k - 1] - u[k + 1]) * d);
+    }
+  ASSERT_GE(peak_value.size(), 3u);
+  const double decrement = std::log(peak_value[0] / peak_value[2]) / 2;
+  const double measured = decrement / std::sqrt(4 * pi * pi + decrement * decrement);
+  const double measured_period = (peak_time[2] - peak_time[0]) / 2;
+  std::printf("[ damping  ] axial release, N %d mode %d: zeta %.6f (closed form %.6f), damped period %.6f s (%.6f s)\n",
+              n, j, measured, zeta_j, measured_period, period);
+  EXPECT_NEAR(measured, zeta_j, 1e-4 * zeta_j);
+  EXPECT_NEAR(measured_period, period, 1e-4 * period);
+}
+
 // The fairlead 15 m further from the anchor than its OC4 position at t = 0, moving there along a
 // smoothstep over 30 s, then held; a table sampled every second to t_end (a natural spline through a
 // table with long intervals overshoots).

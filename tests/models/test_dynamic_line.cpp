@@ -41,7 +41,7 @@ LineType oc4_type() {
 
 LineType busy_type() {
   LineType t = oc4_type();
-  t.axial_damping = 2e7;
+  t.axial_damping = axial_damping_for_ratio(0.8, 100.0, t);  // MoorDyn's BA = -0.8 on 100 m elements: 2.3e7 N s
   t.added_mass_normal = 1.0;
   t.added_mass_tangential = 0.4;
   t.drag_normal = 1.2;
@@ -430,6 +430,100 @@ TEST(DynamicLine, TautLineHasTheStringSpectrum) {
         previous = error;
         std::printf("[ string   ] %-3d %s f1 = %.6f Hz, relative error %.2e\n", n,
                     mass == MassModel::lumped ? "lumped    " : "consistent", f1, error);
+      }
+    }
+  }
+}
+
+// MoorDyn's axial damping convention (line_type.hpp): BA = zeta L_e sqrt(EA w) damps the element's axial mode
+// (adjacent nodes in opposition, omega_n = (2 / L_e) sqrt(EA / w)) at zeta. On a taut straight line with fixed
+// ends the damping matrix is BA / EA times the axial stiffness, so the axial modes of M x'' + C x' + K x = 0
+// have zeta_j = zeta omega_j / omega_n: with lumped mass omega_j = omega_n sin(j pi / (2 N)), with consistent
+// mass the bar's sqrt(6 (k / m) (1 - cos theta) / (2 + cos theta)), theta = j pi / N (its highest modes are
+// above omega_n and may be overdamped). The modal damping phi_j^T C phi_j / (2 omega_j) and, for lumped mass,
+// -Re lambda / |lambda| of the damped system's eigenvalues against those closed forms, for the requested
+// zeta of 0.8 and 1 and N = 4 and 8.
+TEST(DynamicLine, AxialDampingRatioIsTheRequestedFractionOfCriticalForTheElementMode) {
+  LineType t;
+  t.diameter = 0.1;
+  t.mass_per_length = rho * pi * 0.01 / 4;  // neutrally buoyant, no hydrodynamic coefficients
+  t.axial_stiffness = 1e7;
+  const double L = 100.0, D = 100.5;
+  for (double zeta : {0.8, 1.0}) {
+    for (int n : {4, 8}) {
+      for (MassModel mass : {MassModel::lumped, MassModel::consistent}) {
+        const double Le = L / n;
+        LineType damped = t;
+        damped.axial_damping = axial_damping_for_ratio(zeta, Le, t);
+        EXPECT_NEAR(axial_damping_ratio(damped, Le), zeta, 1e-15);
+        DynamicLineSettings settings;
+        settings.mass = mass;
+        const DynamicLine line({LineSection{damped, L, n}}, Vector3::Zero(), Seabed(), settings);
+        Eigen::VectorXd x(line.coordinates());
+        for (int i = 1; i < n; ++i) x.segment<3>(3 * (i - 1)) = Vector3(D * i / n, 0.0, 0.0);
+        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(line.coordinates());
+        const PointMotion<double> end{Vector3(D, 0.0, 0.0), Vector3::Zero(), Vector3::Zero()};
+        LineEvaluation ev;
+        Eigen::MatrixXd J[3];  // dR/dx, dR/dx', dR/dx''
+        for (int k = 0; k < 3; ++k) {
+          line.evaluate(0.0, still_water(), x, zero, zero, end, k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0,
+                        k == 2 ? 1.0 : 0.0, ev);
+          J[k] = dense(line, ev.jacobian);
+        }
+        const int m = n - 1;
+        Eigen::MatrixXd K(m, m), C(m, m), M(m, m);  // axial (x) coordinates of the free nodes
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < m; ++j) {
+            K(i, j) = J[0](3 * i, 3 * j);
+            C(i, j) = J[1](3 * i, 3 * j);
+            M(i, j) = J[2](3 * i, 3 * j);
+          }
+        // Undamped modes K phi = omega^2 M phi; C is diagonal in them (proportional damping) with
+        // phi_j^T C phi_j = 2 zeta_j omega_j phi_j^T M phi_j.
+        const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> undamped(K, M);
+        const Eigen::MatrixXd& phi = undamped.eigenvectors();  // M-orthonormal
+        const Eigen::MatrixXd modal = phi.transpose() * C * phi;
+        EXPECT_LT((modal - Eigen::MatrixXd(modal.diagonal().asDiagonal())).cwiseAbs().maxCoeff(),
+                  1e-9 * modal.diagonal().maxCoeff());
+        // For lumped mass (every zeta_j < 1) also the decay rate of the damped system's eigenvalues,
+        // -Re lambda_j = zeta_j omega_j.
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+        A.topRightCorner(m, m) = Eigen::MatrixXd::Identity(m, m);
+        A.bottomLeftCorner(m, m) = -M.lu().solve(K);
+        A.bottomRightCorner(m, m) = -M.lu().solve(C);
+        const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+        std::vector<std::pair<double, double>> damped_modes;  // (|lambda|, -Re lambda / |lambda|), Im > 0
+        for (Eigen::Index k = 0; k < lambda.size(); ++k)
+          if (lambda[k].imag() > 0.0)
+            damped_modes.push_back({std::abs(lambda[k]), -lambda[k].real() / std::abs(lambda[k])});
+        std::sort(damped_modes.begin(), damped_modes.end());
+        if (mass == MassModel::lumped) {
+          ASSERT_EQ(damped_modes.size(), static_cast<size_t>(m));
+        }
+        const double k_e = t.axial_stiffness / Le, m_e = t.mass_per_length * Le;
+        const double omega_n = 2.0 / Le * std::sqrt(t.axial_stiffness / t.mass_per_length);
+        for (int j = 1; j <= m; ++j) {
+          const double theta = j * pi / n;
+          const double omega = mass == MassModel::lumped
+                                   ? omega_n * std::sin(theta / 2)
+                                   : std::sqrt(6.0 * k_e * (1 - std::cos(theta)) / (m_e * (2 + std::cos(theta))));
+          const double omega_j = std::sqrt(undamped.eigenvalues()[j - 1]);
+          const double zeta_j = modal(j - 1, j - 1) / (2.0 * omega_j);
+          const std::string where = "zeta " + std::to_string(zeta) + " N " + std::to_string(n) + " mode " +
+                                    std::to_string(j) + (mass == MassModel::lumped ? " lumped" : " consistent");
+          EXPECT_NEAR(omega_j, omega, 1e-9 * omega) << where;
+          EXPECT_NEAR(zeta_j, zeta * omega / omega_n, 1e-9) << where;
+          if (mass == MassModel::lumped) {
+            EXPECT_NEAR(zeta_j, zeta * std::sin(theta / 2), 1e-9) << where;
+            const auto [magnitude, ratio] = damped_modes[static_cast<size_t>(j - 1)];
+            EXPECT_NEAR(magnitude, omega, 1e-9 * omega) << where;
+            EXPECT_NEAR(ratio, zeta_j, 1e-9) << where;
+          }
+        }
+        if (mass == MassModel::lumped)
+          std::printf("[ damping  ] zeta %.1f, N %d: highest axial mode %.4f of critical (zeta sin((N-1) pi / 2N) = "
+                      "%.4f)\n",
+                      zeta, n, damped_modes.back().second, zeta * std::sin((n - 1) * pi / (2 * n)));
       }
     }
   }

@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+"""Matched-accuracy benchmark of one OC4 line (issue 11), called by `scripts/bench mooring`.
+
+The line of validation/cases/oc4-line-surge.yaml with its fairlead surging 10 m at 50 s (ramped in over the
+first period), N = 20, 50, 100, 200, 400 elements, in two configurations:
+  A  no axial damping (BA = 0);
+  B  MoorDyn's BA = -1: critical damping of the element's axial mode, BA = (L/N) sqrt(EA w) per line.
+For each (configuration, N):
+  - two references, Newmark at dt_ref and dt_ref / 2 (second order: their difference is about 3/4 of the coarser
+    one's error); the finer one is the reference, and their difference is printed to show it is converged;
+  - for each integrator, the cheapest setting of a small ladder (coarse to fine, the first that passes) whose
+    error is <= 5e-5, with error = max over the last 150 s of |T(t) - T_ref(t)| / T_ref(t), T the fairlead
+    tension at the output instants (every 0.1 s);
+  - its simulated seconds per CPU second (user + sys of the whole run, statics included), beside MoorDyn v2.7.1's
+    figure from issue 11 (its best of RK2/RK4 at its largest stable step, same metric) and the ratio.
+
+Usage: bench_mooring.py FLOATDYN CASE OUT_DIR [--duration S] [--n 20,50] [--configs A,B] [--integrators ...]
+"""
+import argparse
+import os
+import resource
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+TARGET = 5e-5
+WINDOW = 150.0  # s, the metric's window at the end of the run
+OUTPUT_DT = 0.1
+
+# Issue 11's MoorDyn v2.7.1 figures at 5e-5, simulated s per CPU s.
+MOORDYN = {"A": {20: 121, 50: 38, 100: 22, 200: 15.5, 400: 6.5},
+           "B": {20: 406, 50: 243, 100: 90, 200: 31, 400: 10}}
+# The issue's floatdyn figures on main d228b84 (best integrator), for the record.
+ISSUE_FLOATDYN = {"A": {20: 110, 50: 43, 100: 11, 200: 3.3},
+                  "B": {20: 968, 50: 298, 100: 131, 200: 176, 400: 82}}
+
+# Ladders, coarse to fine: (label, --set assignments).
+def ladders(names):
+    newmark = [(f"dt {dt:g}", [f"simulation.dt={dt:g}"]) for dt in (0.1, 0.05, 0.025, 0.0125, 0.00625)]
+    hht = [(f"dt {dt:g}", [f"simulation.dt={dt:g}"]) for dt in (0.1, 0.05, 0.025, 0.0125, 0.00625)]
+    def adaptive(name):
+        out = []
+        for order in (2, 5):
+            for rtol in (1e-5, 1e-6, 1e-7, 1e-8):
+                out.append((f"rtol {rtol:g} q{order}",
+                            [f"simulation.{name}.rtol={rtol:g}", f"simulation.{name}.max_order={order}"]))
+        return out
+    all_ladders = {"newmark": newmark, "hht": hht, "ida": adaptive("ida"), "cvode": adaptive("cvode")}
+    return {n: all_ladders[n] for n in names}
+
+
+def run(floatdyn, case, out, integrator, n, config, duration, sets):
+    """One run; returns (tension times, tensions, CPU s, wall s, steps) or None if it failed."""
+    path = os.path.join(out, f"bench-mooring-run.h5")
+    args = [floatdyn, "run", case, "--quiet", "-o", path,
+            "--set", f"simulation.integrator={integrator}",
+            "--set", f"mooring.lines[0].elements={n}",
+            "--set", f"simulation.duration={duration:g}",
+            "--set", f"simulation.output_dt={OUTPUT_DT:g}",
+            "--set", "mooring.line_types[0].axial_damping=" + ("-1" if config == "B" else "0")]
+    for s in sets:
+        args += ["--set", s]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    done = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    if done.returncode != 0:
+        return None
+    with h5py.File(path, "r", swmr=True) as f:
+        t = f["time"][:]
+        T = f["mooring/line1/fairlead_tension"][:]
+        steps = int(f["solver/steps"][()])
+    os.remove(path)
+    return t, T, cpu, wall, steps
+
+
+def error(run_a, reference):
+    t, T = run_a[0], run_a[1]
+    tr, Tr = reference[0], reference[1]
+    if len(t) != len(tr) or np.max(np.abs(t - tr)) > 1e-9:
+        return float("inf")
+    window = t >= t[-1] - WINDOW - 1e-9
+    return float(np.max(np.abs(T[window] - Tr[window]) / np.abs(Tr[window])))
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("floatdyn")
+    p.add_argument("case")
+    p.add_argument("out")
+    p.add_argument("--duration", type=float, default=200.0)
+    p.add_argument("--n", default="20,50,100,200,400")
+    p.add_argument("--configs", default="A,B")
+    p.add_argument("--integrators", default="newmark,ida,cvode")
+    p.add_argument("--reference-dt", type=float, default=0.002, help="Newmark dt of the coarser reference (s)")
+    a = p.parse_args()
+    sizes = [int(x) for x in a.n.split(",")]
+    names = a.integrators.split(",")
+    rows = []
+    print(f"max relative fairlead-tension error over the last {WINDOW:g} s of {a.duration:g} s <= {TARGET:g}; "
+          f"references Newmark dt {a.reference_dt:g} and {a.reference_dt / 2:g} s")
+    print(f"{'cfg':>3s} {'N':>4s} {'integrator':>10s} {'setting':>14s} {'error':>9s} {'steps':>7s} {'CPU s':>7s} "
+          f"{'sim s/CPU s':>11s} {'MoorDyn':>8s} {'ratio':>6s}")
+    sys.stdout.flush()
+    for config in a.configs.split(","):
+        for n in sizes:
+            coarse = run(a.floatdyn, a.case, a.out, "newmark", n, config, a.duration,
+                         [f"simulation.dt={a.reference_dt:g}"])
+            fine = run(a.floatdyn, a.case, a.out, "newmark", n, config, a.duration,
+                       [f"simulation.dt={a.reference_dt / 2:g}"])
+            if coarse is None or fine is None:
+                print(f"{config:>3s} {n:4d} reference failed")
+                continue
+            print(f"{config:>3s} {n:4d} {'reference':>10s} {'dt/2 vs dt':>14s} {error(coarse, fine):9.2e} "
+                  f"{fine[4]:7d} {fine[2]:7.1f}")
+            sys.stdout.flush()
+            best = None
+            for name, ladder in ladders(names).items():
+                found = None
+                for label, sets in ladder:
+                    r = run(a.floatdyn, a.case, a.out, name, n, config, a.duration, sets)
+                    if r is None:
+                        continue
+                    e = error(r, fine)
+                    if e <= TARGET:
+                        found = (label, e, r)
+                        break
+                if found is None:
+                    print(f"{config:>3s} {n:4d} {name:>10s} {'none passes':>14s}")
+                    continue
+                label, e, r = found
+                rate = a.duration / r[2]
+                moordyn = MOORDYN[config].get(n)
+                print(f"{config:>3s} {n:4d} {name:>10s} {label:>14s} {e:9.2e} {r[4]:7d} {r[2]:7.2f} {rate:11.1f} "
+                      f"{moordyn:8g} {rate / moordyn:6.2f}")
+                sys.stdout.flush()
+                if best is None or rate > best[1]:
+                    best = (name + " " + label, rate)
+            if best:
+                rows.append((config, n, best[0], best[1]))
+    print("\nbest integrator per case (simulated s per CPU s) against MoorDyn v2.7.1 (issue 11):")
+    print(f"{'cfg':>3s} {'N':>4s} {'best':>24s} {'floatdyn':>9s} {'MoorDyn':>8s} {'ratio':>6s} {'issue floatdyn':>15s}")
+    for config, n, label, rate in rows:
+        moordyn = MOORDYN[config][n]
+        before = ISSUE_FLOATDYN[config].get(n)
+        print(f"{config:>3s} {n:4d} {label:>24s} {rate:9.1f} {moordyn:8g} {rate / moordyn:6.2f} "
+              f"{before if before else '-':>15}")
+
+
+if __name__ == "__main__":
+    main()
