@@ -6,15 +6,16 @@ first period), N = 20, 50, 100, 200, 400 elements, in two configurations:
   A  no axial damping (BA = 0);
   B  MoorDyn's BA = -1: critical damping of the element's axial mode, BA = (L/N) sqrt(EA w) per line.
 For each (configuration, N):
-  - two references, Newmark at dt_ref and dt_ref / 2 (second order: their difference is about 3/4 of the coarser
-    one's error); the finer one is the reference, and their difference is printed to show it is converged;
+  - two references (REFERENCES); the finer one is the reference, and their difference is printed to show it is
+    converged;
   - for each integrator, the cheapest setting of a small ladder (coarse to fine, the first that passes) whose
     error is <= 5e-5, with error = max over the last 150 s of |T(t) - T_ref(t)| / T_ref(t), T the fairlead
     tension at the output instants (every 0.1 s);
   - its simulated seconds per CPU second (user + sys of the whole run, statics included), beside MoorDyn v2.7.1's
     figure from issue 11 (its best of RK2/RK4 at its largest stable step, same metric) and the ratio.
 
-Usage: bench_mooring.py FLOATDYN CASE OUT_DIR [--duration S] [--n 20,50] [--configs A,B] [--integrators ...]
+Usage: bench_mooring.py FLOATDYN CASE OUT_DIR [--duration S] [--n 20,50] [--a-n 20,50] [--configs A,B]
+                        [--integrators newmark,ida,cvode]
 """
 import argparse
 import os
@@ -37,19 +38,27 @@ MOORDYN = {"A": {20: 121, 50: 38, 100: 22, 200: 15.5, 400: 6.5},
 ISSUE_FLOATDYN = {"A": {20: 110, 50: 43, 100: 11, 200: 3.3},
                   "B": {20: 968, 50: 298, 100: 131, 200: 176, 400: 82}}
 
-# Ladders, coarse to fine: (label, --set assignments).
+# Ladders, coarse to fine: (label, --set assignments). BDF order 5 only for IDA and CVODE: at order 2 they need
+# about 10x more steps for the same error (measured: A, N = 50, IDA rtol 1e-8: 229k steps, error 4.9e-4 at
+# order 2; 117k steps, 7.5e-6 at order 5).
 def ladders(names):
-    newmark = [(f"dt {dt:g}", [f"simulation.dt={dt:g}"]) for dt in (0.1, 0.05, 0.025, 0.0125, 0.00625)]
-    hht = [(f"dt {dt:g}", [f"simulation.dt={dt:g}"]) for dt in (0.1, 0.05, 0.025, 0.0125, 0.00625)]
+    fixed = [(f"dt {dt:g}", [f"simulation.dt={dt:g}"]) for dt in (0.05, 0.025, 0.0125, 0.01, 0.00625, 0.005)]
     def adaptive(name):
-        out = []
-        for order in (2, 5):
-            for rtol in (1e-5, 1e-6, 1e-7, 1e-8):
-                out.append((f"rtol {rtol:g} q{order}",
-                            [f"simulation.{name}.rtol={rtol:g}", f"simulation.{name}.max_order={order}"]))
-        return out
-    all_ladders = {"newmark": newmark, "hht": hht, "ida": adaptive("ida"), "cvode": adaptive("cvode")}
+        return [(f"rtol {rtol:g}", [f"simulation.{name}.rtol={rtol:g}", f"simulation.{name}.max_order=5"])
+                for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 1e-8)]
+    all_ladders = {"newmark": fixed, "hht": fixed, "ida": adaptive("ida"), "cvode": adaptive("cvode")}
     return {n: all_ladders[n] for n in names}
+
+
+# The references, two per case, the finer one the reference and their difference printed to show it converged.
+# A: IDA with BDF order 5 at rtol 1e-9 and 1e-10 (Newmark is no reference without axial damping: the undamped
+# axial modes keep ringing and its phase error grows; dt 0.001 s and 0.0005 s differ by 2.3e-4 at N = 50).
+# B: Newmark at dt 0.002 s and 0.001 s (second order, their difference about 3/4 of the coarser one's error;
+# 3x cheaper than IDA at 1e-10 at N = 200, where IDA's steps are bounded by the element modes).
+REFERENCES = {"A": [("ida rtol 1e-9", "ida", ["simulation.ida.rtol=1e-9", "simulation.ida.max_order=5"]),
+                    ("ida rtol 1e-10", "ida", ["simulation.ida.rtol=1e-10", "simulation.ida.max_order=5"])],
+              "B": [("newmark dt 0.002", "newmark", ["simulation.dt=0.002"]),
+                    ("newmark dt 0.001", "newmark", ["simulation.dt=0.001"])]}
 
 
 def run(floatdyn, case, out, integrator, n, config, duration, sets):
@@ -97,27 +106,26 @@ def main():
     p.add_argument("--n", default="20,50,100,200,400")
     p.add_argument("--configs", default="A,B")
     p.add_argument("--integrators", default="newmark,ida,cvode")
-    p.add_argument("--reference-dt", type=float, default=0.002, help="Newmark dt of the coarser reference (s)")
+    p.add_argument("--a-n", default="20,50", help="N of configuration A (its IDA runs are limited by the "
+                   "undamped element modes, cost ~ N^2)")
     a = p.parse_args()
     sizes = [int(x) for x in a.n.split(",")]
     names = a.integrators.split(",")
     rows = []
-    print(f"max relative fairlead-tension error over the last {WINDOW:g} s of {a.duration:g} s <= {TARGET:g}; "
-          f"references Newmark dt {a.reference_dt:g} and {a.reference_dt / 2:g} s")
+    print(f"max relative fairlead-tension error over the last {WINDOW:g} s of {a.duration:g} s <= {TARGET:g}")
     print(f"{'cfg':>3s} {'N':>4s} {'integrator':>10s} {'setting':>14s} {'error':>9s} {'steps':>7s} {'CPU s':>7s} "
           f"{'sim s/CPU s':>11s} {'MoorDyn':>8s} {'ratio':>6s}")
     sys.stdout.flush()
     for config in a.configs.split(","):
-        for n in sizes:
-            coarse = run(a.floatdyn, a.case, a.out, "newmark", n, config, a.duration,
-                         [f"simulation.dt={a.reference_dt:g}"])
-            fine = run(a.floatdyn, a.case, a.out, "newmark", n, config, a.duration,
-                       [f"simulation.dt={a.reference_dt / 2:g}"])
+        for n in (sizes if config == "B" else [int(x) for x in a.a_n.split(",")]):
+            (coarse_label, coarse_integrator, coarse_sets), (fine_label, fine_integrator, fine_sets) = REFERENCES[config]
+            coarse = run(a.floatdyn, a.case, a.out, coarse_integrator, n, config, a.duration, coarse_sets)
+            fine = run(a.floatdyn, a.case, a.out, fine_integrator, n, config, a.duration, fine_sets)
             if coarse is None or fine is None:
                 print(f"{config:>3s} {n:4d} reference failed")
                 continue
-            print(f"{config:>3s} {n:4d} {'reference':>10s} {'dt/2 vs dt':>14s} {error(coarse, fine):9.2e} "
-                  f"{fine[4]:7d} {fine[2]:7.1f}")
+            print(f"{config:>3s} {n:4d} {'reference':>10s} {'convergence':>14s} {error(coarse, fine):9.2e} "
+                  f"{fine[4]:7d} {fine[2]:7.1f}   ({fine_label} against {coarse_label})")
             sys.stdout.flush()
             best = None
             for name, ladder in ladders(names).items():

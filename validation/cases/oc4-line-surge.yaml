@@ -24,6 +24,9 @@ simulation:
   duration: 300
   output_dt: 0.5
   prescribed_motion: {type: harmonic, amplitude: [10, 0, 0], period: 50, ramp_time: 50}
-  # BDF orders above 2 are not A-stable: the line's stiff, undamped axial modes would force tiny steps.
-  ida: {rtol: 1.0e-6, max_order: 2}
-  cvode: {rtol: 1.0e-6, max_order: 2}
+  # BDF order 5 (measured, 200 s, N = 50): without axial damping IDA at rtol 1e-8 takes 117k steps with order 5
+  # (tension error 7.5e-6), 229k with order 2 (4.9e-4), 391k with 4 and 1.1M with 3; with BA = -1 at rtol 1e-6,
+  # 15.8k steps (6.4e-6) against 33k (4.4e-5). Orders 3-5 are not A-stable: the lightly damped element axial
+  # modes bound their steps (~ 1/N), but order 5 still wins.
+  ida: {rtol: 1.0e-6, max_order: 5}
+  cvode: {rtol: 1.0e-6, max_order: 5}
