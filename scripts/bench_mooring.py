@@ -128,7 +128,12 @@ def main():
                   f"{fine[4]:7d} {fine[2]:7.1f}   ({fine_label} against {coarse_label})")
             sys.stdout.flush()
             best = None
-            for name, ladder in ladders(names).items():
+            # CVODE is left out of A: its ladder alone took ~90 s at N = 50 and its best (rtol 1e-8, 11.6 sim s per
+            # CPU s) is 2.3x slower than IDA's there, nothing passing at N = 20.
+            # IDA and CVODE are left out at N = 400: their steps are bounded by the element modes (cost ~ N^2; IDA at
+            # N = 400, B: rtol 1e-6 in 53 CPU s, 3.8 sim s per CPU s, its ladder ~2 minutes), Newmark wins there.
+            chosen = [x for x in names if (config == "B" or x != "cvode") and (n < 400 or x in ("newmark", "hht"))]
+            for name, ladder in ladders(chosen).items():
                 found = None
                 for label, sets in ladder:
                     r = run(a.floatdyn, a.case, a.out, name, n, config, a.duration, sets)
