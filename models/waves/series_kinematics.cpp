@@ -108,7 +108,7 @@ SeriesKinematics& SeriesKinematics::operator=(SeriesKinematics&& other) noexcept
     depth_ = other.depth_;
     component_count_ = other.component_count_;
     nodes_.clear();
-    last_node_ = nullptr;
+    last_node_ = {};
     phasor_filled_ = {};
     moment_sets_ = 0;
   }
@@ -240,22 +240,28 @@ SeriesKinematics::Node& SeriesKinematics::node(int group, double xi, double zp, 
   const double spacing = surface ? 2.0 * g.radius : g.spacing;
   const long column = static_cast<long>(std::floor(xi / spacing + 0.5));
   const std::uint64_t key = key_of(group, row, column);
-  if (last_node_ && key == last_key_) return *last_node_;  // most queries follow one at the same node
+  // Most queries follow one at the same node: the last surface node and the last flow node are kept.
+  std::uint64_t& last_key = last_key_[surface ? 1 : 0];
+  Node*& last_node = last_node_[surface ? 1 : 0];
+  if (last_node && key == last_key) return *last_node;
   if (const auto it = nodes_.find(key); it != nodes_.end()) {
-    last_key_ = key;
-    last_node_ = &it->second;
+    last_key = key;
+    last_node = &it->second;
     return it->second;
   }
-  if (nodes_.size() >= max_nodes) nodes_.clear();
+  if (nodes_.size() >= max_nodes) {
+    nodes_.clear();
+    last_node_ = {};
+  }
   Node n;
   n.surface = surface;
   n.zc = surface ? 0.0 : -static_cast<double>(row) * g.spacing;
   n.xic = static_cast<double>(column) * spacing;
   n.a = make_series(g, n.zc, n.xic, false, surface);
   if (!surface && std::isfinite(depth_)) n.b = make_series(g, n.zc, n.xic, true, false);
-  last_key_ = key;
-  last_node_ = &nodes_.emplace(key, std::move(n)).first->second;  // unordered_map keeps references on rehash
-  return *last_node_;
+  last_key = key;
+  last_node = &nodes_.emplace(key, std::move(n)).first->second;  // unordered_map keeps references on rehash
+  return *last_node;
 }
 
 namespace {

@@ -125,8 +125,8 @@ class SeriesKinematics {
   std::vector<Group> groups_;
   double depth_ = 0.0;
   mutable std::unordered_map<std::uint64_t, Node> nodes_;
-  mutable std::uint64_t last_key_ = 0;  // the node of the last query
-  mutable Node* last_node_ = nullptr;
+  mutable std::array<std::uint64_t, 2> last_key_{};  // the flow node and the surface node of the last queries
+  mutable std::array<Node*, 2> last_node_{};
   mutable std::array<double, 2> phasor_time_{};
   mutable std::array<std::vector<double>, 2> phasor_re_{}, phasor_im_{};
   mutable std::vector<double> work_re_, work_im_;  // C_j base_j (k_j r)^n / n! while forming moments
