@@ -9,7 +9,7 @@
 namespace floatdyn {
 namespace {
 
-constexpr int max_order = 60;           // (k r)^61 / 61! < 1e-70 for k r = 3: never reached
+constexpr int max_order = 60;           // (k r)^61 / 61! < 1e-41 for k r = 5: never reached
 constexpr std::size_t max_nodes = 20000;  // the cache is cleared beyond this (a far-drifting body)
 constexpr double max_index = 1073741824.0;  // 2^30 lattice spacings
 
