@@ -200,6 +200,16 @@ class WaveField {
   // rule once per output. Same values and derivatives as the generic form, ~4x cheaper for Dual<6>.
   template <int N>
   FlowSample<Dual<N>> sample_with(const Vec3<Dual<N>>& p, double t, wave_detail::PhaseValue* phases) const;
+  // sample() of a double point by the series (series_kinematics.hpp); false where they do not apply.
+  bool series_sample(const Vector3& p, double t, FlowSample<double>& out) const;
+
+  // The ramped flow from the unramped sums {u, v, w, du, dv, dw, p_d}: U = r U_airy,
+  // dU/dt = r dU_airy/dt + r' U_airy, p_d = r p_airy.
+  template <class T>
+  static FlowAt<T> ramped(const std::array<T, 7>& q, double r, double dr) {
+    return {Vec3<T>(q[0] * r, q[1] * r, q[2] * r),
+            Vec3<T>(q[3] * r + q[0] * dr, q[4] * r + q[1] * dr, q[5] * r + q[2] * dr), q[6] * r};
+  }
 
   // eta = r sum_j a_j cos(theta_j) (m) and its horizontal gradient (1), in double; phases receives each
   // component's cos and sin when not null.
@@ -247,20 +257,7 @@ FlowSample<T> WaveField::sample_with(const Vec3<T>& p, double t, wave_detail::Ph
   using std::exp;
   const double r = ramp(t);
   if constexpr (std::is_same_v<T, double>) {
-    wave_detail::SurfaceSums sums;
-    if (!series_.empty() && series_.surface(p[0], p[1], t, false, sums)) {
-      const double eta = sums.eta * r;
-      if (p[2] > eta) return {FlowAt<T>::zero(), eta, 0.0, false};
-      const double zp = profile_z(p[2], eta);
-      wave_detail::FlowPartials f;
-      if (series_.flow(p[0], p[1], zp, t, false, f)) {
-        const std::array<double, 7>& q = f.value;  // u, v, w, du, dv, dw, p_d, unramped
-        const double dr = ramp_rate(t);
-        FlowAt<T> out{Vec3<T>(q[0] * r, q[1] * r, q[2] * r),
-                      Vec3<T>(q[3] * r + q[0] * dr, q[4] * r + q[1] * dr, q[5] * r + q[2] * dr), q[6] * r};
-        return {out, eta, zp, true};
-      }
-    }
+    if (FlowSample<double> out; series_sample(p, t, out)) return out;
   }
   const auto theta = [&](const wave_detail::Term& term) {
     return T(p[0] * term.kx + p[1] * term.ky + (term.phase - term.omega * t));
@@ -299,11 +296,23 @@ FlowSample<T> WaveField::sample_with(const Vec3<T>& p, double t, wave_detail::Ph
     dw -= sc * term.a_omega2;      // dw/dt = -a w^2 sinh/sinh cos(theta), m/s^2
     pd += cc * term.rho_g_a_tanh;  // p_d = rho g a cosh/cosh cos(theta), Pa
   }
-  // Ramped: U = r U_airy, dU/dt = r dU_airy/dt + r' U_airy, p_d = r p_airy.
-  const double dr = ramp_rate(t);
-  FlowAt<T> f{Vec3<T>(u * r, v * r, w * r),
-              Vec3<T>(du * r + u * dr, dv * r + v * dr, dw * r + w * dr), pd * r};
-  return {f, eta, zp, true};
+  return {ramped<T>({u, v, w, du, dv, dw, pd}, r, ramp_rate(t)), eta, zp, true};
+}
+
+inline bool WaveField::series_sample(const Vector3& p, double t, FlowSample<double>& out) const {
+  wave_detail::SurfaceSums sums;
+  if (series_.empty() || !series_.surface(p[0], p[1], t, false, sums)) return false;
+  const double r = ramp(t);
+  const double eta = sums.eta * r;
+  if (p[2] > eta) {
+    out = {FlowAt<double>::zero(), eta, 0.0, false};
+    return true;
+  }
+  const double zp = profile_z(p[2], eta);
+  wave_detail::FlowPartials f;
+  if (!series_.flow(p[0], p[1], zp, t, false, f)) return false;
+  out = {ramped(f.value, r, ramp_rate(t)), eta, zp, true};  // f.value: u, v, w, du, dv, dw, p_d
+  return true;
 }
 
 inline WaveField::FlowPartials WaveField::flow_partials(double zp, const wave_detail::PhaseValue* phases) const {
