@@ -78,7 +78,7 @@ class NewmarkIntegrator final : public TimeIntegrator {
 
   void take_step(double t_start, double h, int depth);
   NewtonReport try_step(double t_start, double h);
-  void accept_step();
+  void accept_step(double h);
 
   SecondOrderProblem& problem_;
   NewmarkSettings settings_;
@@ -89,6 +89,8 @@ class NewmarkIntegrator final : public TimeIntegrator {
   long step_count_ = 0;  // full steps of h since t0: time() = t0 + step_count h
   Eigen::VectorXd q_, v_, a_;     // state at time()
   Eigen::VectorXd q1_, v1_, a1_;  // end of the step being solved
+  Eigen::VectorXd previous_a_;    // acceleration at the start of the last accepted step, for the predictor
+  double previous_h_ = 0.0;       // that step's length; 0 after initialise (no step yet)
   std::unique_ptr<NewtonSolver> newton_;
   std::unique_ptr<StepSystem> step_system_;
   double jacobian_h_ = 0.0;  // step whose coefficients the kept Jacobian has (0: none)
