@@ -6,7 +6,10 @@ namespace floatdyn {
 
 MemberLoads::MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member> members)
     : sea_(std::move(sea)), members_(std::move(members)) {
-  for (const WaveComponent& c : sea_->waves.components()) slope_bound_ += c.wave_number * c.amplitude;
+  for (const WaveComponent& c : sea_->waves.components()) {
+    slope_bound_ += c.wave_number * c.amplitude;
+    elevation_bound_ += c.amplitude;
+  }
   for (size_t i = 0; i < members_.size(); ++i) {
     if (const std::string problem = validate(members_[i]); !problem.empty())
       throw std::invalid_argument("member " + members_[i].name + ": " + problem);

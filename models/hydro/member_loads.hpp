@@ -176,15 +176,20 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
 
   // Wet, dry or cut: each end's height is taken above the surface at that end's own (x, y), so neighbouring
   // strips agree about their shared end, and the cut is the root of h(a + s (b - a)) = 0, so the wetted
-  // volume is continuous as the surface passes from one strip to the next. A strip far from the surface is
-  // classified from the elevation at its middle: |eta(end) - eta(middle)| <= max|grad eta| times the
-  // horizontal half-length.
+  // volume is continuous as the surface passes from one strip to the next. A strip below every trough
+  // (z < -sum_j a_j) is wet without asking the surface; one nearer is classified from the elevation at its
+  // middle when it is far enough: |eta(end) - eta(middle)| <= max|grad eta| times the horizontal half-length.
   template <class T>
   Wetting<T> wetting(const Vec3<T>& a, const Vec3<T>& b, double t) const {
     Wetting<T> w;
+    const double za = value_of(a.z()), zb = value_of(b.z());
+    if (std::max(za, zb) < -elevation_bound_ - 1e-12) {
+      w.wet = true;
+      w.a_is_low = za <= zb;
+      return w;
+    }
     const double margin = slope_bound_ * 0.5 * std::hypot(value_of(b.x() - a.x()), value_of(b.y() - a.y())) + 1e-12;
     const double eta_mid = value_of(sea_->elevation(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()), t));
-    const double za = value_of(a.z()), zb = value_of(b.z());
     if (std::max(za, zb) - eta_mid < -margin) {
       w.wet = true;
       w.a_is_low = za <= zb;
@@ -253,7 +258,8 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
   }
 
   std::shared_ptr<const SeaState> sea_;
-  double slope_bound_ = 0.0;  // max |grad eta| <= sum_j k_j a_j
+  double slope_bound_ = 0.0;      // max |grad eta| <= sum_j k_j a_j
+  double elevation_bound_ = 0.0;  // m, max |eta| <= sum_j a_j (the ramp is at most 1)
   std::vector<Member> members_;
   std::vector<Strip> strips_;
   std::vector<Face> faces_;

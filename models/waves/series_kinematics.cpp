@@ -18,21 +18,24 @@ std::uint64_t key_of(std::size_t group, long row, long column) {
          static_cast<std::uint64_t>(static_cast<std::uint32_t>(column));
 }
 
-// mu_n[f] = sum_j w_f[j] e_j, e_j <- e_j k_j r / (n + 1), for n = 0..order: the moments of form_moments (e_j
-// enters as C_j base_j). Built for AVX2 with FMA as well as for the baseline, chosen when the program loads.
+// mu_n[f] = sum_{j >= start[n]} w_f[j] e_j, e_j <- e_j k_j r / (n + 1), for n = 0..order: the moments of
+// form_moments (e_j enters as C_j base_j; the components before start[n] have their term n inside the
+// truncation bound, and start[n] does not decrease with n). Built for AVX2 with FMA as well as for the
+// baseline, chosen when the program loads.
 __attribute__((target_clones("arch=haswell", "default"))) void accumulate_moments(
     const double* k, const double* w0, const double* w1, const double* w2, const double* w3, int count, int order,
-    double radius, bool surface, double* er, double* ei, double* mr, double* mi) {
+    const int* start, double radius, bool surface, double* er, double* ei, double* mr, double* mi) {
   // surface: the surface family (w3) only; else the flow families w0, w1, w2.
   constexpr int stride = 4;
   for (int n = 0; n <= order; ++n) {
     double r0 = 0.0, r1 = 0.0, r2 = 0.0, r3 = 0.0, i0 = 0.0, i1 = 0.0, i2 = 0.0, i3 = 0.0;
+    const int first = start[n];
     if (surface) {
 #pragma omp simd reduction(+ : r3, i3)
-      for (int j = 0; j < count; ++j) r3 += w3[j] * er[j], i3 += w3[j] * ei[j];
+      for (int j = first; j < count; ++j) r3 += w3[j] * er[j], i3 += w3[j] * ei[j];
     } else {
 #pragma omp simd reduction(+ : r0, r1, r2, i0, i1, i2)
-      for (int j = 0; j < count; ++j) {
+      for (int j = first; j < count; ++j) {
         r0 += w0[j] * er[j], i0 += w0[j] * ei[j];
         r1 += w1[j] * er[j], i1 += w1[j] * ei[j];
         r2 += w2[j] * er[j], i2 += w2[j] * ei[j];
@@ -44,7 +47,7 @@ __attribute__((target_clones("arch=haswell", "default"))) void accumulate_moment
     im[0] = i0, im[1] = i1, im[2] = i2, im[3] = i3;
     const double step = radius / (n + 1);  // times k_j r / (n + 1)
 #pragma omp simd
-    for (int j = 0; j < count; ++j) {
+    for (int j = first; j < count; ++j) {
       er[j] *= k[j] * step;
       ei[j] *= k[j] * step;
     }
@@ -153,6 +156,7 @@ SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc
   // or as the tail of its series.
   const double share = tolerance / (2.0 * static_cast<double>(count));
   std::vector<double> magnitude(count);  // e^{k Re c}; for B, e^{-2kh} e^{-k zc} = e^{-k (2h + zc)}
+  std::vector<int> own_order(count, -1);  // each component's N_j (-1: negligible here)
   int order = -1;
   for (std::size_t j = 0; j < count; ++j) {
     magnitude[j] = mirror ? g.mirror[j] * std::exp(-g.k[j] * zc) : std::exp(g.k[j] * zc);
@@ -169,9 +173,15 @@ SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc
       term *= kr / (n + 1);
       ++n;
     }
+    own_order[j] = n;
     order = std::max(order, n);
   }
   s.order = order;
+  // start[n] = min { j : N_j >= n }: the moment of order n sums from there (a component with N_j < n has
+  // its term n in the tail its own bound allows for).
+  s.start.assign(std::max(order, 0) + 1, s.count);
+  for (int j = s.count - 1; j >= 0; --j)
+    for (int n = 0; n <= own_order[j]; ++n) s.start[n] = j;
   s.base_re.resize(s.count);
   s.base_im.resize(s.count);
   for (int j = 0; j < s.count; ++j) {
@@ -207,7 +217,7 @@ void SeriesKinematics::form_moments(const Group& g, bool surface, double t, int 
     ei[j] = cr[j] * bi[j] + ci[j] * br[j];
   }
   accumulate_moments(g.k.data(), g.w[0].data(), g.w[1].data(), g.w[2].data(), g.w[3].data(), count, s.order,
-                     g.radius, surface, er, ei, mr.data(), mi.data());
+                     s.start.data(), g.radius, surface, er, ei, mr.data(), mi.data());
   ++moment_sets_;
 }
 

@@ -103,6 +103,7 @@ class SeriesKinematics {
   struct Series {  // one node's A (or B) functions
     int order = -1;                        // N (-1: no component)
     int count = 0;                         // components 0..count-1 of the group (the rest are negligible here)
+    std::vector<int> start;                // start[n]: the least j whose own series reaches order n
     std::vector<double> base_re, base_im;  // e^{k_j c} (B: e^{-2 k_j h} e^{k_j c~}), time-independent
     std::array<std::vector<double>, 2> mu_re, mu_im;  // moments [n * families + f], per time slot
   };

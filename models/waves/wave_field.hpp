@@ -171,6 +171,9 @@ class WaveField {
   // flow() with eta and the profile height (what a current profile needs).
   template <class T>
   FlowSample<T> sample(const Vec3<T>& p, double t) const {
+    if constexpr (std::is_same_v<T, double>) {  // the series needs no phase buffer
+      if (FlowSample<double> out; series_sample(p, t, out)) return out;
+    }
     constexpr std::size_t stack_terms = 32;
     if (terms_.size() <= stack_terms) {
       std::array<wave_detail::PhaseValue, stack_terms> phases;  // written before read
