@@ -18,6 +18,7 @@
 #include "models/mooring/catenary.hpp"
 #include "models/waves/dispersion.hpp"
 #include "src/cli/arguments.hpp"
+#include "src/cli/command_support.hpp"
 #include "src/cli/json.hpp"
 #include "src/cli/output_path.hpp"
 #include "src/analysis/spectral_summary.hpp"
@@ -41,10 +42,6 @@ namespace floatdyn::cli {
 
 namespace {
 
-constexpr int exit_ok = 0;
-constexpr int exit_failure = 1;
-constexpr int exit_bad_input = 2;
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 const char* const dof_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 const char* usage_text =
@@ -62,6 +59,8 @@ const char* usage_text =
     "  decay MODEL (--dof surge|sway|heave|roll|pitch|yaw | --all) [--amplitude A | A1,...,A6] [--duration S]\n"
     "        [--json]\n"
     "      free decay from the equilibrium offset by A (m or deg, default 1): natural period, damping ratio\n"
+    "      (first 3 cycles after the release, the release cycle on its own, linear + quadratic fit, each cycle\n"
+    "      in --json), and the same band-passed about the released mode so that coupled modes do not bias it\n"
     "  rao MODEL --periods 1.6:0.1:3.0 --height H [-o FILE.h5] [--heading DEG] [--transient N] [--fit N] [--json]\n"
     "      regular-wave runs (in parallel): amplitude per unit wave amplitude and phase of motions and tensions\n"
     "      (at most 10000 periods; --transient and --fit are whole numbers of periods, 1 to 1000)\n"
@@ -92,38 +91,6 @@ std::string joined_command_line(int argc, char** argv) {
   std::string out;
   for (int i = 0; i < argc; ++i) out += (i ? " " : "") + std::string(argv[i]);
   return out;
-}
-
-// The model overrides of the command line: every --set, and the shortcuts for the paper's comparisons
-// (--integrator, --mooring, --dynpre), which become --set values after them.
-std::vector<std::string> model_overrides(Arguments& args) {
-  std::vector<std::string> sets = args.repeated("--set");
-  const auto choice = [&](const std::string& option, const std::vector<std::string>& allowed) {
-    const bool given = args.has(option);
-    const std::string value = args.option(option, "");
-    if (!given) return value;
-    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
-      std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError("command line", option, "expected one of " + list + ", got \"" + value + "\"");
-    }
-    return value;
-  };
-  if (const std::string v = choice("--integrator", {"newmark", "hht", "ida", "cvode"}); !v.empty())
-    sets.push_back("simulation.integrator=" + v);
-  if (const std::string v = choice("--mooring", {"quasi-static", "dynamic"}); !v.empty())
-    sets.push_back("mooring.model=" + v);
-  if (const std::string v = choice("--dynpre", {"on", "off"}); !v.empty())
-    sets.push_back(std::string("hydro.axial_froude_krylov=") + (v == "on" ? "true" : "false"));
-  return sets;
-}
-
-// Reads the model with the --set overrides; returns the description and the effective text.
-std::pair<ModelDescription, std::string> load_model(const std::string& path, const std::vector<std::string>& sets) {
-  YamlReader reader = YamlReader::from_file(path);
-  for (const std::string& s : sets) reader.set(s);
-  ModelDescription model = read_model(reader);
-  return {std::move(model), reader.effective_text()};
 }
 
 // Linear (Airy) waves past Miche's breaking limit are outside the model: one warning on stderr, and the run
@@ -434,78 +401,6 @@ int command_check(Arguments& args) {
       out << "  " << l.elements << " elements of " << l.element_length << " m; axial damping BA " << l.axial_damping
           << " N s = " << l.axial_damping_ratio << " of critical for the element's axial mode ("
           << l.axial_mode_frequency << " Hz)\n";
-  }
-  std::cout << out.str();
-  return exit_ok;
-}
-
-int dof_index(const std::string& name) {
-  for (int i = 0; i < body_dofs; ++i)
-    if (name == CoupledSystem::coordinate_label(i)) return i;
-  throw InputError("command line", "--dof", "expected surge, sway, heave, roll, pitch or yaw, got \"" + name + "\"");
-}
-
-std::vector<double> parse_list(const std::string& text, const std::string& option) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(x > 0.0))
-      throw InputError("command line", option, "expected a comma list of positive numbers, got \"" + text + "\"");
-    out.push_back(x);
-  }
-  return out;
-}
-
-int command_decay(Arguments& args) {
-  const std::vector<std::string> sets = model_overrides(args);
-  const bool all = args.flag("--all");
-  const std::string dof = args.option("--dof", "");
-  // One amplitude for every DOF, or six (surge, sway, heave in m; roll, pitch, yaw in deg).
-  const std::vector<double> amplitudes = parse_list(args.option("--amplitude", "1"), "--amplitude");
-  if (amplitudes.size() != 1 && amplitudes.size() != 6)
-    throw InputError("command line", "--amplitude", "expected one amplitude or six (m, m, m, deg, deg, deg)");
-  const double duration = args.has("--duration") ? args.positive("--duration", "simulated time, s") : 0.0;
-  const bool json = args.flag("--json");
-  const std::string model_path = args.positional("MODEL");
-  args.finish();
-  if (all == !dof.empty()) throw UsageError("give either --dof NAME or --all");
-  auto [model, text] = load_model(model_path, sets);
-  std::vector<DecayRequest> requests;
-  for (int i = 0; i < body_dofs; ++i) {
-    if (!all && i != dof_index(dof)) continue;
-    const double amplitude = amplitudes[amplitudes.size() == 6 ? static_cast<size_t>(i) : 0];
-    requests.push_back({i, i < 3 ? amplitude : amplitude / rad_to_deg, duration});
-  }
-  const std::vector<DecayResult> results = run_decays(model, requests);
-  if (json) {
-    JsonWriter w;
-    w.begin_object();
-    for (const DecayResult& r : results) {
-      w.key(CoupledSystem::coordinate_label(r.request.dof)).begin_object();
-      w.key("period").number(r.analysis.period).key("damping_ratio").number(r.analysis.damping_ratio);
-      w.key("linear_damping_ratio").number(r.analysis.linear_damping_ratio);
-      w.key("quadratic_coefficient").number(r.analysis.quadratic_coefficient);
-      w.key("equilibrium").number(r.equilibrium).key("amplitude").number(r.request.amplitude);
-      w.end_object();
-    }
-    w.end_object();
-    std::cout << w.str() << "\n";
-    return exit_ok;
-  }
-  std::ostringstream out;
-  out << std::fixed << "free decay of " << (model.name.empty() ? model.file : model.name) << " ("
-      << model.simulation.integrator << ", dt " << std::defaultfloat << model.simulation.dt << " s)\n";
-  out << "dof      offset     period [s]   damping ratio (log decrement, first " << (results.empty() ? 0 : results[0].analysis.cycles_used)
-      << " cycles)   linear + quadratic fit: zeta_1, c_2\n";
-  for (const DecayResult& r : results) {
-    const bool angle = r.request.dof >= 3;
-    out << std::left << std::setw(8) << CoupledSystem::coordinate_label(r.request.dof) << std::right << std::fixed
-        << std::setprecision(2) << std::setw(6) << r.request.amplitude * (angle ? rad_to_deg : 1.0) << (angle ? " deg" : " m  ")
-        << std::setw(12) << r.analysis.period << std::setprecision(4) << std::setw(14) << r.analysis.damping_ratio
-        << std::setw(41) << r.analysis.linear_damping_ratio << ", " << std::scientific << std::setprecision(3)
-        << r.analysis.quadratic_coefficient << " per " << (angle ? "rad" : "m") << "\n";
   }
   std::cout << out.str();
   return exit_ok;

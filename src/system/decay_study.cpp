@@ -1,5 +1,7 @@
 #include "src/system/decay_study.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 
 #include "src/system/model_check.hpp"
@@ -41,6 +43,11 @@ std::vector<DecayResult> run_decays(const ModelDescription& model, const std::ve
     out.request = r;
     out.equilibrium = run.start_position[r.dof] - r.amplitude;
     out.analysis = analyse_decay(run.series.time, x, out.equilibrium);
+    try {
+      out.band_passed = analyse_decay_band_passed(run.series.time, x, out.equilibrium);
+    } catch (const std::invalid_argument& e) {  // too few cycles left inside the filter's trusted part
+      out.band_passed_note = e.what();
+    }
   });
   return results;
 }

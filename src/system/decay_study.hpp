@@ -2,6 +2,8 @@
 // coordinate offset, and the natural period and damping come from the decay of that coordinate.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "src/analysis/decay_analysis.hpp"
@@ -19,6 +21,8 @@ struct DecayResult {
   DecayRequest request;
   double equilibrium = 0.0;  // the coordinate's static value (m or rad)
   DecayAnalysis analysis;
+  std::optional<BandPassedDecay> band_passed;  // the same record band-passed about the released mode
+  std::string band_passed_note;                // why there is none
 };
 
 // Runs the requests in parallel on up to `threads` threads (0: all cores). Waves are switched off; the

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "src/analysis/band_pass.hpp"
 #include "src/analysis/decay_analysis.hpp"
 #include "src/analysis/harmonic_fit.hpp"
 
@@ -76,6 +77,99 @@ TEST(DecayAnalysis, LinearPlusQuadraticFitStaysNonNegative) {
   const DecayAnalysis d = analyse_decay(t, x, 0.0);
   EXPECT_EQ(d.linear_damping_ratio, 0.0);
   EXPECT_GT(d.quadratic_coefficient, 0.0);
+}
+
+// Released from rest, the offset x_0 is an extremum of the decay, so the release cycle of a linear oscillator
+// has the same decrement as every other: its ratio is zeta. With quadratic drag it is the largest, and the
+// per-cycle ratios fall with the amplitude along the fit zeta_1 + c_2 A.
+TEST(DecayAnalysis, ReleaseCycleIsReportedOnItsOwn) {
+  const double w = 2 * pi / 10.0, zeta = 0.05;
+  const auto [t, x] = free_decay([&](double q, double v) { return -2 * zeta * w * v - w * w * q; }, 0.8, 120.0, 10);
+  const DecayAnalysis d = analyse_decay(t, x, 0.0);
+  EXPECT_NEAR(d.release_damping_ratio, zeta, 2e-4);
+  EXPECT_NEAR(d.damping_ratio, zeta, 2e-4);
+
+  const double z1 = 0.02, b = 0.05, wq = 2 * pi / 20.0;
+  const auto [tq, xq] = free_decay([&](double q, double v) { return -2 * z1 * wq * v - b * std::abs(v) * v - wq * wq * q; },
+                                   2.0, 400.0, 20);
+  const DecayAnalysis dq = analyse_decay(tq, xq, 0.0);
+  ASSERT_GE(dq.cycle_damping_ratios.size(), 5u);
+  const double release_amplitude = 0.5 * (2.0 + dq.peak_amplitudes[0]);
+  EXPECT_GT(dq.release_damping_ratio, dq.cycle_damping_ratios[0]);
+  EXPECT_NEAR(dq.release_damping_ratio, dq.linear_damping_ratio + dq.quadratic_coefficient * release_amplitude,
+              0.05 * dq.release_damping_ratio);
+  for (size_t i = 1; i < dq.cycle_damping_ratios.size(); ++i) {
+    EXPECT_LT(dq.cycle_amplitudes[i], dq.cycle_amplitudes[i - 1]);
+    EXPECT_LT(dq.cycle_damping_ratios[i], dq.cycle_damping_ratios[i - 1] + 1e-4);
+  }
+}
+
+// A release to the negative side is analysed on that side: the same numbers as the mirrored record.
+TEST(DecayAnalysis, NegativeReleaseMirrorsThePositiveOne) {
+  const double w = 2 * pi / 8.0, z1 = 0.03, b = 0.2;
+  const auto acc = [&](double q, double v) { return -2 * z1 * w * v - b * std::abs(v) * v - w * w * q; };
+  const auto [t, x] = free_decay(acc, 1.0, 100.0, 10);
+  const auto [tn, xn] = free_decay(acc, -1.0, 100.0, 10);
+  const DecayAnalysis p = analyse_decay(t, x, 0.0), n = analyse_decay(tn, xn, 0.0);
+  EXPECT_NEAR(n.release_damping_ratio, p.release_damping_ratio, 1e-12);
+  EXPECT_NEAR(n.damping_ratio, p.damping_ratio, 1e-12);
+  EXPECT_NEAR(n.quadratic_coefficient, p.quadratic_coefficient, 1e-9);
+}
+
+// The filter passes a sinusoid in its flat band unchanged and removes one two octaves away (zero phase, so the
+// passed one is not shifted), away from the last periods where the record is tapered.
+TEST(BandPass, PassesTheBandAndRemovesTheRest) {
+  std::vector<double> t, in_band, out_band;
+  for (int i = 0; i < 4000; ++i) {
+    t.push_back(0.05 * i);
+    in_band.push_back(std::cos(2 * pi * 0.11 * t.back()));
+    out_band.push_back(std::cos(2 * pi * 0.4 * t.back()));
+  }
+  const FilteredRecord a = band_pass_record(t, in_band, BandPass{0.1, 0.35});
+  const FilteredRecord b = band_pass_record(t, out_band, BandPass{0.1, 0.35});
+  double pass = 0.0, stop = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] > a.trusted_until - 40.0) continue;  // four periods before the end of the trusted part
+    pass = std::max(pass, std::abs(a.y[i] - in_band[i]));
+    stop = std::max(stop, std::abs(b.y[i]));
+  }
+  EXPECT_LT(pass, 2e-3);
+  EXPECT_LT(stop, 2e-3);
+  EXPECT_NEAR(a.low, 0.1 * std::exp2(-0.35), 1e-12);
+  std::vector<double> uneven = t;
+  uneven[7] += 0.01;
+  EXPECT_THROW(band_pass_record(uneven, in_band, BandPass{0.1, 0.35}), std::invalid_argument);
+  EXPECT_THROW(band_pass_record(t, in_band, BandPass{9.0, 0.6}), std::invalid_argument);  // beyond Nyquist
+}
+
+// A decay that carries a second mode, as a sway decay of the tank deck carries roll (6.5 s and 3.8 s, 0.77
+// octave apart), and a slow one (20 s): the raw peaks are biased by them; band-passed, the released mode's
+// ratio comes back, cycle by cycle while the released mode is at least 5 % of its release.
+TEST(DecayAnalysis, BandPassRemovesCoupledModes) {
+  const double Tn = 6.5, zeta = 0.04;
+  const auto mode = [](double T, double z, double s) {
+    const double w = 2 * pi / T;
+    return std::exp(-z * w * s) * std::cos(w * std::sqrt(1 - z * z) * s);
+  };
+  std::vector<double> t, x;
+  for (double s = 0.0; s <= 130.0; s += 0.02) {
+    t.push_back(s);
+    x.push_back(mode(Tn, zeta, s) + 0.4 * mode(3.8, 0.03, s) + 0.3 * mode(20.0, 0.01, s));
+  }
+  const DecayAnalysis raw = analyse_decay(t, x, 0.0);
+  const BandPassedDecay filtered = analyse_decay_band_passed(t, x, 0.0);
+  EXPECT_GT(std::abs(raw.damping_ratio - zeta), 0.1 * zeta);  // what the coupled modes do to the raw peaks
+  EXPECT_NEAR(filtered.analysis.damping_ratio, zeta, 0.05 * zeta);
+  EXPECT_NEAR(filtered.analysis.linear_damping_ratio, zeta, 0.05 * zeta);
+  EXPECT_NEAR(filtered.analysis.quadratic_coefficient, 0.0, 0.05 * zeta);
+  EXPECT_NEAR(filtered.analysis.period, Tn, 0.01 * Tn);
+  ASSERT_GE(filtered.analysis.cycle_damping_ratios.size(), 8u);
+  EXPECT_EQ(filtered.analysis.release_damping_ratio, 0.0);  // the raw record's to report
+  for (size_t i = 0; i < filtered.analysis.cycle_damping_ratios.size(); ++i)
+    if (filtered.analysis.cycle_amplitudes[i] >= 0.05) {  // below, the 20 s mode is over 4 times the released one
+      EXPECT_NEAR(filtered.analysis.cycle_damping_ratios[i], zeta, 0.05 * zeta) << "cycle " << i;
+    }
+  EXPECT_NEAR(filtered.low, 1.0 / Tn * std::exp2(-0.35), 0.02 / Tn);
 }
 
 TEST(DecayAnalysis, RejectsRecordsWithoutCycles) {

@@ -161,6 +161,30 @@ TEST_F(Cli, NegativeAxialDampingIsAFractionOfCriticalResolvedPerLine) {
 }
 
 // MODEL §6 linear hydrostatic and mooring stiffness of OC4 [Robertson et al. 2014] from `check --json`.
+// decay --json: the per-cycle ratios (their first three average to damping_ratio), the release cycle on its
+// own (the largest: quadratic drag on the largest amplitude), and the band-passed analysis. OC4 heave is nearly
+// uncoupled, so band-passing about it leaves the 3-cycle ratio and the quadratic coefficient within 2 and 5 %
+// (1.0 and 2.0 % here); single cycles move by up to 3.5 %, as the drag's odd harmonics are filtered out of the
+// peaks (5 % allowed).
+TEST_F(Cli, DecayJsonReportsCyclesReleaseAndBandPassed) {
+  const Result r = run("decay " + cases + "oc4-semi.yaml --dof heave --amplitude 1 --duration 250 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string raw = r.out.substr(0, r.out.find("\"band_passed\""));
+  const std::string filtered = r.out.substr(r.out.find("\"band_passed\""));
+  std::vector<double> cycles, filtered_cycles;
+  for (int i = 0; i < 6; ++i) {
+    cycles.push_back(json_number(raw, "damping_ratio", i + 1));  // occurrence 0 is the 3-cycle mean
+    filtered_cycles.push_back(json_number(filtered, "damping_ratio", i + 1));
+  }
+  EXPECT_NEAR((cycles[0] + cycles[1] + cycles[2]) / 3.0, json_number(raw, "damping_ratio"), 1e-12);
+  EXPECT_GT(json_number(raw, "release_damping_ratio"), cycles[0]);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(filtered_cycles[i] / cycles[i], 1.0, 0.05) << "cycle " << i;
+  EXPECT_NEAR(json_number(filtered, "damping_ratio") / json_number(raw, "damping_ratio"), 1.0, 0.02);
+  EXPECT_NEAR(json_number(filtered, "quadratic_coefficient") / json_number(raw, "quadratic_coefficient"), 1.0, 0.05);
+  EXPECT_NEAR(json_number(filtered, "period") / json_number(raw, "period"), 1.0, 2e-3);
+  EXPECT_NE(filtered.find("\"band\":["), std::string::npos);
+}
+
 TEST_F(Cli, CheckReportsTheOc4Stiffness) {
   const Result r = run("check " + cases + "oc4-semi.yaml --json");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -1,0 +1,35 @@
+// What the subcommands share: exit statuses, the model overrides of the command line, reading a model with
+// them, and the parsers of common options. One file per command (decay_command.cpp, ...) includes it.
+#pragma once
+
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "src/cli/arguments.hpp"
+#include "src/io/model_description.hpp"
+
+namespace floatdyn::cli {
+
+constexpr int exit_ok = 0;
+constexpr int exit_failure = 1;
+constexpr int exit_bad_input = 2;
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+
+// Every --set, and the shortcuts --integrator, --mooring, --dynpre as --set values after them.
+std::vector<std::string> model_overrides(Arguments& args);
+
+// Reads the model with the --set overrides; returns the description and the effective text.
+std::pair<ModelDescription, std::string> load_model(const std::string& path, const std::vector<std::string>& sets);
+
+// "surge" ... "yaw" -> 0 ... 5 (InputError naming --dof otherwise).
+int dof_index(const std::string& name);
+
+// A comma list of positive numbers for `option` (InputError naming it otherwise).
+std::vector<double> parse_list(const std::string& text, const std::string& option);
+
+// floatdyn decay (decay_command.cpp).
+int command_decay(Arguments& args);
+
+}  // namespace floatdyn::cli

@@ -1,0 +1,110 @@
+// floatdyn decay: free decay from the equilibrium offset in one coordinate (paper cases 2.1-2.6), with the
+// natural period and the damping as the log decrement, the linear-plus-quadratic fit, the release cycle on its
+// own, and the same analysis band-passed about the released mode (src/analysis/decay_analysis.hpp).
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "src/cli/command_support.hpp"
+#include "src/cli/json.hpp"
+#include "src/io/input_error.hpp"
+#include "src/system/coupled_system.hpp"
+#include "src/system/decay_study.hpp"
+
+namespace floatdyn::cli {
+
+namespace {
+
+// "cycles": [{"amplitude": A_i, "damping_ratio": zeta_i}, ...] (A_i in m or rad).
+void write_cycles(JsonWriter& w, const DecayAnalysis& a) {
+  w.key("cycles").begin_array();
+  for (size_t i = 0; i < a.cycle_amplitudes.size(); ++i)
+    w.begin_object().key("amplitude").number(a.cycle_amplitudes[i]).key("damping_ratio").number(a.cycle_damping_ratios[i]).end_object();
+  w.end_array();
+}
+
+}  // namespace
+
+int command_decay(Arguments& args) {
+  const std::vector<std::string> sets = model_overrides(args);
+  const bool all = args.flag("--all");
+  const std::string dof = args.option("--dof", "");
+  // One amplitude for every DOF, or six (surge, sway, heave in m; roll, pitch, yaw in deg).
+  const std::vector<double> amplitudes = parse_list(args.option("--amplitude", "1"), "--amplitude");
+  if (amplitudes.size() != 1 && amplitudes.size() != 6)
+    throw InputError("command line", "--amplitude", "expected one amplitude or six (m, m, m, deg, deg, deg)");
+  const double duration = args.has("--duration") ? args.positive("--duration", "simulated time, s") : 0.0;
+  const bool json = args.flag("--json");
+  const std::string model_path = args.positional("MODEL");
+  args.finish();
+  if (all == !dof.empty()) throw UsageError("give either --dof NAME or --all");
+  auto [model, text] = load_model(model_path, sets);
+  std::vector<DecayRequest> requests;
+  for (int i = 0; i < body_dofs; ++i) {
+    if (!all && i != dof_index(dof)) continue;
+    const double amplitude = amplitudes[amplitudes.size() == 6 ? static_cast<size_t>(i) : 0];
+    requests.push_back({i, i < 3 ? amplitude : amplitude / rad_to_deg, duration});
+  }
+  const std::vector<DecayResult> results = run_decays(model, requests);
+  if (json) {
+    JsonWriter w;
+    w.begin_object();
+    for (const DecayResult& r : results) {
+      w.key(CoupledSystem::coordinate_label(r.request.dof)).begin_object();
+      w.key("period").number(r.analysis.period).key("damping_ratio").number(r.analysis.damping_ratio);
+      w.key("linear_damping_ratio").number(r.analysis.linear_damping_ratio);
+      w.key("quadratic_coefficient").number(r.analysis.quadratic_coefficient);
+      w.key("equilibrium").number(r.equilibrium).key("amplitude").number(r.request.amplitude);
+      w.key("release_damping_ratio").number(r.analysis.release_damping_ratio);
+      write_cycles(w, r.analysis);
+      if (r.band_passed) {
+        const DecayAnalysis& b = r.band_passed->analysis;
+        w.key("band_passed").begin_object();
+        w.key("band").array({r.band_passed->low, r.band_passed->high});
+        w.key("period").number(b.period).key("damping_ratio").number(b.damping_ratio);
+        w.key("linear_damping_ratio").number(b.linear_damping_ratio);
+        w.key("quadratic_coefficient").number(b.quadratic_coefficient);
+        write_cycles(w, b);
+        w.end_object();
+      } else {
+        w.key("band_passed_note").string(r.band_passed_note);
+      }
+      w.end_object();
+    }
+    w.end_object();
+    std::cout << w.str() << "\n";
+    return exit_ok;
+  }
+  std::ostringstream out;
+  out << std::fixed << "free decay of " << (model.name.empty() ? model.file : model.name) << " ("
+      << model.simulation.integrator << ", dt " << std::defaultfloat << model.simulation.dt << " s)\n";
+  out << "dof      offset     period [s]   damping ratio (log decrement, first " << (results.empty() ? 0 : results[0].analysis.cycles_used)
+      << " cycles)   linear + quadratic fit: zeta_1, c_2\n";
+  for (const DecayResult& r : results) {
+    const bool angle = r.request.dof >= 3;
+    out << std::left << std::setw(8) << CoupledSystem::coordinate_label(r.request.dof) << std::right << std::fixed
+        << std::setprecision(2) << std::setw(6) << r.request.amplitude * (angle ? rad_to_deg : 1.0) << (angle ? " deg" : " m  ")
+        << std::setw(12) << r.analysis.period << std::setprecision(4) << std::setw(14) << r.analysis.damping_ratio
+        << std::setw(41) << r.analysis.linear_damping_ratio << ", " << std::scientific << std::setprecision(3)
+        << r.analysis.quadratic_coefficient << " per " << (angle ? "rad" : "m") << "\n";
+  }
+  out << "release cycle (offset to first peak) and band-passed about the released mode (first cycles' frequency):\n"
+      << "dof      release ratio   band [Hz]          period [s]   damping ratio   zeta_1, c_2\n";
+  for (const DecayResult& r : results) {
+    out << std::left << std::setw(8) << CoupledSystem::coordinate_label(r.request.dof) << std::right << std::fixed
+        << std::setprecision(4) << std::setw(14) << r.analysis.release_damping_ratio;
+    if (!r.band_passed) {
+      out << "   none: " << r.band_passed_note << "\n";
+      continue;
+    }
+    const DecayAnalysis& b = r.band_passed->analysis;
+    out << "   " << std::setprecision(3) << std::setw(6) << r.band_passed->low << "-" << std::left << std::setw(11)
+        << r.band_passed->high << std::right << std::setw(11) << b.period << std::setprecision(4) << std::setw(16)
+        << b.damping_ratio << "   " << b.linear_damping_ratio << ", " << std::scientific << std::setprecision(3)
+        << b.quadratic_coefficient << "\n";
+  }
+  std::cout << out.str();
+  return exit_ok;
+}
+
+}  // namespace floatdyn::cli
