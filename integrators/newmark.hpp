@@ -15,9 +15,8 @@
 // spectral radius (1 + alpha) / (1 - alpha) as omega h -> infinity.
 // The initial acceleration comes from equilibrium, R(t0, q0, v0, a0) = 0 (else the order drops to 1).
 // Newton is modified Newton by default: the factorised J is kept across iterations and steps while
-// the corrections contract at a rate rho <= jacobian_max_rate, and re-formed when they do not, after a step
-// that needed a third iteration with it, after jacobian_max_age steps, when the step size changes (halving),
-// at initialise() (a restart after an
+// the corrections contract at a rate rho <= jacobian_max_rate, and re-formed when they do not, after
+// jacobian_max_age steps, when the step size changes (halving), at initialise() (a restart after an
 // event changes the problem) and after a failed solve, which is then retried once with a fresh J. The
 // convergence test accounts for the rate (rho / (1 - rho)) |dq|_w <= 1, see newton_solver.hpp, so each
 // step's answer is within the Newton tolerance of full Newton's (reuse_jacobian = false).

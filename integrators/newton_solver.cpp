@@ -132,12 +132,7 @@ NewtonSolver::Verdict NewtonSolver::plain_test(double norm) {
 NewtonSolver::Verdict NewtonSolver::rate_test(int k, double norm, double previous_norm, NewtonReport& report) {
   if (k == 1) return plain_test(norm);
   const double rho = norm / previous_norm;  // previous_norm > 0: a zero correction has converged
-  if (rho < 1.0 && rho / (1.0 - rho) * norm <= 1.0) {
-    // A J kept from an earlier solve that cost a third iteration is re-formed for the next solve: a fresh one
-    // (about two residuals' work on the tank deck) is cheaper than the iterations an aging one keeps costing.
-    if (k >= 3 && !jacobian_from_this_solve_) jacobian_current_ = false;
-    return Verdict::converged;
-  }
+  if (rho < 1.0 && rho / (1.0 - rho) * norm <= 1.0) return Verdict::converged;
   if (rho >= 1.0 && !jacobian_from_this_solve_) {
     report.detail = "the corrections grew (rate " + format_number("%.3g", rho) +
                     ") with an iteration matrix kept from an earlier step";

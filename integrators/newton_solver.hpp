@@ -12,9 +12,7 @@
 // |dx_1|_w <= 1, which is the rate test for any rho <= 1/2 (the rate limit keeps rho there). J is
 // re-formed for the next iteration when rho_k > reuse.max_rate, and at the start of a solve once it has
 // served reuse.max_age solves; corrections that grow (rho_k >= 1) with a J kept from an earlier solve end
-// the solve as not converged (the caller retries with a fresh J). A solve that converged only at k >= 3 with a
-// J kept from an earlier solve re-forms it for the next (on the tank deck with dynamic lines, whose slack
-// chain and seabed contact age a J quickly, 100 s: 40,623 residuals and 1,575 J against 43,793 and 1,136).
+// the solve as not converged (the caller retries with a fresh J).
 #pragma once
 
 #include <string>

@@ -811,51 +811,5 @@ TEST(NewtonSolver, SolvesAStaticNonlinearSystem) {
   EXPECT_NE(describe_failure(failed, slow, "here").find("worst x["), std::string::npos);
 }
 
-// F(x) = x^3 + x - c for a c that grows from solve to solve: a J kept from an earlier root ages, modified
-// Newton contracts at about |1 - J(x) / J(x_J)|, and a solve that needs a third iteration with it re-forms J for
-// the next solve, which then starts fresh.
-class DriftingCubic : public NonlinearSystem {
- public:
-  DriftingCubic() : x_(Eigen::VectorXd::Constant(1, 1.0)) {}
-  double c = 2.0;
-  Status residual(Eigen::VectorXd& r) override {
-    r[0] = x_[0] * x_[0] * x_[0] + x_[0] - c;
-    return Status::ok;
-  }
-  Status jacobian(SparseMatrix& J) override {
-    add_to_pattern(J, 0, 0, 3.0 * x_[0] * x_[0] + 1.0);
-    return Status::ok;
-  }
-  void correct(const Eigen::VectorXd& dx) override { x_ += dx; }
-  const Eigen::VectorXd& unknowns() const override { return x_; }
-
- private:
-  Eigen::VectorXd x_;
-};
-
-TEST(NewtonSolver, AKeptJacobianThatCostsAThirdIterationIsReformed) {
-  NewtonSettings settings;
-  settings.reuse.enabled = true;
-  settings.jacobian_update_interval = 1000000;
-  DriftingCubic system;
-  NewtonSolver solver(SparsePattern::dense(1), settings);
-  SolverStatistics statistics;
-  int third_iterations = 0;
-  bool previous_needed_three = false;
-  for (int solve = 0; solve < 40; ++solve) {
-    system.c += 0.05;
-    const NewtonReport report = solver.solve(system, statistics);
-    ASSERT_TRUE(report.converged());
-    EXPECT_NEAR(std::pow(system.unknowns()[0], 3) + system.unknowns()[0], system.c, 1e-8);
-    if (previous_needed_three) {
-      EXPECT_FALSE(report.jacobian_reused) << "solve " << solve;
-    }
-    previous_needed_three = report.iterations >= 3 && report.jacobian_reused;
-    third_iterations += previous_needed_three;
-  }
-  EXPECT_GT(third_iterations, 3);  // the rule was exercised
-  EXPECT_LT(statistics.jacobian_evaluations, 40);  // and J is still kept across solves
-}
-
 }  // namespace
 }  // namespace floatdyn
