@@ -169,6 +169,7 @@ struct SimulationDescription {
   int line_nodes_every = 0;         // write dynamic lines' node positions every k-th output (0: never)
   bool line_tensions = false;       // write the tension of every element of dynamic lines
   bool force_components = false;    // write the platform's hydrodynamic force by term and the mooring force
+  bool power = false;               // write the power of each damping source on the platform and the lines (W)
 };
 
 // Linear radiation damping per platform coordinate (MODEL §2.6): given directly, or the band average of a

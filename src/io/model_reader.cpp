@@ -609,6 +609,7 @@ SimulationDescription read_simulation(const InputNode& node) {
     if (s.line_nodes_every < 0) output->fail("line_nodes_every", "expected 0 (never) or a positive count of outputs");
     s.line_tensions = output->boolean("line_tensions", false);
     s.force_components = output->boolean("force_components", false);
+    s.power = output->boolean("power", false);
     output->reject_unknown_keys();
   }
   if (const auto init = node.optional_child("initial")) {
@@ -674,6 +675,9 @@ ModelDescription read_model(YamlReader& reader) {
   if (model.simulation.prescribed.type != "none" && model.simulation.force_components)
     throw InputError(model.source_of("simulation.output.force_components"), "simulation.output.force_components",
                      "expected false with a prescribed motion (no platform is modelled, so it has no forces)");
+  if (model.simulation.prescribed.type != "none" && model.simulation.power)
+    throw InputError(model.source_of("simulation.output.power"), "simulation.output.power",
+                     "expected false with a prescribed motion (no platform is modelled; the lines' power needs it)");
   if (model.simulation.prescribed.type == "table" && model.simulation.prescribed.times.back() < model.simulation.duration)
     throw InputError(model.source_of("simulation.prescribed_motion.file"),
                      "simulation.prescribed_motion.file", "expected the motion table to cover simulation.duration");

@@ -81,6 +81,10 @@ RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, con
                            "BA de/dt), axial_damping_ratio BA / (L_e sqrt(EA w)): fraction of critical damping of the "
                            "element's axial mode");
       c.contacts = file_->declare({base + "nodes_in_contact", 1, "-", "nodes touching or held on the seabed"});
+      if (simulation_.power)
+        c.power = file_->declare({base + "power", 4, "W, W, W, W",
+                                  "power on the line by the body at the fairlead, of the Morison loads on the nodes, of "
+                                  "the axial damping (<= 0) and of the seabed (penalty and friction)"});
       if (simulation_.line_tensions)
         c.tensions = file_->declare({base + "element_tension", line.dynamic->elements(), "N",
                                      "tension of each element, anchor to fairlead"});
@@ -98,6 +102,11 @@ RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, con
       forces_.push_back(file_->declare({"platform/force/" + name, 6, "N, N, N, N m, N m, N m",
                                         "generalised force on the platform: world force, then E^T times the moment "
                                         "about the reference point (the moment itself for small angles)"}));
+  if (simulation_.power)
+    platform_power_ = file_->declare({"platform/power", 3, "W, W, W",
+                                      "power Q . q' on the platform of the Morison drag (members and heave-plate "
+                                      "faces), of the radiation damping and of the linear damping (the model's plus "
+                                      "Rayleigh); negative when it takes energy out of the motion"});
   file_->start();
 }
 
@@ -107,8 +116,13 @@ const std::vector<std::string>& RunRecorder::force_names() {
 }
 
 void RunRecorder::record(double t, const Vector6& q, const Vector6& v, const Vector6& a, double elevation,
-                         const std::vector<LineOutput>& lines, const std::vector<Vector6>& forces) {
+                         const std::vector<LineOutput>& lines, const std::vector<Vector6>& forces,
+                         const PlatformPower& platform_power, const std::vector<LinePower>& line_power) {
   if (!file_) return;
+  if (platform_power_ >= 0) {
+    const double row[3] = {platform_power.drag, platform_power.radiation, platform_power.linear_damping};
+    file_->append(platform_power_, row);
+  }
   for (size_t i = 0; i < forces_.size() && i < forces.size(); ++i) file_->append(forces_[i], forces[i].data());
   file_->append(time_, &t);
   file_->append(position_, q.data());
@@ -116,8 +130,16 @@ void RunRecorder::record(double t, const Vector6& q, const Vector6& v, const Vec
   file_->append(acceleration_, a.data());
   file_->append(elevation_, &elevation);
   const bool nodes_now = simulation_.line_nodes_every > 0 && rows_ % simulation_.line_nodes_every == 0;
+  size_t dynamic_index = 0;
   for (size_t i = 0; i < lines.size(); ++i) {
     const LineColumns& c = columns_[i];
+    if (lines_[i].dynamic && c.power >= 0) {
+      const LinePower zero;
+      const LinePower& p = dynamic_index < line_power.size() ? line_power[dynamic_index] : zero;
+      const double row[4] = {p.fairlead, p.hydrodynamic, p.axial_damping, p.seabed};
+      file_->append(c.power, row);
+    }
+    if (lines_[i].dynamic) ++dynamic_index;
     const double contacts = lines[i].nodes_in_contact;
     file_->append(c.fairlead, &lines[i].fairlead_tension);
     file_->append(c.anchor, &lines[i].anchor_tension);

@@ -1,7 +1,8 @@
 // The HDF5 layout of a run and one row of it: time, platform motion, wave elevation at the origin, and per
 // mooring line its tensions and end force vectors, length on the seabed and (dynamic lines) contact count, element tensions and node
 // positions on request; on a dynamic line's group the attributes elements, element_length (m), axial_damping (N s,
-// resolved) and axial_damping_ratio (-). Root attributes: the effective model text, command line, version,
+// resolved) and axial_damping_ratio (-). With output.power, platform/power (drag, radiation damping, linear
+// damping) and mooring/<line>/power (fairlead, hydrodynamic, axial damping, seabed) in W (power_outputs.hpp). Root attributes: the effective model text, command line, version,
 // creation time.
 #pragma once
 
@@ -13,6 +14,7 @@
 #include "src/io/model_description.hpp"
 #include "src/io/result_file.hpp"
 #include "src/system/line_outputs.hpp"
+#include "src/system/power_outputs.hpp"
 #include "src/system/simulation.hpp"
 
 namespace floatdyn {
@@ -35,9 +37,13 @@ class RunRecorder {
   // The names of the force components recorded (output.force_components), in the order record expects them.
   static const std::vector<std::string>& force_names();
   bool wants_forces() const { return !forces_.empty(); }
+  // Whether the file wants the power of each damping source (output.power).
+  bool wants_power() const { return platform_power_ >= 0; }
 
+  // platform_power and line_power (one per dynamic line, in line order) when wants_power().
   void record(double t, const Vector6& q, const Vector6& v, const Vector6& a, double elevation,
-              const std::vector<LineOutput>& lines, const std::vector<Vector6>& forces = {});
+              const std::vector<LineOutput>& lines, const std::vector<Vector6>& forces = {},
+              const PlatformPower& platform_power = {}, const std::vector<LinePower>& line_power = {});
   // The end-of-run data; status "complete", or "interrupted at t = ..." when summary.interrupted_by.
   void finish(const RunSummary& summary);
   void fail(const std::string& reason);
@@ -45,7 +51,7 @@ class RunRecorder {
  private:
   struct LineColumns {
     int fairlead = -1, anchor = -1, fairlead_force = -1, anchor_force = -1, seabed = -1, contacts = -1, tensions = -1,
-        nodes = -1;
+        nodes = -1, power = -1;
     int nodes_width = 0;
   };
   SimulationDescription simulation_;
@@ -54,6 +60,7 @@ class RunRecorder {
   int time_ = -1, position_ = -1, velocity_ = -1, acceleration_ = -1, elevation_ = -1;
   std::vector<LineColumns> columns_;
   std::vector<int> forces_;
+  int platform_power_ = -1;
   long rows_ = 0;
 };
 

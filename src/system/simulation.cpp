@@ -10,6 +10,7 @@
 #include "src/system/interrupt.hpp"
 #include "src/system/line_outputs.hpp"
 #include "src/system/line_problem.hpp"
+#include "src/system/power_outputs.hpp"
 #include "src/system/prescribed_motion.hpp"
 #include "src/system/run_recorder.hpp"
 #include "src/system/model_builder.hpp"
@@ -53,6 +54,8 @@ struct Frame {
   double elevation = 0.0;
   std::vector<LineOutput> lines;
   std::vector<Vector6> forces;  // RunRecorder::force_names(), when recorded
+  PlatformPower platform_power;         // when recorded
+  std::vector<LinePower> line_power;    // per dynamic line, when recorded
 };
 
 // The output loop shared by coupled and prescribed-motion runs: integrate to each output instant, record the
@@ -64,7 +67,7 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   for (const RecordedLine& l : recorder.lines()) summary.series.line_names.push_back(l.name);
   const auto observe = [&](double t) {
     const Frame f = frame(t);
-    recorder.record(t, f.q, f.v, f.a, f.elevation, f.lines, f.forces);
+    recorder.record(t, f.q, f.v, f.a, f.elevation, f.lines, f.forces, f.platform_power, f.line_power);
     ++summary.output_rows;
     for (size_t i = 0; i < f.lines.size(); ++i) tension[i].add(f.lines[i].fairlead_tension);
     if (t >= summary.analysis_start - 1e-9)
@@ -216,7 +219,8 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
   v0.head<6>() = sim.initial_velocity;
   summary.start_position = q0.head<6>();
 
-  BuiltModel built = build_model(with_rayleigh_damping(model, equilibrium), SeaCondition::as_described);
+  const ModelDescription damped = with_rayleigh_damping(model, equilibrium);
+  BuiltModel built = build_model(damped, SeaCondition::as_described);
   built.system->lines().copy_contacts_from(still.system->lines());
   std::unique_ptr<TimeIntegrator> integrator = make_integrator(sim, *built.system, built.system->angle_coordinates());
   integrator->initialise(0.0, q0, v0);
@@ -236,6 +240,10 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
     f.elevation = built.sea->elevation(0.0, 0.0, t);
     f.lines = line_outputs(built, t, q, v, a, recorder.wants_line_details());
     if (recorder.wants_forces()) f.forces = platform_forces(built, t, q, v, a);
+    if (recorder.wants_power()) {  // after line_outputs, which refreshed the lines' evaluations at t
+      f.platform_power = platform_power(built, damped, t, q, v, a);
+      f.line_power = dynamic_line_powers(built, q, v, a);
+    }
     return f;
   };
   integrate_and_record(sim, options, *integrator, recorder, frame, summary);

@@ -512,13 +512,17 @@ TEST_F(Cli, UsageErrorsExitWith2) {
 
 // Issue 10 item 4: force components in the prescribed-motion mode (no platform, so no platform forces) are an
 // input error, not a failed file with no rows.
-TEST_F(Cli, ForceComponentsWithAPrescribedMotionAreAnInputError) {
+TEST_F(Cli, ForceComponentsOrPowerWithAPrescribedMotionAreAnInputError) {
   const fs::path out = dir_ / "out.h5";
   const Result r = run("run " + cases + "oc4-line-surge.yaml -o " + out.string() +
                        " --set simulation.output.force_components=true");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("simulation.output.force_components"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  const Result power = run("run " + cases + "oc4-line-surge.yaml -o " + out.string() + " --set simulation.output.power=true");
+  EXPECT_EQ(power.status, 2) << power.err;
+  EXPECT_NE(power.err.find("simulation.output.power"), std::string::npos) << power.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
