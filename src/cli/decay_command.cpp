@@ -23,6 +23,19 @@ void write_cycles(JsonWriter& w, const DecayAnalysis& a) {
   w.end_array();
 }
 
+// "work": J of each damping source over the record (negative: energy taken out), RunSummary's WorkBudget.
+void write_work(JsonWriter& w, const WorkBudget& b) {
+  w.key("work").begin_object();
+  w.key("platform_drag").number(b.platform_drag).key("radiation").number(b.radiation);
+  w.key("linear_damping").number(b.linear_damping).key("line_fairlead").number(b.line_fairlead);
+  w.key("line_hydrodynamic").number(b.line_hydrodynamic).key("line_axial_damping").number(b.line_axial_damping);
+  w.key("line_seabed").number(b.line_seabed);
+  w.end_object();
+}
+
+// What the lines themselves take out (J): their Morison loads, axial damping and seabed.
+double line_work(const WorkBudget& b) { return b.line_hydrodynamic + b.line_axial_damping + b.line_seabed; }
+
 }  // namespace
 
 int command_decay(Arguments& args) {
@@ -56,6 +69,7 @@ int command_decay(Arguments& args) {
       w.key("quadratic_coefficient").number(r.analysis.quadratic_coefficient);
       w.key("equilibrium").number(r.equilibrium).key("amplitude").number(r.request.amplitude);
       w.key("release_damping_ratio").number(r.analysis.release_damping_ratio);
+      write_work(w, r.work);
       write_cycles(w, r.analysis);
       if (r.band_passed) {
         const DecayAnalysis& b = r.band_passed->analysis;
@@ -102,6 +116,22 @@ int command_decay(Arguments& args) {
         << r.band_passed->high << std::right << std::setw(11) << b.period << std::setprecision(4) << std::setw(16)
         << b.damping_ratio << "   " << b.linear_damping_ratio << ", " << std::scientific << std::setprecision(3)
         << b.quadratic_coefficient << "\n";
+  }
+  out << "work over the record [J] of each damping source (negative: taken out), and its share of the total:\n"
+      << "dof      platform drag         radiation    linear/Rayleigh   lines (Morison, axial, seabed)\n";
+  for (const DecayResult& r : results) {
+    const WorkBudget& b = r.work;
+    const double lines = line_work(b);
+    const double total = b.platform_drag + b.radiation + b.linear_damping + lines;
+    const auto cell = [&](double x) {
+      std::ostringstream c;
+      c << std::scientific << std::setprecision(3) << x << " (" << std::fixed << std::setprecision(0)
+        << (total != 0.0 ? 100.0 * x / total : 0.0) + 0.0 << " %)";  // + 0: no "-0 %"
+      return c.str();
+    };
+    out << std::left << std::setw(8) << CoupledSystem::coordinate_label(r.request.dof) << std::right << std::setw(18)
+        << cell(b.platform_drag) << std::setw(18) << cell(b.radiation) << std::setw(18) << cell(b.linear_damping)
+        << std::setw(18) << cell(lines) << "\n";
   }
   std::cout << out.str();
   return exit_ok;

@@ -36,6 +36,7 @@ std::vector<DecayResult> run_decays(const ModelDescription& model, const std::ve
     s.duration = s.output_dt * std::ceil((r.duration > 0.0 ? r.duration : 10.0 * period) / s.output_dt);
     RunOptions options;
     options.keep_series = true;
+    options.work_budget = true;
     const RunSummary run = run_simulation(m, options);
     std::vector<double> x;
     for (const Vector6& p : run.series.position) x.push_back(p[r.dof]);
@@ -43,6 +44,7 @@ std::vector<DecayResult> run_decays(const ModelDescription& model, const std::ve
     out.request = r;
     out.equilibrium = run.start_position[r.dof] - r.amplitude;
     out.analysis = analyse_decay(run.series.time, x, out.equilibrium);
+    out.work = run.work;
     try {
       out.band_passed = analyse_decay_band_passed(run.series.time, x, out.equilibrium);
     } catch (const std::invalid_argument& e) {  // too few cycles left inside the filter's trusted part

@@ -8,6 +8,7 @@
 
 #include "src/analysis/decay_analysis.hpp"
 #include "src/io/model_description.hpp"
+#include "src/system/simulation.hpp"
 
 namespace floatdyn {
 
@@ -23,6 +24,7 @@ struct DecayResult {
   DecayAnalysis analysis;
   std::optional<BandPassedDecay> band_passed;  // the same record band-passed about the released mode
   std::string band_passed_note;                // why there is none
+  WorkBudget work;                             // J, of each damping source over the record
 };
 
 // Runs the requests in parallel on up to `threads` threads (0: all cores). Waves are switched off; the

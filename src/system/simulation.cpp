@@ -54,8 +54,9 @@ struct Frame {
   double elevation = 0.0;
   std::vector<LineOutput> lines;
   std::vector<Vector6> forces;  // RunRecorder::force_names(), when recorded
-  PlatformPower platform_power;         // when recorded
-  std::vector<LinePower> line_power;    // per dynamic line, when recorded
+  bool has_power = false;               // the two below were computed (output.power or RunOptions::work_budget)
+  PlatformPower platform_power;
+  std::vector<LinePower> line_power;    // per dynamic line
 };
 
 // The output loop shared by coupled and prescribed-motion runs: integrate to each output instant, record the
@@ -65,8 +66,35 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   std::vector<SignalStatistics> motion(body_dofs);
   std::vector<SignalStatistics> tension(recorder.lines().size());
   for (const RecordedLine& l : recorder.lines()) summary.series.line_names.push_back(l.name);
+  double last_t = 0.0;
+  PlatformPower last_platform;
+  LinePower last_lines;
   const auto observe = [&](double t) {
     const Frame f = frame(t);
+    if (f.has_power) {
+      LinePower lines;
+      for (const LinePower& p : f.line_power) {
+        lines.fairlead += p.fairlead;
+        lines.hydrodynamic += p.hydrodynamic;
+        lines.axial_damping += p.axial_damping;
+        lines.seabed += p.seabed;
+      }
+      if (summary.has_work) {  // the trapezoid over [last_t, t]
+        const double h = 0.5 * (t - last_t);
+        WorkBudget& w = summary.work;
+        w.platform_drag += h * (last_platform.drag + f.platform_power.drag);
+        w.radiation += h * (last_platform.radiation + f.platform_power.radiation);
+        w.linear_damping += h * (last_platform.linear_damping + f.platform_power.linear_damping);
+        w.line_fairlead += h * (last_lines.fairlead + lines.fairlead);
+        w.line_hydrodynamic += h * (last_lines.hydrodynamic + lines.hydrodynamic);
+        w.line_axial_damping += h * (last_lines.axial_damping + lines.axial_damping);
+        w.line_seabed += h * (last_lines.seabed + lines.seabed);
+      }
+      summary.has_work = true;
+      last_t = t;
+      last_platform = f.platform_power;
+      last_lines = lines;
+    }
     recorder.record(t, f.q, f.v, f.a, f.elevation, f.lines, f.forces, f.platform_power, f.line_power);
     ++summary.output_rows;
     for (size_t i = 0; i < f.lines.size(); ++i) tension[i].add(f.lines[i].fairlead_tension);
@@ -240,7 +268,8 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
     f.elevation = built.sea->elevation(0.0, 0.0, t);
     f.lines = line_outputs(built, t, q, v, a, recorder.wants_line_details());
     if (recorder.wants_forces()) f.forces = platform_forces(built, t, q, v, a);
-    if (recorder.wants_power()) {  // after line_outputs, which refreshed the lines' evaluations at t
+    if (recorder.wants_power() || options.work_budget) {  // after line_outputs, which refreshed the lines at t
+      f.has_power = true;
       f.platform_power = platform_power(built, damped, t, q, v, a);
       f.line_power = dynamic_line_powers(built, q, v, a);
     }

@@ -24,6 +24,7 @@ struct RunOptions {
   std::string command_line;                // stored in the file
   std::function<void(const RunProgress&)> on_progress;  // called after each output instant
   bool keep_series = false;                // also return the output time series in memory (analysis)
+  bool work_budget = false;                // integrate the power of each damping source (RunSummary::work)
   // End the run at the next output row after a SIGINT or SIGTERM (src/system/interrupt.hpp; the caller
   // installs the handlers): RunSummary::interrupted_by says so, the file's status is "interrupted at t = ...".
   bool stop_on_interrupt = false;
@@ -45,6 +46,15 @@ struct SignalSummary {
   double max = 0.0;
 };
 
+// The work of each damping source over the run (J): the power channels of simulation.output.power
+// (power_outputs.hpp) integrated by the trapezoid rule over the output instants; negative when it took energy
+// out. The lines' are summed over the dynamic lines. Their Morison and seabed parts hold conservative pieces
+// (added mass, the seabed's elastic penalty), which return what they take over a decay.
+struct WorkBudget {
+  double platform_drag = 0.0, radiation = 0.0, linear_damping = 0.0;
+  double line_fairlead = 0.0, line_hydrodynamic = 0.0, line_axial_damping = 0.0, line_seabed = 0.0;
+};
+
 struct RunSummary {
   std::string integrator;
   double duration = 0.0;
@@ -58,6 +68,8 @@ struct RunSummary {
   RunSeries series;                   // filled when RunOptions::keep_series
   int interrupted_by = 0;             // the signal that ended the run early (stop_on_interrupt), else 0
   double end_time = 0.0;              // s, the last output row's time (duration unless interrupted)
+  bool has_work = false;              // work was integrated (RunOptions::work_budget or output.power)
+  WorkBudget work;
 };
 
 // Throws InputError for a bad model, IntegrationError if the integrator fails (the file then keeps every row

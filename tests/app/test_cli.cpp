@@ -183,6 +183,31 @@ TEST_F(Cli, DecayJsonReportsCyclesReleaseAndBandPassed) {
   EXPECT_NEAR(json_number(filtered, "quadratic_coefficient") / json_number(raw, "quadratic_coefficient"), 1.0, 0.05);
   EXPECT_NEAR(json_number(filtered, "period") / json_number(raw, "period"), 1.0, 2e-3);
   EXPECT_NE(filtered.find("\"band\":["), std::string::npos);
+
+  // The work of the damping (J): drag alone on this deck (quasi-static lines, no radiation or Rayleigh), and by
+  // conservation of energy no more than the potential (1/2) K33 A0^2 at the release and at least its drop to the
+  // last cycle's amplitude (the platform is at rest at a peak, and loses energy after it).
+  const Result c = run("check " + cases + "oc4-semi.yaml --json");
+  ASSERT_EQ(c.status, 0) << c.err;
+  const std::regex diagonal("\"total_stiffness_diagonal\":\\[([^,]+),([^,]+),([^,]+),");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(c.out, m, diagonal)) << c.out;
+  const double k33 = std::stod(m[3]);
+  const double released = 0.5 * k33 * 1.0 * 1.0;  // J, 1 m
+  const std::string cycles_text = raw.substr(raw.find("\"cycles\""));
+  double last_amplitude = 0.0;
+  for (int i = 0;; ++i) {
+    try {
+      last_amplitude = json_number(cycles_text, "amplitude", i);
+    } catch (const std::runtime_error&) {
+      break;
+    }
+  }
+  const double drag = json_number(raw, "platform_drag");
+  EXPECT_LT(-drag, released);
+  EXPECT_GT(-drag, released - 0.5 * k33 * last_amplitude * last_amplitude);
+  EXPECT_EQ(json_number(raw, "radiation"), 0.0);
+  EXPECT_EQ(json_number(raw, "line_axial_damping"), 0.0);
 }
 
 TEST_F(Cli, CheckReportsTheOc4Stiffness) {
