@@ -41,8 +41,7 @@ double ratio_from_decrement(double delta) { return delta / std::sqrt(two_pi * tw
 namespace {
 
 // The analysis of y = (x - x_eq) sign(y_0), with zero crossings and peaks before t_last only.
-DecayAnalysis analyse_offsets(const std::vector<double>& t, const std::vector<double>& y, int cycles, double t_last,
-                              int skip_peaks = 0) {
+DecayAnalysis analyse_offsets(const std::vector<double>& t, const std::vector<double>& y, int cycles, double t_last) {
   DecayAnalysis out;
   std::vector<double> crossings = upward_crossings(t, y);
   while (!crossings.empty() && crossings.back() > t_last) crossings.pop_back();
@@ -54,12 +53,9 @@ DecayAnalysis analyse_offsets(const std::vector<double>& t, const std::vector<do
     out.peak_times.pop_back();
     out.peak_amplitudes.pop_back();
   }
-  const size_t skipped = std::min(out.peak_times.size(), static_cast<size_t>(skip_peaks));
-  out.peak_times.erase(out.peak_times.begin(), out.peak_times.begin() + skipped);
-  out.peak_amplitudes.erase(out.peak_amplitudes.begin(), out.peak_amplitudes.begin() + skipped);
   const size_t n = out.peak_amplitudes.size();
   if (n < 2) throw std::invalid_argument("decay analysis: fewer than two positive peaks in the record");
-  if (skipped == 0 && y[0] > out.peak_amplitudes[0] && out.peak_times[0] - t[0] < 1.5 * out.period)  // the first peak after it
+  if (y[0] > out.peak_amplitudes[0] && out.peak_times[0] - t[0] < 1.5 * out.period)  // the first peak after it
     out.release_damping_ratio = ratio_from_decrement(std::log(y[0] / out.peak_amplitudes[0]));
   for (size_t i = 0; i + 1 < n; ++i) {
     out.cycle_amplitudes.push_back(0.5 * (out.peak_amplitudes[i] + out.peak_amplitudes[i + 1]));
@@ -139,7 +135,8 @@ FilteredRecord flattened_band_pass(const std::vector<double>& t, const std::vect
                                    double half_octaves, const DecayAnalysis& fit) {
   std::vector<double> envelope(y.size()), flat(y.size());
   for (size_t i = 0; i < y.size(); ++i) {
-    envelope[i] = fitted_envelope(fit, y[0], t[i] - t[0]);
+    // Floored where a long record's exponential would underflow (the record is rounding there anyway).
+    envelope[i] = std::max(fitted_envelope(fit, y[0], t[i] - t[0]), 1e-12 * y[0]);
     flat[i] = y[i] / envelope[i];
   }
   FilteredRecord f = band_pass_record(t, flat, BandPass{centre, half_octaves});
@@ -153,6 +150,7 @@ BandPassedDecay analyse_decay_band_passed(const std::vector<double>& t, const st
                                           double equilibrium, int cycles, double half_octaves) {
   const DecayAnalysis raw = analyse_decay(t, x, equilibrium, cycles);
   const std::vector<double> y = release_side_offsets(x, equilibrium);
+  if (!(y[0] > 0.0)) throw std::invalid_argument("decay analysis: expected a release from an offset (x_0 != x_eq)");
   const std::vector<double> crossings = upward_crossings(t, y);
   // The centre: the frequency of the first two cycles, where the released mode dominates, refined once by the
   // mean zero-crossing frequency of the record filtered about it.

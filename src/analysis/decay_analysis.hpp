@@ -50,7 +50,8 @@ struct BandPassedDecay {
 // analyse_decay of the record band-passed over 2^(+-half_octaves) about the frequency of its first two cycles
 // after the release, where the released mode dominates, refined once by the zero crossings of the record
 // filtered about it (uniform times).
-// Throws std::invalid_argument as analyse_decay and band_pass_record do.
+// Throws std::invalid_argument as analyse_decay and band_pass_record do, and for a record that starts at the
+// equilibrium (x_0 = x_eq: no release offset to scale the envelope by).
 BandPassedDecay analyse_decay_band_passed(const std::vector<double>& t, const std::vector<double>& x,
                                           double equilibrium, int cycles = 3, double half_octaves = 0.35);
 

@@ -59,6 +59,42 @@ struct Frame {
   std::vector<LinePower> line_power;    // per dynamic line
 };
 
+// The work of each source, W = integral of P dt by the trapezoid rule over the output instants (J).
+class WorkIntegral {
+ public:
+  void add(double t, const PlatformPower& platform, const std::vector<LinePower>& per_line) {
+    LinePower lines;  // summed over the dynamic lines
+    for (const LinePower& p : per_line) {
+      lines.fairlead += p.fairlead;
+      lines.hydrodynamic += p.hydrodynamic;
+      lines.axial_damping += p.axial_damping;
+      lines.seabed += p.seabed;
+    }
+    if (started_) {
+      const double h = 0.5 * (t - t_);
+      w_.platform_drag += h * (platform_.drag + platform.drag);
+      w_.radiation += h * (platform_.radiation + platform.radiation);
+      w_.linear_damping += h * (platform_.linear_damping + platform.linear_damping);
+      w_.line_fairlead += h * (lines_.fairlead + lines.fairlead);
+      w_.line_hydrodynamic += h * (lines_.hydrodynamic + lines.hydrodynamic);
+      w_.line_axial_damping += h * (lines_.axial_damping + lines.axial_damping);
+      w_.line_seabed += h * (lines_.seabed + lines.seabed);
+    }
+    started_ = true;
+    t_ = t;
+    platform_ = platform;
+    lines_ = lines;
+  }
+  const WorkBudget& budget() const { return w_; }
+
+ private:
+  bool started_ = false;
+  double t_ = 0.0;
+  PlatformPower platform_;
+  LinePower lines_;
+  WorkBudget w_;
+};
+
 // The output loop shared by coupled and prescribed-motion runs: integrate to each output instant, record the
 // frame, keep the statistics and, on request, the series.
 void integrate_and_record(const SimulationDescription& sim, const RunOptions& options, TimeIntegrator& integrator,
@@ -66,34 +102,13 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   std::vector<SignalStatistics> motion(body_dofs);
   std::vector<SignalStatistics> tension(recorder.lines().size());
   for (const RecordedLine& l : recorder.lines()) summary.series.line_names.push_back(l.name);
-  double last_t = 0.0;
-  PlatformPower last_platform;
-  LinePower last_lines;
+  WorkIntegral work;
   const auto observe = [&](double t) {
     const Frame f = frame(t);
     if (f.has_power) {
-      LinePower lines;
-      for (const LinePower& p : f.line_power) {
-        lines.fairlead += p.fairlead;
-        lines.hydrodynamic += p.hydrodynamic;
-        lines.axial_damping += p.axial_damping;
-        lines.seabed += p.seabed;
-      }
-      if (summary.has_work) {  // the trapezoid over [last_t, t]
-        const double h = 0.5 * (t - last_t);
-        WorkBudget& w = summary.work;
-        w.platform_drag += h * (last_platform.drag + f.platform_power.drag);
-        w.radiation += h * (last_platform.radiation + f.platform_power.radiation);
-        w.linear_damping += h * (last_platform.linear_damping + f.platform_power.linear_damping);
-        w.line_fairlead += h * (last_lines.fairlead + lines.fairlead);
-        w.line_hydrodynamic += h * (last_lines.hydrodynamic + lines.hydrodynamic);
-        w.line_axial_damping += h * (last_lines.axial_damping + lines.axial_damping);
-        w.line_seabed += h * (last_lines.seabed + lines.seabed);
-      }
+      work.add(t, f.platform_power, f.line_power);
       summary.has_work = true;
-      last_t = t;
-      last_platform = f.platform_power;
-      last_lines = lines;
+      summary.work = work.budget();
     }
     recorder.record(t, f.q, f.v, f.a, f.elevation, f.lines, f.forces, f.platform_power, f.line_power);
     ++summary.output_rows;

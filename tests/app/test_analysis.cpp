@@ -170,6 +170,9 @@ TEST(DecayAnalysis, BandPassRemovesCoupledModes) {
       EXPECT_NEAR(filtered.analysis.cycle_damping_ratios[i], zeta, 0.05 * zeta) << "cycle " << i;
     }
   EXPECT_NEAR(filtered.low, 1.0 / Tn * std::exp2(-0.35), 0.02 / Tn);
+  std::vector<double> from_rest(x.size());  // the same motion started at the equilibrium: no release to scale by
+  for (size_t i = 0; i < x.size(); ++i) from_rest[i] = std::sin(2 * pi * t[i] / Tn) * std::exp(-0.1 * t[i]);
+  EXPECT_THROW(analyse_decay_band_passed(t, from_rest, 0.0), std::invalid_argument);
 }
 
 TEST(DecayAnalysis, RejectsRecordsWithoutCycles) {
