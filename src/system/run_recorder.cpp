@@ -163,17 +163,27 @@ void RunRecorder::record(double t, const Vector6& q, const Vector6& v, const Vec
 void RunRecorder::finish(const RunSummary& summary) {
   if (!file_) return;
   const SolverStatistics& s = summary.statistics;
-  file_->finish({{"solver/steps", double(s.steps)},
-                 {"solver/residual_evaluations", double(s.residual_evaluations)},
-                 {"solver/jacobian_evaluations", double(s.jacobian_evaluations)},
-                 {"solver/linear_solves", double(s.linear_solves)},
-                 {"solver/factorizations", double(s.factorizations)},
-                 {"solver/newton_iterations", double(s.newton_iterations)},
-                 {"solver/newton_failures", double(s.newton_failures)},
-                 {"solver/error_test_failures", double(s.error_test_failures)},
-                 {"solver/integrator_wall_time", s.wall_time},
-                 {"solver/run_wall_time", summary.wall_time}},
-                {{"solver/integrator", summary.integrator}}, end_status(summary));
+  std::map<std::string, double> numbers = {{"solver/steps", double(s.steps)},
+                                           {"solver/residual_evaluations", double(s.residual_evaluations)},
+                                           {"solver/jacobian_evaluations", double(s.jacobian_evaluations)},
+                                           {"solver/linear_solves", double(s.linear_solves)},
+                                           {"solver/factorizations", double(s.factorizations)},
+                                           {"solver/newton_iterations", double(s.newton_iterations)},
+                                           {"solver/newton_failures", double(s.newton_failures)},
+                                           {"solver/error_test_failures", double(s.error_test_failures)},
+                                           {"solver/integrator_wall_time", s.wall_time},
+                                           {"solver/run_wall_time", summary.wall_time}};
+  if (platform_power_ >= 0 && summary.has_work) {  // the power channels integrated over the run (trapezoid), J
+    const WorkBudget& w = summary.work;
+    numbers["work/platform_drag[J]"] = w.platform_drag;
+    numbers["work/radiation[J]"] = w.radiation;
+    numbers["work/linear_damping[J]"] = w.linear_damping;
+    numbers["work/line_fairlead[J]"] = w.line_fairlead;
+    numbers["work/line_hydrodynamic[J]"] = w.line_hydrodynamic;
+    numbers["work/line_axial_damping[J]"] = w.line_axial_damping;
+    numbers["work/line_seabed[J]"] = w.line_seabed;
+  }
+  file_->finish(numbers, {{"solver/integrator", summary.integrator}}, end_status(summary));
 }
 
 void RunRecorder::fail(const std::string& reason) {

@@ -2,7 +2,8 @@
 // mooring line its tensions and end force vectors, length on the seabed and (dynamic lines) contact count, element tensions and node
 // positions on request; on a dynamic line's group the attributes elements, element_length (m), axial_damping (N s,
 // resolved) and axial_damping_ratio (-). With output.power, platform/power (drag, radiation damping, linear
-// damping) and mooring/<line>/power (fairlead, hydrodynamic, axial damping, seabed) in W (power_outputs.hpp). Root attributes: the effective model text, command line, version,
+// damping) and mooring/<line>/power (fairlead, hydrodynamic, axial damping, seabed) in W (power_outputs.hpp), and
+// at the end work/<source> (J), those integrated over the run (RunSummary::work, lines summed). Root attributes: the effective model text, command line, version,
 // creation time.
 #pragma once
 

@@ -76,6 +76,13 @@ TEST(PowerOutputs, HeaveDecayWorkEqualsTheLossOfPotentialEnergyPerCycle) {
     EXPECT_NEAR(work / loss, 1.0, 2e-3) << "cycle " << k;
     for (int s = 0; s < 3; ++s) EXPECT_LT(by_source[s], 0.0) << "cycle " << k << " source " << s;
   }
+  // The file's work/ scalars are the channels integrated over the whole run (the same trapezoid).
+  const char* names[3] = {"work/platform_drag", "work/radiation", "work/linear_damping"};
+  for (int s = 0; s < 3; ++s) {
+    double integral = 0.0;
+    for (size_t i = 0; i + 1 < n; ++i) integral += 0.5 * (p[3 * i + s] + p[3 * (i + 1) + s]) * (t[i + 1] - t[i]);
+    EXPECT_NEAR(read_dataset(path, names[s], &dims)[0], integral, 1e-9 * std::abs(integral)) << names[s];
+  }
   std::filesystem::remove(path);
 }
 
