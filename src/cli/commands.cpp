@@ -247,8 +247,8 @@ int command_statics(Arguments& args) {
   built.system->residual(0.0, state, zero, zero, residual);
   // A prescribed platform is held where the motion puts it: only the lines' rows are in equilibrium.
   const bool prescribed = model.simulation.prescribed.type != "none";
-  const double residual_norm =
-      (prescribed ? residual.tail(residual.size() - body_dofs) : residual).cwiseAbs().maxCoeff();
+  const Eigen::VectorXd balanced = prescribed ? Eigen::VectorXd(residual.tail(residual.size() - body_dofs)) : residual;
+  const double residual_norm = balanced.size() > 0 ? balanced.cwiseAbs().maxCoeff() : 0.0;  // none: catenaries alone
   if (json) {
     JsonWriter w;
     w.begin_object();

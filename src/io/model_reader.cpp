@@ -661,9 +661,6 @@ ModelDescription read_model(YamlReader& reader) {
   }
   if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring);
   model.simulation = read_simulation(root.child("simulation"));
-  if (model.simulation.prescribed.type != "none" && model.mooring.model != "dynamic")
-    throw InputError(model.source_of("simulation.prescribed_motion"), "simulation.prescribed_motion",
-                     "expected mooring.model: dynamic (a prescribed motion drives dynamic lines)");
   if (model.simulation.prescribed.type != "none" && model.mooring.lines.empty())
     throw InputError(model.source_of("mooring.lines"), "mooring.lines",
                      "expected at least one line (a prescribed motion drives the lines)");

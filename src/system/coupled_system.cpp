@@ -224,6 +224,7 @@ Eigen::VectorXd CoupledSystem::solve_lines_equilibrium(const Vector6& q_body) {
 
 Eigen::VectorXd CoupledSystem::equilibrium_from(const Vector6& q_body, int held_leading) {
   Eigen::VectorXd q = initial_state(q_body);
+  if (held_leading >= size_) return q;  // everything held (the body, and no dynamic lines): nothing to solve
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(size_);
   StaticSettings settings;
   settings.held_leading = held_leading;

@@ -97,8 +97,9 @@ class WorkIntegral {
 
 // The output loop shared by coupled and prescribed-motion runs: integrate to each output instant, record the
 // frame, keep the statistics and, on request, the series.
-void integrate_and_record(const SimulationDescription& sim, const RunOptions& options, TimeIntegrator& integrator,
-                          RunRecorder& recorder, const std::function<Frame(double)>& frame, RunSummary& summary) {
+void integrate_and_record(const SimulationDescription& sim, const RunOptions& options,
+                          const std::function<void(double)>& advance_to, RunRecorder& recorder,
+                          const std::function<Frame(double)>& frame, RunSummary& summary) {
   std::vector<SignalStatistics> motion(body_dofs);
   std::vector<SignalStatistics> tension(recorder.lines().size());
   for (const RecordedLine& l : recorder.lines()) summary.series.line_names.push_back(l.name);
@@ -133,7 +134,7 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   try {
     for (long k = 1; k <= outputs && !interrupted(); ++k) {
       const double t = static_cast<double>(k) * sim.output_dt;
-      integrator.advance_to(t);
+      advance_to(t);
       observe(t);
       summary.end_time = t;
       if (options.on_progress) options.on_progress({t, sim.duration, seconds_since(integration_start)});
@@ -145,7 +146,6 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   for (int i = 0; i < body_dofs; ++i)
     summary.motions[CoupledSystem::coordinate_label(i)] = motion[static_cast<size_t>(i)].summary();
   for (size_t i = 0; i < tension.size(); ++i) summary.fairlead_tension[recorder.lines()[i].name] = tension[i].summary();
-  summary.statistics = integrator.statistics();
 }
 
 // The platform's hydrodynamic force by term and the mooring force, in RunRecorder::force_names() order; the
@@ -188,7 +188,42 @@ std::vector<DrivenLine> driven_lines(const ModelDescription& model) {
 }
 
 // Dynamic lines whose fairleads follow the platform's prescribed translation (the prescribed-motion mode).
+// The platform part of a prescribed-motion frame: its translation and the wave elevation at the origin.
+Frame prescribed_frame(const PrescribedMotion& platform, const SeaState& sea, double t) {
+  Frame f;
+  const PointMotion<double> p = platform.at(t);
+  f.q << p.position, Vector3::Zero();
+  f.v << p.velocity, Vector3::Zero();
+  f.a << p.acceleration, Vector3::Zero();
+  f.elevation = sea.elevation(0.0, 0.0, t);
+  return f;
+}
+
+// Quasi-static lines under a prescribed platform translation: each output instant is the lines' catenary
+// equilibrium with the fairleads where the motion puts them (no state, nothing to integrate).
+RunSummary run_prescribed_quasi_static(const ModelDescription& model, const RunOptions& options) {
+  const Clock::time_point start = Clock::now();
+  const SimulationDescription& sim = model.simulation;
+  RunSummary summary = start_summary(sim);
+  BuiltModel built = build_model(model, SeaCondition::as_described);
+  std::vector<RecordedLine> recorded;
+  for (const MooredLine& l : built.mooring->lines()) recorded.push_back({l.line.name(), nullptr});
+  RunRecorder recorder(options.output_path, options, model, recorded);
+  const PrescribedMotion platform = platform_motion(sim.prescribed, Vector3::Zero());
+  const auto frame = [&](double t) {
+    Frame f = prescribed_frame(platform, *built.sea, t);
+    const Eigen::VectorXd q = f.q, zero = Eigen::VectorXd::Zero(6);
+    f.lines = line_outputs(built, t, q, zero, zero, false);
+    return f;
+  };
+  integrate_and_record(sim, options, [](double) {}, recorder, frame, summary);
+  summary.wall_time = seconds_since(start);
+  recorder.finish(summary);
+  return summary;
+}
+
 RunSummary run_prescribed(const ModelDescription& model, const RunOptions& options) {
+  if (model.mooring.model != "dynamic") return run_prescribed_quasi_static(model, options);
   const Clock::time_point start = Clock::now();
   const SimulationDescription& sim = model.simulation;
   RunSummary summary = start_summary(sim);
@@ -209,19 +244,15 @@ RunSummary run_prescribed(const ModelDescription& model, const RunOptions& optio
   const PrescribedMotion platform = platform_motion(sim.prescribed, Vector3::Zero());
   Eigen::VectorXd scratch(problem.size());
   const auto frame = [&](double t) {
-    Frame f;
-    const PointMotion<double> p = platform.at(t);
-    f.q << p.position, Vector3::Zero();
-    f.v << p.velocity, Vector3::Zero();
-    f.a << p.acceleration, Vector3::Zero();
-    f.elevation = built.sea->elevation(0.0, 0.0, t);
+    Frame f = prescribed_frame(platform, *built.sea, t);
     problem.residual(t, integrator->q(), integrator->v(), integrator->a(), scratch);  // refreshes the evaluations
     std::vector<Vector3> fairleads;
     for (int k = 0; k < problem.lines(); ++k) fairleads.push_back(problem.fairlead(k).at(t).position);
     f.lines = dynamic_line_outputs(problem.assembly(), integrator->q(), fairleads, recorder.wants_line_details());
     return f;
   };
-  integrate_and_record(sim, options, *integrator, recorder, frame, summary);
+  integrate_and_record(sim, options, [&](double t) { integrator->advance_to(t); }, recorder, frame, summary);
+  summary.statistics = integrator->statistics();
   summary.wall_time = seconds_since(start);
   recorder.finish(summary);
   return summary;
@@ -290,7 +321,8 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
     }
     return f;
   };
-  integrate_and_record(sim, options, *integrator, recorder, frame, summary);
+  integrate_and_record(sim, options, [&](double t) { integrator->advance_to(t); }, recorder, frame, summary);
+  summary.statistics = integrator->statistics();
   summary.wall_time = seconds_since(start);
   recorder.finish(summary);
   return summary;

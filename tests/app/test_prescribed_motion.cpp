@@ -1,4 +1,5 @@
-// The prescribed-motion mode (issue 4): the platform translates as given and the dynamic line follows. Driven
+// The prescribed-motion mode (issue 4): the platform translates as given and the dynamic line (or the
+// quasi-static catenary) follows. Driven
 // slowly, the line's fairlead tension is the elastic catenary's at the instantaneous fairlead position (the
 // quasi-static limit); the run writes tensions and node positions.
 #include <gtest/gtest.h>
@@ -46,6 +47,28 @@ TEST(PrescribedMotion, SlowSurgeFollowsTheQuasiStaticCatenary) {
     EXPECT_NEAR(run.series.fairlead_tension[0][i] / expected, 1.0, 2e-3) << "t = " << run.series.time[i];
   }
   EXPECT_NEAR(run.series.position.back()[0], 10.0 * std::sin(2 * std::numbers::pi * 500 / 2000), 1e-9);
+}
+
+// Quasi-static lines under the same prescribed motion: each output is the catenary at the instantaneous fairlead
+// (nothing is integrated), so it matches the slowly driven dynamic line as the catenary does above.
+TEST(PrescribedMotion, QuasiStaticLinesFollowTheMotionAsCatenaries) {
+  const std::vector<std::string> motion = {
+      "simulation.prescribed_motion={type: harmonic, amplitude: [10, 0, 0], period: 2000, ramp_time: 300}",
+      "simulation.duration=500", "simulation.dt=0.5", "simulation.output_dt=50"};
+  RunOptions options;
+  options.keep_series = true;
+  const RunSummary dynamic = run_simulation(model(motion), options);
+  ModelDescription catenaries = model(motion);  // the deck's line types carry dynamic-only keys: set it here
+  catenaries.mooring.model = "quasi-static";
+  const RunSummary quasi_static = run_simulation(catenaries, options);
+  EXPECT_EQ(quasi_static.statistics.steps, 0);
+  ASSERT_EQ(quasi_static.series.time.size(), dynamic.series.time.size());
+  ASSERT_EQ(quasi_static.series.fairlead_tension.size(), 1u);
+  for (size_t i = 0; i < dynamic.series.time.size(); ++i) {
+    EXPECT_NEAR(quasi_static.series.position[i][0], dynamic.series.position[i][0], 1e-12);
+    EXPECT_NEAR(quasi_static.series.fairlead_tension[0][i] / dynamic.series.fairlead_tension[0][i], 1.0, 2e-3)
+        << "t = " << dynamic.series.time[i];
+  }
 }
 
 TEST(PrescribedMotion, RunWritesTensionsAndNodePositions) {
