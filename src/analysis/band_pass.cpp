@@ -44,11 +44,11 @@ FilteredRecord band_pass_record(const std::vector<double>& t, const std::vector<
 
   // The last taper_periods periods tapered to zero: w(t) = (1 + cos(pi (t - t_taper) / L)) / 2 over
   // [t_end - L, t_end], L = taper_periods / f_n.
-  const double period = taper_periods / band.centre;
-  const double taper_start = t.back() - period;
+  const double taper_length = taper_periods / band.centre;
+  const double taper_start = t.back() - taper_length;
   std::vector<double> z(y);
   for (size_t i = 0; i < n; ++i)
-    if (t[i] > taper_start) z[i] *= 0.5 * (1.0 + std::cos(std::numbers::pi * (t[i] - taper_start) / period));
+    if (t[i] > taper_start) z[i] *= 0.5 * (1.0 + std::cos(std::numbers::pi * (t[i] - taper_start) / taper_length));
 
   size_t m = 1;
   while (m < 4 * n) m *= 2;

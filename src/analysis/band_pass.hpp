@@ -7,9 +7,9 @@
 //     G(f) = 1                                       for f_n 2^-w <= f <= f_n 2^w      (the pass band)
 //     G(f) = (1 + cos(pi (|log2(f / f_n)| - w) / w)) / 2   for w < |log2(f / f_n)| < 2 w   (cosine taper)
 //     G(f) = 0                                       elsewhere, and at f = 0,
-// so the result is real, even and has no phase shift. The last period of the record is tapered to zero by a
-// half cosine before the transform so that the end of the record does not ring through the pass band; the
-// filtered samples there are not to be trusted (band_pass_record says where they begin).
+// so the result is real, even and has no phase shift. The last three periods of the record are tapered to zero
+// by a half cosine before the transform so that the end of the record does not ring through the pass band; the
+// filtered samples of the last five periods are not to be trusted (trusted_until says where they begin).
 #pragma once
 
 #include <vector>
@@ -23,7 +23,7 @@ struct BandPass {
 
 struct FilteredRecord {
   std::vector<double> y;      // the filtered record, same length and times as the input
-  double trusted_until = 0.0; // s: the end of the record less one period of f_n (the taper)
+  double trusted_until = 0.0; // s: the end of the record less five periods of f_n (the taper and its ringing)
   double low = 0.0, high = 0.0;  // Hz: the flat pass band f_n 2^-w .. f_n 2^w
 };
 
