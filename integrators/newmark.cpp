@@ -93,6 +93,8 @@ void NewmarkSettings::validate() const {
           jacobian_max_rate);
   require(jacobian_max_age >= 1, "jacobian_max_age", "must be at least 1", jacobian_max_age);
   require(max_step_halvings >= 0, "max_step_halvings", "must not be negative", max_step_halvings);
+  require(predictor_max_order >= 0 && predictor_max_order <= AccelerationPredictor::max_order,
+          "predictor_max_order", "must be in [0, 3]", predictor_max_order);
 }
 
 // The residual of one step as a function of q1, with v1 and a1 tied to q1 by the Newmark relations
@@ -115,19 +117,16 @@ class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
         q_alpha_(q0.size()),
         v_alpha_(q0.size()) {}
 
-  // Predictor: the acceleration extrapolated linearly from the last step (of length h_previous, ending
-  // with a_previous), a1 = a0 + (h / h_previous) (a0 - a_previous), or a1 = a0 at the first step
-  // (h_previous = 0); q1 and v1 follow from the Newmark relations. Its error is O(h^2) in a1, O(h^4) in q1,
-  // against O(h) and O(h^3) for a1 = a0, so the first correction is about omega h times smaller (7 times on
-  // the tank deck at h = 0.005 s) and more steps converge in one iteration (OC4 at h = 0.1 s: 12,474
-  // residuals for 6,000 steps against 14,987). Newton's answer, within its tolerance, does not depend on it.
-  void predict(double t_start, double h, const Eigen::VectorXd& a_previous, double h_previous) {
+  // Predictor: a1 extrapolated from the last steps' accelerations (acceleration_predictor.hpp: the order,
+  // 0 to 3, that predicted the recent steps best); q1 and v1 follow from the Newmark relations. Against
+  // a1 = a0 the first correction is omega h times smaller with linear extrapolation and more steps converge
+  // in one iteration (OC4 at h = 0.1 s: 12,474 residuals for 6,000 steps against 14,987); a higher order
+  // helps where the motion is resolved (the tank deck at h = 5 ms: 1.73 residuals a step against 1.89 with
+  // linear extrapolation). Newton's answer, within its tolerance, does not depend on it.
+  void predict(double t_start, double h, const AccelerationPredictor& predictor) {
     t_start_ = t_start;
     h_ = h;
-    if (h_previous > 0.0)
-      a1_ = a0_ + (h / h_previous) * (a0_ - a_previous);
-    else
-      a1_ = a0_;
+    predictor.predict(a0_, h, a1_);
     v1_ = v0_ + h * ((1.0 - gamma_) * a0_ + gamma_ * a1_);
     q1_ = q0_ + h * v0_ + (h * h) * ((0.5 - beta_) * a0_ + beta_ * a1_);
   }
@@ -197,6 +196,7 @@ class NewmarkIntegrator::InitialAccelerationSystem final : public NonlinearSyste
 NewmarkIntegrator::NewmarkIntegrator(SecondOrderProblem& problem, const NewmarkSettings& settings)
     : problem_(problem), settings_(settings) {
   settings_.validate();
+  predictor_ = AccelerationPredictor(settings_.predictor_max_order);
 }
 
 NewmarkIntegrator::~NewmarkIntegrator() = default;
@@ -219,13 +219,12 @@ void NewmarkIntegrator::initialise(double t0, const Eigen::VectorXd& q0, const E
     q_.resize(n);
     v_.resize(n);
     a_.resize(n);
-    previous_a_.setZero(n);
     step_system_ = std::make_unique<StepSystem>(problem_, settings_, q_, v_, a_, q1_, v1_, a1_);
   }
   q_ = q0;
   v_ = v0;
   a_.setZero();
-  previous_h_ = 0.0;
+  predictor_.reset();
   t0_ = t0;
   t_ = t0;
   step_count_ = 0;
@@ -289,22 +288,21 @@ NewtonReport NewmarkIntegrator::try_step(double t_start, double h) {
     newton_->invalidate_jacobian();
     jacobian_h_ = h;
   }
-  step_system_->predict(t_start, h, previous_a_, previous_h_);
+  step_system_->predict(t_start, h, predictor_);
   NewtonReport report = newton_->solve(*step_system_, statistics_);
   if (!report.converged() && kept_jacobian_may_be_to_blame(report)) {
     // again, with a fresh Jacobian (the failed solve dropped the old one)
-    step_system_->predict(t_start, h, previous_a_, previous_h_);
+    step_system_->predict(t_start, h, predictor_);
     report = newton_->solve(*step_system_, statistics_);
   }
   return report;
 }
 
 void NewmarkIntegrator::accept_step(double h) {
+  predictor_.accept(a_, a1_, q1_, h, settings_.beta);
   q_.swap(q1_);
   v_.swap(v1_);
-  previous_a_.swap(a_);  // a_ = a0 becomes the previous acceleration, a1_ the current one
   a_.swap(a1_);
-  previous_h_ = h;
   ++statistics_.steps;
 }
 

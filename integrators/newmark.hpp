@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 
+#include "integrators/acceleration_predictor.hpp"
 #include "integrators/newton_solver.hpp"
 #include "integrators/problem.hpp"
 #include "integrators/time_integrator.hpp"
@@ -43,6 +44,7 @@ struct NewmarkSettings {
   double jacobian_max_rate = 0.2;    // re-form J when rho = |dq_k| / |dq_k-1| exceeds this; in (0, 1/2]
   int jacobian_max_age = 20;         // steps one J serves at most
   int max_step_halvings = 4;         // a recoverable failure retries the step as halves, at most this deep
+  int predictor_max_order = 3;       // highest extrapolation order of the first guess (acceleration_predictor.hpp)
 
   // HHT-alpha with its second-order, dissipative parameters gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4.
   static NewmarkSettings hht(double alpha, double step);
@@ -89,8 +91,7 @@ class NewmarkIntegrator final : public TimeIntegrator {
   long step_count_ = 0;  // full steps of h since t0: time() = t0 + step_count h
   Eigen::VectorXd q_, v_, a_;     // state at time()
   Eigen::VectorXd q1_, v1_, a1_;  // end of the step being solved
-  Eigen::VectorXd previous_a_;    // acceleration at the start of the last accepted step, for the predictor
-  double previous_h_ = 0.0;       // that step's length; 0 after initialise (no step yet)
+  AccelerationPredictor predictor_;  // the first guess of a1, from the last steps' accelerations
   std::unique_ptr<NewtonSolver> newton_;
   std::unique_ptr<StepSystem> step_system_;
   double jacobian_h_ = 0.0;  // step whose coefficients the kept Jacobian has (0: none)
