@@ -35,3 +35,9 @@ set_tests_properties(notebook_convergence PROPERTIES TIMEOUT 600)
 add_test(NAME notebook_paper_cases
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/paper_cases_notebook.sh $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
 set_tests_properties(notebook_paper_cases PROPERTIES TIMEOUT 900)
+
+# The docs' commands, run as printed, and the numbers the docs quote from them (tests/docs/doc_claims.py;
+# the heavy claims, RAO sweeps and long prescribed-motion runs, with `scripts/bench docs`).
+add_test(NAME doc_claims
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_claims.py $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
+set_tests_properties(doc_claims PROPERTIES TIMEOUT 900)

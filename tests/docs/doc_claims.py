@@ -1,0 +1,234 @@
+#!/usr/bin/python3
+"""The commands the docs print, run as printed, and the numbers the docs quote from them, checked.
+
+Each claim below names a doc file, the command as the doc shows it (it must appear there, whitespace
+aside), the command run (the shown one unless the doc gives options elsewhere, e.g. in a table cell, which
+must then appear in the doc too), and the numbers the doc quotes from its output: each must appear in the
+doc and be printed by the command, to the digits the doc gives (4.958 matches a printed 4.9578; `percent`
+numbers are printed as fractions, 4.29 matches 0.04294). Then every command in the docs (inline code and
+indented blocks that start with `floatdyn` or `build/floatdyn`) must be a claim's shown command or a synopsis
+(placeholders such as MODEL.yaml, [options], ...): a new command in the docs without a claim fails.
+
+Usage: doc_claims.py FLOATDYN_BINARY SOURCE_DIR [--heavy] [--only SUBSTRING]
+Claims marked heavy (RAO sweeps, long decays: minutes each) run only with --heavy (`scripts/bench docs`).
+Commands run in a scratch directory holding `validation` (a link to the tree's), `out/` and `build/floatdyn`,
+with `floatdyn` on the PATH, so that they run exactly as printed.
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from dataclasses import dataclass, field
+
+
+@dataclass
+class Claim:
+    doc: str                 # file, relative to the source tree
+    shown: str               # the command as the doc prints it
+    run: str = ""            # what runs (default: shown)
+    fragments: list = field(default_factory=list)  # further text the doc must hold (options given apart)
+    context: list = field(default_factory=list)    # the doc's text (a table row, a sentence) holding the numbers
+    numbers: list = field(default_factory=list)    # quoted as printed
+    percent: list = field(default_factory=list)    # quoted in %, printed as fractions
+    heavy: bool = False
+
+
+README = "README.md"
+VALIDATION = "docs/validation.md"
+QS_SWAY = "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --dof sway --amplitude 0.1"
+RAD_SWAY = "floatdyn decay validation/cases/case2-2-radiation.yaml --dof sway --amplitude 0.1"
+CASE1 = "floatdyn statics validation/cases/case1-statics.yaml"
+EA = "--set mooring.line_types[0].EA=7.65e5"
+
+CLAIMS = [
+    # README: the default simulation's summary (scripts/run), and the examples.
+    Claim(README, "scripts/run",
+          run="floatdyn run validation/cases/oc4-semi-regular.yaml -o out/oc4-semi-regular.h5",
+          context=["600 s simulated, 2401 output rows", "surge [m] 0.0857 1.1387", "heave [m] 0.0000 0.4157",
+                   "pitch [deg] -0.0019 0.3431", "line1 1045.4 1165.8",
+                   "steps 12000; Newton iterations 12690 (1.06 per step)"],
+          numbers=["600", "2401", "0.0857", "1.1387", "0.4157", "-0.0019", "0.3431", "1045.4", "1165.8", "12000", "12690",
+                   "1.06"]),
+    Claim(README, "build/floatdyn run validation/cases/oc4-semi.yaml --set 'simulation.initial={offset: "
+                  "[0, 0, 1, 0, 0, 0]}' --set simulation.duration=200"),
+    Claim(README, "build/floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5"),
+    Claim(README, "build/floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 "
+                  "--mooring quasi-static", heavy=True),
+    # docs/validation.md, OC4 free decay.
+    Claim(VALIDATION, "floatdyn decay validation/cases/oc4-semi.yaml --all --amplitude 10,10,1,3,3,5 "
+                      "--set simulation.dt=0.1 --set simulation.output_dt=0.5",
+          context=["(period [s], damping ratio: surge 109.41, 0.0362; heave 17.13, 0.0408; roll 25.59, 0.0375; "
+                   "pitch 25.57, 0.0372; yaw 77.24, 0.0127; sway 109.53, 0.0363)"],
+          numbers=["109.41", "0.0362", "17.13", "0.0408", "25.59", "0.0375", "25.57", "0.0372", "77.24", "0.0127",
+                   "109.53", "0.0363"]),
+    # Case 1: T1 by model and EA (fairlead, anchor, on the floor).
+    Claim(VALIDATION, CASE1, run=CASE1 + " --json", context=["| dynamic, 50 elements (the deck) | 1.0e4 N (the deck) | none | 4.958 | 3.212 | 4.96 |"], numbers=["4.958", "3.212", "4.96"]),
+    Claim(VALIDATION, CASE1, run=CASE1 + " --json --mooring quasi-static", fragments=["`--mooring quasi-static`"],
+          context=["| quasi-static catenary | 1.0e4 N | `--mooring quasi-static` | 4.947 | 0.106 | 4.97 |"], numbers=["4.947", "0.106", "4.97"]),
+    Claim(VALIDATION, CASE1, run=CASE1 + " --json " + EA, fragments=["`" + EA + "`"],
+          context=["| dynamic, 50 elements | 7.65e5 N | `--set mooring.line_types[0].EA=7.65e5` | 5.000 | 3.254 | 4.96 |"], numbers=["5.000", "3.254", "4.96"]),
+    Claim(VALIDATION, CASE1, run=CASE1 + " --json --mooring quasi-static " + EA,
+          fragments=["`--mooring quasi-static " + EA + "`"], context=["| quasi-static catenary | 7.65e5 N | `--mooring quasi-static --set mooring.line_types[0].EA=7.65e5` | 4.979 | 0.146 | 4.96 |"], numbers=["4.979", "0.146", "4.96"]),
+    # Case 2.2: sway decay without and with the radiation damper, 40 s and the decay's own record length.
+    Claim(VALIDATION, QS_SWAY + " --duration 40 --json", context=["(period 6.5098 s, damping ratio 0.04294)"] + ["| without radiation damping | T 6.510 s, zeta 4.29 % | 5.35 % | 9.0 % |"],
+          numbers=["6.5098", "0.04294", "6.510"], percent=["4.29"]),
+    Claim(VALIDATION, QS_SWAY + " --duration 40 --json", run=RAD_SWAY + " --duration 40 --json",
+          fragments=["the same with `case2-2-radiation.yaml` (6.5015 s, 0.06237)"],
+          context=["(6.5015 s, 0.06237)"] + ["| with 4.1 kg/s (surge, sway) | T 6.501 s, zeta 6.24 % | 9.46 % | 9.0 % |"],
+          numbers=["6.5015", "0.06237", "6.501"], percent=["6.24"]),
+    Claim(VALIDATION, QS_SWAY + " --duration 40 --json", run=QS_SWAY + " --json", fragments=["Without `--duration`"],
+          context=["prints periods 6.531 / 6.490 s (6.5308 / 6.4904 with `--json`) with the same damping ratios"],
+          numbers=["6.5308", "6.531"]),
+    Claim(VALIDATION, QS_SWAY + " --duration 40 --json", run=RAD_SWAY + " --json", fragments=["Without `--duration`"],
+          context=["prints periods 6.531 / 6.490 s (6.5308 / 6.4904 with `--json`) with the same damping ratios"],
+          numbers=["6.4904", "6.490"]),
+    # Case 2.2 band-passed, 100 s: raw and band-passed cycles, release cycle, first three cycles, the fit.
+    Claim(VALIDATION, QS_SWAY + " --duration 100 --json",
+          context=["| without radiation damping | 6.79, 1.75, 4.34, 5.65, -0.57, 1.35, 4.99, 0.58 | 6.41, 4.45, 3.40, 2.90, 2.44, 2.10, 1.83, 1.64 |", "| without radiation damping | 11.83 % | 4.29 % | 4.75 % | 0.05 %, 1.53 |"],
+          numbers=["1.53"],
+          percent=["6.79", "1.75", "4.34", "5.65", "-0.57", "1.35", "4.99", "0.58",
+                   "6.41", "4.45", "3.40", "2.90", "2.44", "2.10", "1.83", "1.64",
+                   "11.83", "4.29", "4.75", "0.05"]),
+    Claim(VALIDATION, QS_SWAY + " --duration 100 --json", run=RAD_SWAY + " --duration 100 --json",
+          fragments=["and the same with `case2-2-radiation.yaml`, also print each cycle's"],
+          context=["| with 4.1 kg/s | 10.13, 2.84, 5.73, 10.48, -0.20, 1.79, 8.71, 4.41 | 8.35, 6.73, 5.62, 5.10, 4.71, 4.42, 4.22, 4.08 |", "| with 4.1 kg/s | 14.16 % | 6.24 % | 6.90 % | 3.69 %, 1.45 |"],
+          numbers=["1.45"],
+          percent=["10.13", "2.84", "5.73", "10.48", "-0.20", "1.79", "8.71", "4.41",
+                   "8.35", "6.73", "5.62", "5.10", "4.71", "4.42", "4.22", "4.08",
+                   "14.16", "6.24", "6.90", "3.69"]),
+    # Cases 2.1-2.6 and the energy budget: the dynamic deck's decays.
+    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
+          context=["| surge | 6.559 | 3.34 | 6.529 | 3.11 |", "| sway | 6.580 | 3.33 | 6.533 | 3.11 |", "| heave | 2.307 | 3.39 | 2.249 | 3.36 |", "| roll | 3.914 | 3.29 | 3.830 | 2.94 |", "| pitch | 3.911 | 3.22 | 3.825 | 2.88 |", "| yaw | 5.525 | 3.27 | 5.689 | 3.30 |"],
+          numbers=["6.559", "6.580", "2.307", "3.914", "3.911", "5.525"],
+          percent=["3.34", "3.33", "3.39", "3.29", "3.22", "3.27"]),
+    Claim(VALIDATION, "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json",
+          context=["| 1.60 | 0.577 | 0.182 | 16.89 | -8 | 15.55 | 0.182 |", "| 1.80 | 0.697 | 0.138 | 15.47 | -32 | 13.90 | 0.139 |", "| 2.00 | 0.814 | 0.288 | 13.98 | -96 | 12.38 | 0.288 |", "| 2.20 | 0.926 | 0.861 | 16.24 | -81 | 15.53 | 0.860 |", "| 2.40 | 1.024 | 1.344 | 21.35 | -48 | 21.15 | 1.344 |", "| 2.60 | 1.149 | 1.407 | 19.93 | -23 | 19.55 | 1.407 |", "| 2.80 | 1.302 | 1.279 | 18.03 | -11 | 18.28 | 1.278 |", "| 3.00 | 1.468 | 1.175 | 21.17 | -7 | 22.85 | 1.173 |"],
+          numbers=["0.577", "0.182", "16.89", "0.697", "0.138", "15.47", "0.814", "0.288", "13.98", "0.926", "0.861",
+                   "16.24", "1.024", "1.344", "21.35", "1.149", "1.407", "19.93", "1.302", "1.279", "18.03",
+                   "1.468", "1.175", "21.17"], heavy=True),
+    Claim(VALIDATION, "floatdyn run validation/cases/case3-regular.yaml -o pm24.h5 --set simulation.duration=28.8 "
+                      "--set simulation.output_dt=0.05 --set \"simulation.prescribed_motion={type: harmonic, "
+                      "amplitude: [0.0307, 0, 0], period: 2.4, ramp_time: 4.8}\"", heavy=True),
+    Claim(VALIDATION, "floatdyn run validation/cases/case3-regular.yaml -o pm48.h5 --set simulation.duration=576 "
+                      "--set simulation.output_dt=1 --set \"simulation.prescribed_motion={type: harmonic, "
+                      "amplitude: [0.0307, 0, 0], period: 48, ramp_time: 96}\"", heavy=True),
+]
+
+DOCS = [README, VALIDATION]
+COMMAND = re.compile(r"^(?:build/)?floatdyn (?:run|statics|check|decay|rao|study|spectrum|catenary)\b")
+# A synopsis names placeholders instead of files: MODEL.yaml, RESULT.h5, [options], (a | b), ..., or no file.
+SYNOPSIS = re.compile(r"\b(?:MODEL|RESULT|FILE|PSD)\b|\[|\.\.\.|\||\bX\b")
+NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
+
+
+def normalise(text):
+    return re.sub(r"\s+", " ", text.replace("\\\n", " ")).strip()
+
+
+def doc_commands(text):
+    """Inline code spans and indented code lines (with their continuations) that start with floatdyn."""
+    found = [m.group(1) for m in re.finditer(r"`([^`]+)`", text) if COMMAND.match(normalise(m.group(1)))]
+    lines = text.split("\n")
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("    ") and COMMAND.match(lines[i].strip()):
+            command = lines[i].strip()
+            while command.endswith("\\") and i + 1 < len(lines):
+                i += 1
+                command = command[:-1] + " " + lines[i].strip()
+            found.append(command)
+        i += 1
+    return [normalise(c) for c in found]
+
+
+def is_synopsis(command):
+    if SYNOPSIS.search(command):
+        return True
+    return not re.search(r"\.(?:yaml|h5)\b|--span", command)
+
+
+def decimals(s):
+    return len(s.split(".")[1]) if "." in s else 0
+
+
+def printed(value, output_numbers, scale):
+    d = decimals(value)
+    return any(f"{x * scale:.{d}f}" == value for x in output_numbers)
+
+
+def run_claim(claim, binary, scratch):
+    command = claim.run or claim.shown
+    env = dict(os.environ, PATH=os.path.join(scratch, "bin") + os.pathsep + os.environ["PATH"])
+    result = subprocess.run(["bash", "-c", command], cwd=scratch, env=env, capture_output=True, text=True,
+                            timeout=1800)
+    problems = []
+    if result.returncode != 0:
+        problems.append(f"exit status {result.returncode}: {result.stderr.strip()[-300:]}")
+        return problems
+    numbers = []
+    for token in NUMBER.findall(result.stdout):
+        try:
+            numbers.append(float(token))
+        except ValueError:
+            pass
+    for value in claim.numbers:
+        if not printed(value, numbers, 1.0):
+            problems.append(f"{value} is not printed")
+    for value in claim.percent:
+        if not printed(value, numbers, 100.0):
+            problems.append(f"{value} % is not printed (as a fraction)")
+    return problems
+
+
+def main(argv):
+    if len(argv) < 3:
+        print(__doc__)
+        return 2
+    binary, source = os.path.abspath(argv[1]), os.path.abspath(argv[2])
+    heavy = "--heavy" in argv
+    only = argv[argv.index("--only") + 1] if "--only" in argv else None
+    texts = {doc: open(os.path.join(source, doc)).read() for doc in DOCS}
+    flat = {doc: normalise(text) for doc, text in texts.items()}
+    failures = []
+
+    # Every command in the docs has a claim (or is a synopsis).
+    shown = {(c.doc, normalise(c.shown)) for c in CLAIMS}
+    for doc, text in texts.items():
+        for command in doc_commands(text):
+            if not is_synopsis(command) and (doc, command) not in shown:
+                failures.append(f"{doc}: `{command}` has no claim in tests/docs/doc_claims.py")
+    # Every claim's command, fragments and context are in its doc, and its numbers in its context.
+    for c in CLAIMS:
+        for text in [c.shown] + c.fragments + c.context:
+            if normalise(text) not in flat[c.doc]:
+                failures.append(f"{c.doc}: `{text}` (claim `{c.shown}`) is not in the doc")
+        where = [normalise(t) for t in c.context] or [flat[c.doc]]
+        for value in c.numbers + c.percent:
+            token = re.compile(r"(?<![\d.])" + re.escape(value) + r"(?![\d])")
+            if not any(token.search(w) for w in where):
+                failures.append(f"{c.doc}: {value} (claim `{c.shown}`) is not in its context in the doc")
+
+    with tempfile.TemporaryDirectory(prefix="doc-claims-") as scratch:
+        os.symlink(os.path.join(source, "validation"), os.path.join(scratch, "validation"))
+        for d in ("out", "bin", "build"):
+            os.mkdir(os.path.join(scratch, d))
+        os.symlink(binary, os.path.join(scratch, "bin", "floatdyn"))
+        os.symlink(binary, os.path.join(scratch, "build", "floatdyn"))
+        ran = skipped = 0
+        for c in CLAIMS:
+            command = c.run or c.shown
+            if (c.heavy and not heavy) or (only and only not in command):
+                skipped += 1
+                continue
+            ran += 1
+            for problem in run_claim(c, binary, scratch):
+                failures.append(f"{c.doc}: `{command}`: {problem}")
+    for f in failures:
+        print("FAIL", f)
+    print(f"{ran} claims run, {skipped} skipped (heavy or filtered), {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
