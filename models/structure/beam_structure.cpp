@@ -18,8 +18,8 @@ using Vec12 = Eigen::Matrix<T, 12, 1>;
 }  // namespace
 
 BeamStructure::BeamStructure(std::vector<BeamNode> nodes, const std::vector<BeamElementSpec>& elements,
-                             BeamMassModel mass, const Vector3& gravity)
-    : nodes_(std::move(nodes)), specs_(elements), mass_model_(mass), gravity_(gravity) {
+                             BeamMassModel mass, const Vector3& gravity, const std::vector<BeamSpringSpec>& springs)
+    : nodes_(std::move(nodes)), specs_(elements), spring_specs_(springs), mass_model_(mass), gravity_(gravity) {
   const size_t n = nodes_.size();
   reference_rotation_.resize(n);
   for (size_t i = 0; i < n; ++i) reference_rotation_[i] = nodes_[i].frame;
@@ -61,8 +61,24 @@ BeamStructure::BeamStructure(std::vector<BeamNode> nodes, const std::vector<Beam
       node_damped_inertia_[i] += s.damping.alpha * inertia;
     }
   }
+  for (size_t k = 0; k < spring_specs_.size(); ++k) {
+    const BeamSpringSpec& s = spring_specs_[k];
+    const std::string where = "spring " + std::to_string(k);
+    if (s.node_a < -1 || s.node_b < 0 || s.node_a >= static_cast<int>(n) || s.node_b >= static_cast<int>(n))
+      throw std::invalid_argument(where + ": node index out of range");
+    if (s.node_a == s.node_b) throw std::invalid_argument(where + ": joins a node to itself");
+    const BeamNode& b = nodes_[static_cast<size_t>(s.node_b)];
+    const BeamNode& a = s.node_a < 0 ? b : nodes_[static_cast<size_t>(s.node_a)];
+    try {
+      springs_.emplace_back(a.position, a.frame, b.position, b.frame, s.stiffness, s.damping);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(where + ": " + error.what());
+    }
+    used[static_cast<size_t>(s.node_b)] = true;
+    if (s.node_a >= 0) used[static_cast<size_t>(s.node_a)] = true;
+  }
   for (size_t i = 0; i < n; ++i) {
-    if (!used[i]) throw std::invalid_argument("beam node " + std::to_string(i) + ": no element uses it");
+    if (!used[i]) throw std::invalid_argument("beam node " + std::to_string(i) + ": no element or spring uses it");
   }
 }
 
@@ -134,6 +150,29 @@ Eigen::Matrix<T, 12, 1> BeamStructure::element_rows(int e, const Vec12<T>& q, co
 }
 
 template <class T>
+Eigen::Matrix<T, 12, 1> BeamStructure::spring_rows(int k, const Vec12<T>& q, const Vec12<T>& v) const {
+  const BeamSpringSpec& s = spring_specs_[static_cast<size_t>(k)];
+  const Vec6<T> q_b = q.template tail<6>(), v_b = v.template tail<6>();
+  const BeamNodeState<T> state_b = state<T>(s.node_b, q_b, v_b);
+  BeamNodeState<T> state_a;
+  if (s.node_a >= 0) {
+    state_a = state<T>(s.node_a, Vec6<T>(q.template head<6>()), Vec6<T>(v.template head<6>()));
+  } else {  // the ground: fixed at node B's reference
+    const BeamNode& b = nodes_[static_cast<size_t>(s.node_b)];
+    state_a = {b.position.cast<T>(), Vec3<T>::Zero(), b.frame.cast<T>(), Vec3<T>::Zero()};
+  }
+  const BeamElementForces<T> f = springs_[static_cast<size_t>(k)].internal_forces(state_a, state_b);
+  Vec12<T> r = Vec12<T>::Zero();
+  if (s.node_a >= 0) {
+    r.template segment<3>(0) = f.force_a;
+    r.template segment<3>(3) = rotation_tangent<T>(Vec3<T>(q.template segment<3>(3))).transpose() * f.moment_a;
+  }
+  r.template segment<3>(6) = f.force_b;
+  r.template segment<3>(9) = rotation_tangent<T>(Vec3<T>(q_b.template tail<3>())).transpose() * f.moment_b;
+  return r;
+}
+
+template <class T>
 Vec6<T> BeamStructure::node_rows(int i, const Vec6<T>& q, const Vec6<T>& v, const Vec6<T>& a) const {
   const auto k = static_cast<size_t>(i);
   const Vec3<T> psi = q.template tail<3>();
@@ -172,6 +211,19 @@ void BeamStructure::residual(const Eigen::Ref<const Eigen::VectorXd>& q, const E
     ae << a.segment<6>(6 * s.node_a), a.segment<6>(6 * s.node_b);
     const Vec12d re = element_rows<double>(e, qe, ve, ae);
     r.segment<6>(6 * s.node_a) += re.head<6>();
+    r.segment<6>(6 * s.node_b) += re.tail<6>();
+  }
+  for (int k = 0; k < springs(); ++k) {
+    const BeamSpringSpec& s = spring_specs_[static_cast<size_t>(k)];
+    Vec12d qe = Vec12d::Zero(), ve = Vec12d::Zero();
+    if (s.node_a >= 0) {
+      qe.head<6>() = q.segment<6>(6 * s.node_a);
+      ve.head<6>() = v.segment<6>(6 * s.node_a);
+    }
+    qe.tail<6>() = q.segment<6>(6 * s.node_b);
+    ve.tail<6>() = v.segment<6>(6 * s.node_b);
+    const Vec12d re = spring_rows<double>(k, qe, ve);
+    if (s.node_a >= 0) r.segment<6>(6 * s.node_a) += re.head<6>();
     r.segment<6>(6 * s.node_b) += re.tail<6>();
   }
 }
@@ -217,6 +269,23 @@ Eigen::SparseMatrix<double> BeamStructure::jacobian(const Eigen::Ref<const Eigen
       for (int col = 0; col < 12; ++col)
         entries.emplace_back(offset[row / 6] + row % 6, offset[col / 6] + col % 6, r[row].d[col]);
   }
+  for (int k = 0; k < springs(); ++k) {
+    const BeamSpringSpec& s = spring_specs_[static_cast<size_t>(k)];
+    const int first = s.node_a >= 0 ? 0 : 6;  // a ground spring has only node B's coordinates
+    const int offset[2] = {6 * std::max(s.node_a, 0), 6 * s.node_b};
+    Vec12<D12> qd = Vec12<D12>::Zero(), vd = Vec12<D12>::Zero();
+    for (int j = first; j < 12; ++j) {
+      const int global = offset[j / 6] + j % 6;
+      qd[j] = D12(q[global]);
+      vd[j] = D12(v[global]);
+      qd[j].d[j] = c_q;
+      vd[j].d[j] = c_v;
+    }
+    const Vec12<D12> r = spring_rows<D12>(k, qd, vd);
+    for (int row = first; row < 12; ++row)
+      for (int col = first; col < 12; ++col)
+        entries.emplace_back(offset[row / 6] + row % 6, offset[col / 6] + col % 6, r[row].d[col]);
+  }
   Eigen::SparseMatrix<double> J(coordinates(), coordinates());
   J.setFromTriplets(entries.begin(), entries.end());
   return J;
@@ -242,6 +311,15 @@ BeamEnergy BeamStructure::energy(const Eigen::Ref<const Eigen::VectorXd>& q,
       const double m6 = spec.section.mass_per_length * elements_[static_cast<size_t>(e)].length() / 6.0;
       energy.kinetic += m6 * (a.velocity.squaredNorm() + a.velocity.dot(b.velocity) + b.velocity.squaredNorm());
     }
+  }
+  for (int k = 0; k < springs(); ++k) {
+    const BeamSpringSpec& spec = spring_specs_[static_cast<size_t>(k)];
+    const BeamNodeState<double> b = node_state(spec.node_b, q, v);
+    const BeamNode& node_b = nodes_[static_cast<size_t>(spec.node_b)];
+    const BeamNodeState<double> a = spec.node_a >= 0
+                                        ? node_state(spec.node_a, q, v)
+                                        : BeamNodeState<double>{node_b.position, Vector3::Zero(), node_b.frame, Vector3::Zero()};
+    energy.strain += springs_[static_cast<size_t>(k)].energy(a, b);
   }
   return energy;
 }

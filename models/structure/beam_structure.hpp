@@ -20,10 +20,11 @@
 // internal forces (elastic and stiffness-proportional damping); alpha, alpha_d the elements'
 // mass-proportional damping coefficients on their share of mass and rotary inertia (Rayleigh damping per
 // element set, MODEL Eq. 5-6: alpha M + beta K with K the elements' stiffness in the strain-rate form of
-// beam_element.hpp); F, M the dead nodal loads (world), times a load factor.
+// beam_element.hpp), and the forces of the linear 6-DOF springs and dampers (spring_element.hpp) between
+// two nodes or a node and the ground; F, M the dead nodal loads (world), times a load factor.
 //
 // The Jacobian J = c_q dR/dq + c_v dR/dv + c_a dR/da is the exact derivative by dual numbers: Dual<12>
-// per element (its two nodes), Dual<6> per node.
+// per element and per spring (their two nodes), Dual<6> per node.
 //
 // Not thread-safe for one object: the reference rotations are state (rebase_rotations).
 #pragma once
@@ -36,6 +37,7 @@
 #include "models/common/vec.hpp"
 #include "models/structure/beam_element.hpp"
 #include "models/structure/rayleigh_damping.hpp"
+#include "models/structure/spring_element.hpp"
 
 namespace floatdyn {
 
@@ -70,7 +72,8 @@ struct BeamNodalLoad {
   Vector3 moment = Vector3::Zero();  // N m
 };
 
-// Mechanical energy (J): kinetic 1/2 v_x^T M_t v_x + 1/2 omega^T J omega, strain sum U_e, potential of
+// Mechanical energy (J): kinetic 1/2 v_x^T M_t v_x + 1/2 omega^T J omega, strain sum U_e (and the springs'
+// 1/2 Delta^T K Delta), potential of
 // gravity -sum m_i g . x_i. The dead nodal loads' work is not included.
 struct BeamEnergy {
   double kinetic = 0.0;
@@ -81,10 +84,11 @@ struct BeamEnergy {
 
 class BeamStructure {
  public:
-  // std::invalid_argument for a node index out of range, an element joining a node to itself, a bad section
-  // or damping (beam_element.hpp), or a node that no element uses.
+  // std::invalid_argument for a node index out of range, an element or spring joining a node to itself, a
+  // bad section or damping (beam_element.hpp), or a node that no element and no spring uses.
   BeamStructure(std::vector<BeamNode> nodes, const std::vector<BeamElementSpec>& elements,
-                BeamMassModel mass = BeamMassModel::lumped, const Vector3& gravity = Vector3::Zero());
+                BeamMassModel mass = BeamMassModel::lumped, const Vector3& gravity = Vector3::Zero(),
+                const std::vector<BeamSpringSpec>& springs = {});
 
   void add_point_mass(const BeamPointMass& point);
   void add_nodal_load(const BeamNodalLoad& load);
@@ -93,6 +97,7 @@ class BeamStructure {
 
   int nodes() const { return static_cast<int>(nodes_.size()); }
   int elements() const { return static_cast<int>(elements_.size()); }
+  int springs() const { return static_cast<int>(springs_.size()); }
   int coordinates() const { return 6 * nodes(); }
   const BeamElement& element(int e) const { return elements_[static_cast<size_t>(e)]; }
   const BeamElementSpec& element_spec(int e) const { return specs_[static_cast<size_t>(e)]; }
@@ -134,6 +139,9 @@ class BeamStructure {
   template <class T>
   Eigen::Matrix<T, 12, 1> element_rows(int e, const Eigen::Matrix<T, 12, 1>& q, const Eigen::Matrix<T, 12, 1>& v,
                                        const Eigen::Matrix<T, 12, 1>& a) const;
+  // The 12 rows of spring k's forces on (node_a, node_b); for a ground spring the first six are unused.
+  template <class T>
+  Eigen::Matrix<T, 12, 1> spring_rows(int k, const Eigen::Matrix<T, 12, 1>& q, const Eigen::Matrix<T, 12, 1>& v) const;
   // The 6 rows of node i's lumped inertia, mass-proportional damping, gravity and loads.
   template <class T>
   Vec6<T> node_rows(int i, const Vec6<T>& q, const Vec6<T>& v, const Vec6<T>& a) const;
@@ -141,6 +149,8 @@ class BeamStructure {
   std::vector<BeamNode> nodes_;
   std::vector<BeamElementSpec> specs_;
   std::vector<BeamElement> elements_;
+  std::vector<BeamSpringSpec> spring_specs_;
+  std::vector<SpringElement> springs_;
   BeamMassModel mass_model_;
   Vector3 gravity_;
   std::vector<Matrix3> reference_rotation_;      // Rref_i

@@ -35,7 +35,19 @@ BeamSection test_section() {
 }
 
 // Three elements on four nodes, bent in space, nodes with different reference frames.
-BeamStructure spatial_frame(BeamMassModel mass, RayleighCoefficients damping, const Vector3& gravity) {
+// Linear springs: node 0 to the ground, node 1 to node 2 (full, non-diagonal K and C).
+std::vector<BeamSpringSpec> test_springs() {
+  Matrix6 K, C;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      K(i, j) = (i == j ? 5e4 : 0.0) + 3e2 * std::cos(i + 2.0 * j);
+      C(i, j) = (i == j ? 4e2 : 0.0) + 20.0 * std::sin(2.0 * i - j);
+    }
+  return {{-1, 0, K, C}, {1, 2, 0.5 * K, 2.0 * C}};
+}
+
+BeamStructure spatial_frame(BeamMassModel mass, RayleighCoefficients damping, const Vector3& gravity,
+                            const std::vector<BeamSpringSpec>& springs = {}) {
   std::vector<BeamNode> nodes(4);
   nodes[0].position = Vector3(0.0, 0.0, 0.0);
   nodes[1].position = Vector3(1.2, 0.3, -0.1);
@@ -51,7 +63,7 @@ BeamStructure spatial_frame(BeamMassModel mass, RayleighCoefficients damping, co
     specs[static_cast<size_t>(e)].section_axis_2 = Vector3(0.0, 0.2, 1.0);
     specs[static_cast<size_t>(e)].damping = damping;
   }
-  BeamStructure beam(std::move(nodes), specs, mass, gravity);
+  BeamStructure beam(std::move(nodes), specs, mass, gravity, springs);
   return beam;
 }
 
@@ -153,6 +165,50 @@ TEST(BeamStructure, JacobianMatchesCentralDifferencesLumpedStiffnessProportional
   expect_jacobian_matches(beam, 1.3, 0.7, 0.2);
 }
 
+TEST(BeamStructure, JacobianMatchesCentralDifferencesWithSprings) {
+  BeamStructure beam = spatial_frame(BeamMassModel::consistent, {0.1, 0.01}, Vector3(0.0, 0.0, -9.80665), test_springs());
+  expect_jacobian_matches(beam, 1.0, 25.0, 900.0);
+}
+
+// A symmetric spring stores U = 1/2 Delta^T K Delta: its forces are U's gradient, at finite rotations.
+TEST(SpringElement, ForcesAreTheGradientOfTheSpringEnergy) {
+  std::vector<BeamSpringSpec> springs = test_springs();
+  for (auto& s : springs) s.stiffness = (0.5 * (s.stiffness + s.stiffness.transpose())).eval();
+  BeamStructure beam = spatial_frame(BeamMassModel::lumped, {0.0, 0.0}, Vector3::Zero(), springs);
+  BeamStructure bare = spatial_frame(BeamMassModel::lumped, {0.0, 0.0}, Vector3::Zero());
+  const State s = deformed_state(beam);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(beam.coordinates());
+  Eigen::VectorXd r, r_bare;
+  beam.residual(s.q, zero, zero, r);
+  bare.residual(s.q, zero, zero, r_bare);
+  const auto energy = [&](const Eigen::VectorXd& q) {
+    Eigen::VectorXd out(1);
+    out[0] = beam.energy(q, zero).strain - bare.energy(q, zero).strain;
+    return out;
+  };
+  const Eigen::VectorXd spring_force = r - r_bare;
+  EXPECT_GT(spring_force.norm(), 1e3);
+  EXPECT_LT(relative_difference(spring_force.transpose(), central_difference(energy, s.q, 1e-6)), 1e-7);
+}
+
+// A rotational ground spring K_r = k I on a lone node turned by a moment M about z: the moment T^-T k phi
+// about the rotation's own axis is k theta, so theta = M / k for any angle (here 2 rad).
+TEST(SpringElement, FiniteRotationOfAGroundSpring) {
+  Matrix6 K = Matrix6::Identity() * 1e3;
+  BeamStructure node({BeamNode{}}, {}, BeamMassModel::lumped, Vector3::Zero(), {{-1, 0, K, Matrix6::Zero()}});
+  node.add_nodal_load({0, Vector3::Zero(), Vector3(0.0, 0.0, 2.0e3)});
+  Eigen::VectorXd q = node.reference_coordinates();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    Eigen::VectorXd r;
+    node.residual(q, zero, zero, r);
+    q -= Eigen::MatrixXd(node.jacobian(q, zero, zero, 1.0, 0.0, 0.0)).lu().solve(r);
+  }
+  const Matrix3 exact = Eigen::AngleAxisd(2.0, Vector3::UnitZ()).toRotationMatrix();
+  EXPECT_LT((node.node_rotation(0, q) - exact).norm(), 1e-12);
+  EXPECT_LT(q.head<3>().norm(), 1e-12);
+}
+
 TEST(BeamStructure, RebasingKeepsTheMotionAndTheBalance) {
   BeamStructure beam = spatial_frame(BeamMassModel::consistent, {0.3, 0.02}, Vector3(0.0, 0.0, -9.80665));
   const State s = deformed_state(beam);
@@ -206,6 +262,12 @@ TEST(BeamStructure, RejectsBadInput) {
   self.node_a = 2;
   EXPECT_THROW(BeamStructure(nodes, {e, self}), std::invalid_argument);
   EXPECT_NO_THROW(BeamStructure(nodes, {e, f}));
+  // A node used only by a spring is used; a spring from a node to itself is not a spring.
+  EXPECT_NO_THROW(BeamStructure(nodes, {e}, BeamMassModel::lumped, Vector3::Zero(), {{1, 2, Matrix6::Identity(), Matrix6::Zero()}}));
+  EXPECT_THROW(BeamStructure(nodes, {e, f}, BeamMassModel::lumped, Vector3::Zero(), {{2, 2, Matrix6::Identity(), Matrix6::Zero()}}),
+               std::invalid_argument);
+  EXPECT_THROW(BeamStructure(nodes, {e, f}, BeamMassModel::lumped, Vector3::Zero(), {{-1, 3, Matrix6::Identity(), Matrix6::Zero()}}),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -59,6 +59,30 @@ TEST(BeamValidation, CantileverTipLoad) {
   EXPECT_LT(errors.back(), 1e-4);
 }
 
+// A cantilever on a flexible clamp: the root node held by a ground spring of translational stiffness k_t and
+// rotational stiffness k_r. Under a tip force P the tip moves P / k_t + (P L / k_r) L + P L^3 / (3 EI) + P L / GA;
+// the beam part carries the elements' 1 / (4 N^2).
+TEST(BeamValidation, CantileverOnAFlexibleClamp) {
+  const BeamSection section = slender_section();
+  const int n = 64;
+  const double P = 1.0, k_t = 2e5, k_r = 5e6;
+  Matrix6 K = Matrix6::Zero();
+  K.diagonal() << k_t, k_t, k_t, k_r, k_r, k_r;
+  BeamStructure reference = straight_beam(n, length, section);
+  std::vector<BeamNode> nodes;
+  std::vector<BeamElementSpec> specs;
+  for (int i = 0; i < reference.nodes(); ++i) nodes.push_back(reference.node(i));
+  for (int e = 0; e < reference.elements(); ++e) specs.push_back(reference.element_spec(e));
+  BeamStructure beam(nodes, specs, BeamMassModel::consistent, Vector3::Zero(), {{-1, 0, K, Matrix6::Zero()}});
+  beam.add_nodal_load({n, Vector3(0.0, P, 0.0), Vector3::Zero()});
+  const std::vector<bool> nothing_fixed(static_cast<size_t>(beam.coordinates()), false);
+  const Eigen::VectorXd q = solve_statics(beam, beam.reference_coordinates(), nothing_fixed);
+  const double bending = P * std::pow(length, 3) / (3.0 * section.bending_stiffness_z);
+  const double exact = P / k_t + P * length * length / k_r + bending + P * length / section.shear_stiffness_y;
+  std::printf("flexible clamp N = %d: tip %.9e m, closed form %.9e m\n", n, tip_position(beam, q)[1], exact);
+  EXPECT_NEAR(tip_position(beam, q)[1], exact, 1.01 * bending / (4.0 * n * n));
+}
+
 // A tip moment bends the cantilever to constant curvature M / EI: w = M L^2 / (2 EI), rotation M L / EI,
 // exact on any mesh (the midpoint curvature and the trapezoidal deflection are exact for it).
 TEST(BeamValidation, CantileverTipMoment) {
