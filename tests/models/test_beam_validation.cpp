@@ -28,6 +28,8 @@ using testing::slender_section;
 using testing::solve_statics;
 using testing::straight_beam;
 
+double bisect(const std::function<double(double)>& f, double lo, double hi);
+
 constexpr double pi = std::numbers::pi;
 constexpr double length = 10.0;  // m
 
@@ -122,6 +124,65 @@ TEST(BeamValidation, CantileverRolledIntoACircle) {
     EXPECT_NEAR(order, 2.0, 0.05);
   }
   EXPECT_LT(errors.back(), 1e-4);
+}
+
+// The elastica of a cantilever under a dead tip force P normal to its axis, extensible and shear-flexible as the
+// element's continuum (Reissner's beam): with theta(s) the section's angle, the internal force P e_y has the
+// axial part P sin theta and the shear part P cos theta, so
+//   EI theta'' = -P cos theta,  x' = cos theta (1 + P sin theta / EA) - sin theta P cos theta / GA,
+//   y' = sin theta (1 + P sin theta / EA) + cos theta P cos theta / GA,  theta(0) = 0, theta'(L) = 0.
+// Shooting on theta'(0) (bisection on theta'(L)), classical Runge-Kutta with 4000 steps (error ~1e-13).
+// Returns the tip (x, y) / L; axial = P / EA, shear = P / GA (0, 0: Euler's inextensible elastica).
+Eigen::Vector2d elastica_tip(double load_parameter, double axial = 0.0, double shear = 0.0) {  // P L^2 / EI
+  const auto integrate = [=](double curvature0, Eigen::Vector2d* tip) {
+    Eigen::Vector4d y(0.0, curvature0, 0.0, 0.0);  // theta, theta', x, y with s and lengths in units of L
+    const auto rate = [=](const Eigen::Vector4d& u) {
+      const double c = std::cos(u[0]), s = std::sin(u[0]);
+      return Eigen::Vector4d(u[1], -load_parameter * c, c * (1.0 + axial * s) - s * shear * c,
+                             s * (1.0 + axial * s) + c * shear * c);
+    };
+    const int steps = 4000;
+    const double h = 1.0 / steps;
+    for (int i = 0; i < steps; ++i) {
+      const Eigen::Vector4d k1 = rate(y), k2 = rate(y + 0.5 * h * k1), k3 = rate(y + 0.5 * h * k2), k4 = rate(y + h * k3);
+      y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    if (tip) *tip = Eigen::Vector2d(y[2], y[3]);
+    return y[1];
+  };
+  const double curvature0 = bisect([&](double k) { return integrate(k, nullptr); }, 1e-6, load_parameter);
+  Eigen::Vector2d tip;
+  integrate(curvature0, &tip);
+  return tip;
+}
+
+// Large deflection under a tip force (Mattiasson 1981 tabulates the inextensible elastica: P L^2 / EI = 1 gives
+// tip deflections 0.30172 L across and 0.05643 L along): P L^2 / EI = 2 and 5, in 5 load steps, against the
+// shooting solution above; observed order 2 and 1e-4 at 64 elements.
+TEST(BeamValidation, CantileverLargeDeflectionUnderATipForce) {
+  const Eigen::Vector2d mattiasson = elastica_tip(1.0);
+  EXPECT_NEAR(mattiasson[1], 0.30172, 1e-5);
+  EXPECT_NEAR(1.0 - mattiasson[0], 0.05643, 1e-5);
+  const BeamSection section = slender_section();
+  for (double load_parameter : {2.0, 5.0}) {
+    const double P = load_parameter * section.bending_stiffness_z / (length * length);
+    const Eigen::Vector2d exact = elastica_tip(load_parameter, P / section.axial_stiffness, P / section.shear_stiffness_y);
+    std::vector<double> errors;
+    for (int n : {8, 16, 32, 64}) {
+      BeamStructure beam = straight_beam(n, length, section);
+      beam.add_nodal_load({n, Vector3(0.0, P, 0.0), Vector3::Zero()});
+      const Eigen::VectorXd q = solve_statics(beam, beam.reference_coordinates(), clamped_at_node_0(beam), 5);
+      const Vector3 tip = tip_position(beam, q) / length;
+      errors.push_back((tip.head<2>() - exact).norm());
+    }
+    for (size_t k = 1; k < errors.size(); ++k) {
+      const double order = std::log2(errors[k - 1] / errors[k]);
+      std::printf("tip force P L^2 / EI = %.0f: N = %d tip error / L %.3e, observed order %.3f\n", load_parameter,
+                  8 << k, errors[k], order);
+      EXPECT_NEAR(order, 2.0, 0.1);
+    }
+    EXPECT_LT(errors.back(), 1e-4);
+  }
 }
 
 // Which free coordinates are the bending in the x-y plane: the y translations and the z rotations.
