@@ -61,6 +61,30 @@ TEST(BeamValidation, CantileverTipLoad) {
   EXPECT_LT(errors.back(), 1e-4);
 }
 
+// Section forces by statics: under a dead tip load (force F, moment T) every section carries, in world axes,
+// the force F and the moment (r_tip - r) x F + T about its centre r. Checked at the midpoint of the root
+// element, where a tower-base bending moment would be read: r is the mean of its nodes, about which the
+// midpoint moment R_m M is the transmitted moment up to O((h kappa)^2) (h kappa = 0.02 for h = L / 10).
+TEST(BeamValidation, SectionResultantsOfACantilever) {
+  const BeamSection section = slender_section();
+  const Vector3 F(50.0, 2.0e3, -1.0e3), T(3.0e2, 0.0, 0.0);  // N, N m: tip rotation ~0.01 rad
+  std::vector<double> errors;
+  for (int n : {10, 20}) {
+    BeamStructure beam = straight_beam(n, length, section);
+    beam.add_nodal_load({n, F, T});
+    const Eigen::VectorXd q = solve_statics(beam, beam.reference_coordinates(), clamped_at_node_0(beam));
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(beam.coordinates());
+    const BeamResultants root = beam.resultants(0, q, zero);
+    EXPECT_LT((root.frame * root.force - F).norm(), 1e-9 * F.norm());
+    const Vector3 centre = 0.5 * (q.segment<3>(0) + q.segment<3>(6));
+    const Vector3 moment = (tip_position(beam, q) - centre).cross(F) + T;
+    errors.push_back((root.frame * root.moment - moment).norm() / moment.norm());
+  }
+  std::printf("root section moment: relative difference %.3e (h = L / 10), %.3e (L / 20)\n", errors[0], errors[1]);
+  EXPECT_LT(errors[0], 1e-5);
+  EXPECT_NEAR(std::log2(errors[0] / errors[1]), 2.0, 0.1);
+}
+
 // A cantilever on a flexible clamp: the root node held by a ground spring of translational stiffness k_t and
 // rotational stiffness k_r. Under a tip force P the tip moves P / k_t + (P L / k_r) L + P L^3 / (3 EI) + P L / GA;
 // the beam part carries the elements' 1 / (4 N^2).
