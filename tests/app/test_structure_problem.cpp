@@ -1,14 +1,20 @@
 // A beam structure as one SecondOrderProblem (StructureProblem): its Jacobian on the free coordinates
 // against central differences; an undamped flexible beam pinned at one end swinging through half a turn
 // under gravity conserves its energy under average-acceleration Newmark to second order in h, across the
-// re-basings of its rotation vectors (the integrator re-initialised after each).
+// re-basings of its rotation vectors (the integrator re-initialised after each); Newmark, HHT-alpha, IDA and
+// CVODE agree on the swing, with their work counted (the stiff axial and bending modes of the beam).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
+#include <utility>
 #include <vector>
 
+#include "integrators/cvode_integrator.hpp"
+#include "integrators/ida_integrator.hpp"
 #include "integrators/newmark.hpp"
 #include "src/system/structure_problem.hpp"
 #include "tests/support/finite_difference.hpp"
@@ -110,7 +116,7 @@ double swing_energy_error(double step, int* rebasings) {
 TEST(StructureProblem, SwingingBeamConservesEnergyToSecondOrder) {
   std::vector<double> errors;
   int rebasings = 0;
-  for (double h : {4e-3, 2e-3, 1e-3}) {
+  for (double h : {4e-3, 2e-3}) {
     errors.push_back(swing_energy_error(h, &rebasings));
     std::printf("swinging beam h = %.0e s: max |dE| / (m g L^2 / 2) = %.3e, %d re-basings\n", h, errors.back(), rebasings);
     EXPECT_GE(rebasings, 1);
@@ -121,7 +127,72 @@ TEST(StructureProblem, SwingingBeamConservesEnergyToSecondOrder) {
     EXPECT_GT(order, 1.8);
     EXPECT_LT(order, 2.3);
   }
-  EXPECT_LT(errors.back(), 1e-3);
+  EXPECT_LT(errors.back(), 1e-4);
+}
+
+// The tip position (m) after 0.6 s of the swing (a quarter turn) with the integrator made by make, the
+// rotations re-based past pi / 2 at 0.02 s outputs as above.
+Vector3 swing_tip(const std::function<std::unique_ptr<TimeIntegrator>(SecondOrderProblem&)>& make, const char* what) {
+  StructureProblem problem(flexible_beam(), pinned_at_origin(flexible_beam()));
+  const std::unique_ptr<TimeIntegrator> integrator = make(problem);
+  Eigen::VectorXd q = problem.initial_coordinates();
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(problem.size());
+  integrator->initialise(0.0, q, v);
+  for (int k = 1; k <= 30; ++k) {
+    integrator->advance_to(k * 0.02);
+    q = integrator->q();
+    v = integrator->v();
+    if (problem.rebase_if_beyond(0.5 * std::acos(-1.0), q, v)) integrator->initialise(integrator->time(), q, v);
+  }
+  const SolverStatistics& s = integrator->statistics();
+  std::printf("%-22s steps %6ld, residuals %6ld, Jacobians %5ld, factorisations %5ld, %.3f s\n", what, s.steps,
+              s.residual_evaluations, s.jacobian_evaluations, s.factorizations, s.wall_time);
+  return problem.full_coordinates(q).segment<3>(6 * 8);
+}
+
+TEST(StructureProblem, FourIntegratorsAgreeOnTheSwing) {
+  const auto newmark = [](double h) {
+    return [h](SecondOrderProblem& p) -> std::unique_ptr<TimeIntegrator> {
+      NewmarkSettings s;
+      s.step = h;
+      return std::make_unique<NewmarkIntegrator>(p, s);
+    };
+  };
+  const Vector3 reference = swing_tip(newmark(2.5e-4), "Newmark h = 2.5e-4 s");
+  const Vector3 tip_newmark = swing_tip(newmark(1e-3), "Newmark h = 1e-3 s");
+  const Vector3 tip_hht = swing_tip(
+      [](SecondOrderProblem& p) -> std::unique_ptr<TimeIntegrator> {
+        return std::make_unique<NewmarkIntegrator>(p, NewmarkSettings::hht(-0.05, 1e-3));
+      },
+      "HHT-alpha -0.05, 1e-3 s");
+  const Vector3 tip_ida = swing_tip(
+      [](SecondOrderProblem& p) -> std::unique_ptr<TimeIntegrator> {
+        IdaSettings s;
+        s.rtol = 1e-5;
+        s.max_order = 2;
+        s.atol_q = {1e-7};
+        s.atol_v = {1e-5};
+        return std::make_unique<IdaIntegrator>(p, s);
+      },
+      "IDA rtol 1e-5, BDF <= 2");
+  const Vector3 tip_cvode = swing_tip(
+      [](SecondOrderProblem& p) -> std::unique_ptr<TimeIntegrator> {
+        CvodeSettings s;
+        s.rtol = 1e-5;
+        s.max_order = 2;
+        s.atol_q = {1e-7};
+        s.atol_v = {1e-5};
+        return std::make_unique<CvodeIntegrator>(p, s);
+      },
+      "CVODE rtol 1e-5, BDF <= 2");
+  EXPECT_LT(reference[2], -1.0);  // swung well down
+  // Newmark's and HHT's phase error of the beam's vibration (w h ~ 0.09 for its first bending mode) is
+  // ~(w h)^2 / 12 per period; the adaptive ones are held to their tolerances.
+  for (const auto& [tip, name] : {std::pair{tip_newmark, "Newmark"}, std::pair{tip_hht, "HHT"},
+                                  std::pair{tip_ida, "IDA"}, std::pair{tip_cvode, "CVODE"}}) {
+    std::printf("%s: tip differs from the reference by %.3e m\n", name, (tip - reference).norm());
+    EXPECT_LT((tip - reference).norm(), 1e-4 * length) << name;
+  }
 }
 
 }  // namespace

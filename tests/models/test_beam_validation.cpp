@@ -125,7 +125,7 @@ TEST(BeamValidation, CantileverTipMoment) {
 
 // M = 2 pi EI / L rolls the cantilever into a circle of radius R = L / (2 pi) (the elastica of a tip
 // moment is a circular arc). The tip returns to the root with its rotation 2 pi; the node at mid-length is
-// at (0, 2 R). Eight load steps, the rotations re-based after each: the rotation vectors stay below pi / 4.
+// at (0, 2 R). Four load steps, the rotations re-based after each: the rotation vectors stay below pi / 2.
 TEST(BeamValidation, CantileverRolledIntoACircle) {
   const BeamSection section = slender_section();
   const double M = 2.0 * pi * section.bending_stiffness_z / length;
@@ -134,7 +134,7 @@ TEST(BeamValidation, CantileverRolledIntoACircle) {
   for (int n : {16, 32, 64, 128}) {
     BeamStructure beam = straight_beam(n, length, section);
     beam.add_nodal_load({n, Vector3::Zero(), Vector3(0.0, 0.0, M)});
-    const Eigen::VectorXd q = solve_statics(beam, beam.reference_coordinates(), clamped_at_node_0(beam), 8);
+    const Eigen::VectorXd q = solve_statics(beam, beam.reference_coordinates(), clamped_at_node_0(beam), 4);
     EXPECT_LT(tip_position(beam, q).norm() / length, 1e-9) << n;
     EXPECT_LT((beam.node_rotation(n, q) - Matrix3::Identity()).norm(), 1e-9) << n;
     // A quarter of the way round the node is turned by pi / 2.
@@ -181,7 +181,7 @@ Eigen::Vector2d elastica_tip(double load_parameter, double axial = 0.0, double s
 }
 
 // Large deflection under a tip force (Mattiasson 1981 tabulates the inextensible elastica: P L^2 / EI = 1 gives
-// tip deflections 0.30172 L across and 0.05643 L along): P L^2 / EI = 2 and 5, in 5 load steps, against the
+// tip deflections 0.30172 L across and 0.05643 L along): P L^2 / EI = 2 and 5, in 3 load steps, against the
 // shooting solution above; observed order 2 and 1e-4 at 64 elements.
 TEST(BeamValidation, CantileverLargeDeflectionUnderATipForce) {
   const Eigen::Vector2d mattiasson = elastica_tip(1.0);
@@ -195,7 +195,7 @@ TEST(BeamValidation, CantileverLargeDeflectionUnderATipForce) {
     for (int n : {8, 16, 32, 64}) {
       BeamStructure beam = straight_beam(n, length, section);
       beam.add_nodal_load({n, Vector3(0.0, P, 0.0), Vector3::Zero()});
-      const Eigen::VectorXd q = solve_statics(beam, beam.reference_coordinates(), clamped_at_node_0(beam), 5);
+      const Eigen::VectorXd q = solve_statics(beam, beam.reference_coordinates(), clamped_at_node_0(beam), 3);
       const Vector3 tip = tip_position(beam, q) / length;
       errors.push_back((tip.head<2>() - exact).norm());
     }
