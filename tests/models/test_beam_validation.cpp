@@ -240,18 +240,26 @@ double bending_frequency(double beta_l, const BeamSection& s) {
   return beta_l * beta_l * std::sqrt(s.bending_stiffness_z / (s.mass_per_length * std::pow(length, 4)));
 }
 
+// Within 0.5 % at N = 40. The observed order from three meshes, log2((w_10 - w_20) / (w_20 - w_40)), is 2
+// (linear elements); it is taken from differences because the limit is the Timoshenko-Rayleigh beam's
+// frequency, ~1e-5 below Euler-Bernoulli's for this section (shear and rotary inertia, (r / L)^2 ~ 2e-6).
 TEST(BeamValidation, ClampedFreeFrequencies) {
   const BeamSection section = slender_section(2.25);
-  const int n = 40;
-  BeamStructure beam = straight_beam(n, length, section);
-  const Eigen::VectorXd q = beam.reference_coordinates();
-  const std::vector<double> w = in_plane_frequencies(beam, q, free_indices(clamped_at_node_0(beam)), 0.0);
-  ASSERT_GE(w.size(), 3u);
   const double roots[3] = {1.875104069, 4.694091133, 7.854757438};  // 1 + cos(bL) cosh(bL) = 0
-  for (int k = 0; k < 3; ++k) {
+  std::vector<std::vector<double>> w;
+  for (int n : {10, 20, 40}) {
+    BeamStructure beam = straight_beam(n, length, section);
+    const Eigen::VectorXd q = beam.reference_coordinates();
+    w.push_back(in_plane_frequencies(beam, q, free_indices(clamped_at_node_0(beam)), 0.0));
+    ASSERT_GE(w.back().size(), 3u);
+  }
+  for (size_t k = 0; k < 3; ++k) {
     const double exact = bending_frequency(roots[k], section);
-    std::printf("clamped-free N = %d mode %d: %.6f rad/s, exact %.6f, error %.3e\n", n, k + 1, w[k], exact, w[k] / exact - 1.0);
-    EXPECT_NEAR(w[static_cast<size_t>(k)] / exact, 1.0, 5e-3);
+    const double order = std::log2((w[0][k] - w[1][k]) / (w[1][k] - w[2][k]));
+    std::printf("clamped-free N = 40 mode %zu: %.6f rad/s, exact %.6f, error %.3e, observed order %.3f\n", k + 1,
+                w[2][k], exact, w[2][k] / exact - 1.0, order);
+    EXPECT_NEAR(w[2][k] / exact, 1.0, 5e-3);
+    EXPECT_NEAR(order, 2.0, 0.1);
   }
 }
 

@@ -3,6 +3,7 @@
 // T' psi' against central differences of T psi' along psi(t); dual derivatives of log at the identity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -31,7 +32,9 @@ TEST(RotationVector, ExpIsARotationAndLogInvertsIt) {
     const Vector3 e = n.cross(Vector3(1.0, 0.0, 0.0)).normalized();
     EXPECT_LT((R * n - n).norm(), 1e-15);
     EXPECT_LT((R * e - (e * std::cos(a) + n.cross(e) * std::sin(a))).norm(), 1e-15);
-    EXPECT_LT((rotation_vector_of<double>(R) - psi).norm(), 2e-15 * (1.0 + a) / (a < 2.9 ? 1.0 : 1e-3));
+    // Near a = pi the logarithm from sin a loses digits as 1 / sin a (the header's stated limit).
+    const double log_tolerance = 2e-15 * (1.0 + a) / std::min(1.0, std::sin(a) / std::sin(0.1));
+    EXPECT_LT((rotation_vector_of<double>(R) - psi).norm(), log_tolerance) << a;
   }
 }
 
