@@ -22,7 +22,12 @@ BeamStructure::BeamStructure(std::vector<BeamNode> nodes, const std::vector<Beam
     : nodes_(std::move(nodes)), specs_(elements), spring_specs_(springs), mass_model_(mass), gravity_(gravity) {
   const size_t n = nodes_.size();
   reference_rotation_.resize(n);
-  for (size_t i = 0; i < n; ++i) reference_rotation_[i] = nodes_[i].frame;
+  for (size_t i = 0; i < n; ++i) {
+    const Matrix3& frame = nodes_[i].frame;
+    if (!frame.allFinite() || (frame.transpose() * frame - Matrix3::Identity()).norm() > 1e-9 || frame.determinant() < 0.0)
+      throw std::invalid_argument("beam node " + std::to_string(i) + ": the frame is not a rotation");
+    reference_rotation_[i] = frame;
+  }
   node_mass_.assign(n, 0.0);
   node_lumped_mass_.assign(n, 0.0);
   node_damped_mass_.assign(n, 0.0);

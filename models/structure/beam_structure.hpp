@@ -84,8 +84,9 @@ struct BeamEnergy {
 
 class BeamStructure {
  public:
-  // std::invalid_argument for a node index out of range, an element or spring joining a node to itself, a
-  // bad section or damping (beam_element.hpp), or a node that no element and no spring uses.
+  // std::invalid_argument for a node frame that is not a rotation, a node index out of range, an element or
+  // spring joining a node to itself, a bad section or damping (beam_element.hpp), or a node that no element
+  // and no spring uses.
   BeamStructure(std::vector<BeamNode> nodes, const std::vector<BeamElementSpec>& elements,
                 BeamMassModel mass = BeamMassModel::lumped, const Vector3& gravity = Vector3::Zero(),
                 const std::vector<BeamSpringSpec>& springs = {});

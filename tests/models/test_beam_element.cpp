@@ -262,6 +262,9 @@ TEST(BeamStructure, RejectsBadInput) {
   self.node_a = 2;
   EXPECT_THROW(BeamStructure(nodes, {e, self}), std::invalid_argument);
   EXPECT_NO_THROW(BeamStructure(nodes, {e, f}));
+  std::vector<BeamNode> skewed = nodes;
+  skewed[1].frame(0, 1) = 0.1;
+  EXPECT_THROW(BeamStructure(skewed, {e, f}), std::invalid_argument);  // a frame that is not a rotation
   // A node used only by a spring is used; a spring from a node to itself is not a spring.
   EXPECT_NO_THROW(BeamStructure(nodes, {e}, BeamMassModel::lumped, Vector3::Zero(), {{1, 2, Matrix6::Identity(), Matrix6::Zero()}}));
   EXPECT_THROW(BeamStructure(nodes, {e, f}, BeamMassModel::lumped, Vector3::Zero(), {{2, 2, Matrix6::Identity(), Matrix6::Zero()}}),

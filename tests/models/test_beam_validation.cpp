@@ -16,6 +16,7 @@
 
 #include "models/structure/beam_structure.hpp"
 #include "tests/support/beam_fixtures.hpp"
+#include "tests/support/hanging_catenary.hpp"
 
 namespace floatdyn {
 namespace {
@@ -207,6 +208,52 @@ TEST(BeamValidation, CantileverLargeDeflectionUnderATipForce) {
     }
     EXPECT_LT(errors.back(), 1e-4);
   }
+}
+
+// A beam with vanishing bending stiffness (EI = 1e-2 N m^2: sqrt(EI / T) ~ 3 mm, well inside one 1 m element)
+// hanging between two pins under its weight is the elastic catenary (the truss lines' reference,
+// tests/support/hanging_catenary.hpp): 100 m between points 80 m apart at one level, w = 98 N/m, EA = 1e7 N.
+// Started from the catenary itself (positions and tangents), Newton settles the beam's own equilibrium.
+TEST(BeamValidation, HangingBeamWithVanishingBendingStiffnessIsTheElasticCatenary) {
+  const double line_length = 100.0, span = 80.0, g = 9.80665;
+  BeamSection section = slender_section();
+  section.axial_stiffness = section.shear_stiffness_y = section.shear_stiffness_z = 1e7;
+  section.bending_stiffness_y = section.bending_stiffness_z = 1e-2;
+  section.torsional_stiffness = 1e-2;
+  const double w = section.mass_per_length * g;
+  const int n = 100;
+  BeamStructure reference = straight_beam(n, line_length, section);
+  std::vector<BeamNode> nodes;
+  std::vector<BeamElementSpec> specs;
+  for (int i = 0; i < reference.nodes(); ++i) nodes.push_back(reference.node(i));
+  for (int e = 0; e < reference.elements(); ++e) specs.push_back(reference.element_spec(e));
+  BeamStructure beam(nodes, specs, BeamMassModel::consistent, Vector3(0.0, 0.0, -g));
+  const testing::HangingLine exact = testing::hanging_elastic_catenary(span, 0.0, line_length, w, section.axial_stiffness);
+  const double H = exact.h, Va = exact.v_anchor, EA = section.axial_stiffness;
+  const auto on_catenary = [&](double s) {  // position at unstretched arclength s, and the tangent's angle
+    const double x = H / w * (std::asinh((Va + w * s) / H) - std::asinh(Va / H)) + H * s / EA;
+    const double z = (std::hypot(H, Va + w * s) - std::hypot(H, Va)) / w + (Va * s + 0.5 * w * s * s) / EA;
+    return std::pair{Vector3(x, 0.0, z), std::atan2(Va + w * s, H)};
+  };
+  Eigen::VectorXd q = beam.reference_coordinates();
+  for (int i = 0; i <= n; ++i) {
+    const auto [position, angle] = on_catenary(line_length * i / n);
+    q.segment<3>(6 * i) = position;
+    q.segment<3>(6 * i + 3) = Vector3(0.0, -angle, 0.0);  // turns e1 onto the tangent (cos, 0, sin)
+  }
+  std::vector<bool> fixed(static_cast<size_t>(beam.coordinates()), false);
+  for (int j : {0, 1, 2, 3}) fixed[static_cast<size_t>(j)] = true;  // pin (and the line's free twist held)
+  for (int j : {0, 1, 2}) fixed[static_cast<size_t>(6 * n + j)] = true;
+  q = solve_statics(beam, q, fixed);
+  double worst = 0.0;
+  for (int i = 0; i <= n; ++i) worst = std::max(worst, (q.segment<3>(6 * i) - on_catenary(line_length * i / n).first).norm());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(beam.coordinates());
+  const BeamResultants middle = beam.resultants(n / 2, q, zero);
+  const double horizontal = (middle.frame * middle.force)[0];
+  std::printf("hanging beam, EI -> 0, N = %d: nodes off the catenary by %.3e L at most, H %.6f N, closed form %.6f N\n", n,
+              worst / line_length, horizontal, H);
+  EXPECT_LT(worst / line_length, 1e-4);
+  EXPECT_NEAR(horizontal / H, 1.0, 1e-4);
 }
 
 // Which free coordinates are the bending in the x-y plane: the y translations and the z rotations.
