@@ -256,6 +256,39 @@ TEST(BeamValidation, HangingBeamWithVanishingBendingStiffnessIsTheElasticCatenar
   EXPECT_NEAR(horizontal / H, 1.0, 1e-4);
 }
 
+// The bending boundary layer of a tensioned beam: clamped at x = 0 turned by theta0, pulled by T at a roller at
+// x = L (no moment there). With lambda = sqrt(EI / T), EI w'''' - T w'' = 0 gives, for L >> lambda (e^(-L/lambda)
+// dropped), the section angle theta(x) = B (1 - (L / lambda) e^(-x / lambda)), B = -theta0 lambda / (L - lambda):
+// the clamp's angle relaxes to the chord's over the length sqrt(EI / T). lambda = 1 m, L = 20 m, theta0 = 1e-4.
+TEST(BeamValidation, BendingBoundaryLayerOfATensionedBeam) {
+  const double T = 1e4, lambda = 1.0, L = 20.0, theta0 = 1e-4;
+  BeamSection section = slender_section();
+  section.bending_stiffness_y = section.bending_stiffness_z = T * lambda * lambda;
+  const double B = -theta0 * lambda / (L - lambda);
+  const auto exact = [&](double x) { return B * (1.0 - (L / lambda) * std::exp(-x / lambda)); };
+  std::vector<double> errors;
+  for (int n : {50, 100}) {
+    BeamStructure beam = straight_beam(n, L, section);
+    beam.add_nodal_load({n, Vector3(T, 0.0, 0.0), Vector3::Zero()});
+    Eigen::VectorXd q = beam.reference_coordinates();
+    q[5] = theta0;  // the clamp, turned about z
+    std::vector<bool> fixed = clamped_at_node_0(beam);
+    for (int j : {1, 2}) fixed[static_cast<size_t>(6 * n + j)] = true;
+    q = solve_statics(beam, q, fixed);
+    double worst = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      const Matrix3 R = beam.node_rotation(i, q);
+      worst = std::max(worst, std::abs(std::atan2(R(1, 0), R(0, 0)) - exact(L * i / n)));
+    }
+    errors.push_back(worst / theta0);
+  }
+  const double order = std::log2(errors[0] / errors[1]);
+  std::printf("boundary layer sqrt(EI / T) = %.1f m: max angle error / theta0 %.3e (h = lambda / 2.5), %.3e (lambda / 5), "
+              "observed order %.3f\n", lambda, errors[0], errors[1], order);
+  EXPECT_LT(errors[1], 1e-2);
+  EXPECT_NEAR(order, 2.0, 0.1);
+}
+
 // Which free coordinates are the bending in the x-y plane: the y translations and the z rotations.
 std::vector<bool> in_plane_xy(const std::vector<int>& free) {
   std::vector<bool> in(free.size());
