@@ -11,6 +11,7 @@
 
 #include "models/hydro/radiation_damping.hpp"
 #include "src/io/damping_table.hpp"
+#include "src/io/wamit_radiation_file.hpp"
 #include "src/io/elevation_file.hpp"
 #include "src/io/input_error.hpp"
 #include "src/io/numeric_table.hpp"

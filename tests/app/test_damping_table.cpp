@@ -1,4 +1,4 @@
-// Radiation-coefficient readers: the plain f-B table and the WAMIT .1 format.
+// Radiation-coefficient readers: the plain f-B table and the WAMIT .1 format (src/io/wamit_radiation_file.hpp).
 //
 // validation/data/analytic_radiation.1 was written from these dimensional functions (rho = 1025 kg/m^3,
 // ULEN = 2 m, f0 = 0.15 Hz, 7 significant digits), nondimensionalised as the WAMIT manual defines:
@@ -17,6 +17,7 @@
 
 #include "models/hydro/radiation_damping.hpp"
 #include "src/io/damping_table.hpp"
+#include "src/io/wamit_radiation_file.hpp"
 #include "src/io/input_error.hpp"
 
 namespace floatdyn {
@@ -131,9 +132,16 @@ TEST_F(DampingFiles, WamitErrorsNameFileLineAndWhatWasExpected) {
   EXPECT_NE(m.find("c.1:1:8: expected a mode number 1-6"), std::string::npos) << m;
   m = message_of([&] { read_wamit_1(write("d.1", "10.0 1 1 2.0 3.0D-01\n"), 1025.0, 1.0); });
   EXPECT_NE(m.find("d.1:1:14: expected 'PER I J Abar Bbar'"), std::string::npos) << m;
-  m = message_of([&] { read_wamit_1(write("e.1", "10.0 1 1 2.0 3.0\n8.0 1 1 2.0 3.0\n10.0 1 1 2.0 3.0\n"), 1025.0, 1.0); });
+  m = message_of([&] { read_wamit_1(write("e.1", "10.0 1 1 2.0 3.0\n10.0 3 3 2.0 3.0\n10.0 1 1 2.0 3.0\n"), 1025.0, 1.0); });
   EXPECT_NE(m.find("e.1:3:1: expected each (I, J) once per period"), std::string::npos) << m;
   EXPECT_NE(m.find("lines 1 and 3"), std::string::npos) << m;
+  // A period coming back (frequencies not increasing down the file) and a pair missing at one period.
+  m = message_of([&] { read_wamit_1(write("h.1", "10.0 1 1 2.0 3.0\n8.0 1 1 2.0 3.0\n10.0 1 1 2.0 3.0\n"), 1025.0, 1.0); });
+  EXPECT_NE(m.find("h.1:3:1: expected periods decreasing down the file (frequencies increasing), got PER = 10 s after "
+                   "the block of PER = 8 s (line 2)"), std::string::npos) << m;
+  m = message_of([&] { read_wamit_1(write("i.1", "10.0 1 1 2.0 3.0\n10.0 3 3 2.0 3.0\n8.0 1 1 2.0 3.0\n"), 1025.0, 1.0); });
+  EXPECT_NE(m.find("i.1:3:1: expected every (I, J) of the file at every period, got no (3, 3) in the block of PER = 8 s"),
+            std::string::npos) << m;
   m = message_of([&] { read_wamit_1(write("f.1", "0.0 1 1 2.0\n0.0 1 1 2.0\n"), 1025.0, 1.0); });
   EXPECT_NE(m.find("f.1:2:1: expected each (I, J) once per period, got a second PER = 0 row"), std::string::npos) << m;
   m = message_of([&] { read_wamit_1(write("g.1", "\n"), 1025.0, 1.0); });
