@@ -15,6 +15,13 @@
 // The order is the smallest n <= max_order whose fit error, max_t |C e^{A t} B - K(t)| / max_t |K(t)| over
 // the samples and the midpoints between them, is within the tolerance; if none is, the order with the
 // least error. The error is reported with the fit.
+//
+// What the error means for a decay (measured on OC4, tests/app/test_potential_flow_oc4.cpp): an error of a
+// few % of max |K| is a few % of max |B| in the frequency domain, which is large where B is small. At the
+// heave natural frequency (0.36 rad/s) B_33 is 2 % of its peak: the default fit (3 %) gives the heave decay
+// 54 % too much radiation damping, a fit to 0.3 % (orders up to 30) 0.7 %. In pitch (0.23 rad/s) B_55 is
+// ~1e-4 of its peak and no fit up to order 30 resolves it (the ratio comes out negative): for free decays
+// use RadiationConvolution, which follows B there to the interpolation error.
 #pragma once
 
 #include <functional>

@@ -15,6 +15,10 @@ struct MassProperties {
 
   // Inertia about the body origin (parallel-axis theorem): I_O = I_G + m (|c|^2 I - c c^T).
   Matrix3 inertia_about_origin() const;
+  // The 6 x 6 rigid-body mass matrix about the origin for (translation, small rotation) coordinates,
+  // [[m I, -m [c]x], [m [c]x, I_O]] with [c]x the cross-product matrix of the centre of gravity (kinetic
+  // energy (1/2) m |x' + theta' x c|^2 + ...; e.g. M_15 = m z_g).
+  Matrix6 mass_matrix() const;
 };
 
 // A named rigid mass, as given in a model file.
