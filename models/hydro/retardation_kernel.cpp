@@ -30,8 +30,26 @@ double segment_transform(double w0, double w1, double b0, double b1, double t) {
 double retardation_kernel(const std::vector<double>& omega, const std::vector<double>& damping, double t) {
   check_table(omega, damping);
   t = std::abs(t);
-  double sum = segment_transform(0.0, omega.front(), 0.0, damping.front(), t);
-  for (std::size_t k = 1; k < omega.size(); ++k) sum += segment_transform(omega[k - 1], omega[k], damping[k - 1], damping[k], t);
+  // For t (w1 - w0) not small the cosines are taken once per table point and differenced; below, where
+  // that difference would lose its digits, segment by segment in the product form.
+  if (t * omega.back() < 1.0) {
+    double sum = segment_transform(0.0, omega.front(), 0.0, damping.front(), t);
+    for (std::size_t k = 1; k < omega.size(); ++k) sum += segment_transform(omega[k - 1], omega[k], damping[k - 1], damping[k], t);
+    return 2.0 / std::numbers::pi * sum;
+  }
+  // [B sin(w t) / t + s cos(w t) / t^2] over each segment, s its slope; the first segment runs from (0, 0).
+  double sum = 0.0;
+  double w0 = 0.0, b0 = 0.0, sin0 = 0.0, cos0 = 1.0;
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    const double w1 = omega[k], b1 = damping[k];
+    const double sin1 = std::sin(w1 * t), cos1 = std::cos(w1 * t);
+    const double slope = (b1 - b0) / (w1 - w0);
+    sum += (b1 * sin1 - b0 * sin0) / t + slope * (cos1 - cos0) / (t * t);
+    w0 = w1;
+    b0 = b1;
+    sin0 = sin1;
+    cos0 = cos1;
+  }
   return 2.0 / std::numbers::pi * sum;
 }
 

@@ -30,6 +30,6 @@ std::vector<double> retardation_kernel_samples(const std::vector<double>& omega,
 // (the low frequencies are left out because the truncation at T is amplified by 1/w there).
 double extrapolated_infinite_frequency_added_mass(const std::vector<double>& omega, const std::vector<double>& added_mass,
                                                   const std::vector<double>& damping, double omega_min = 0.2,
-                                                  double duration = 100.0, double dt = 0.05);
+                                                  double duration = 100.0, double dt = 0.1);
 
 }  // namespace floatdyn

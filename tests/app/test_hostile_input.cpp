@@ -345,5 +345,17 @@ TEST_F(HostileInput, LibraryPreconditionTextsNeverReachTheUserBare) {
   EXPECT_TRUE(r.err.find("internal error") != std::string::npos || r.err.find("--from") != std::string::npos) << r.err;
 }
 
+// A WAMIT .1 file that the model names (hydro.radiation_damping.surge: {wamit: ...}) with its periods
+// out of order, or of the wrong shape: exit 2, one line naming the .1 file and its line.
+TEST_F(HostileInput, BadWamitFilesAreRefusedWithTheirLine) {
+  const std::string deck = "extends: " + base_deck + "\nhydro:\n  radiation_damping:\n    band: [0.33, 0.625]\n"
+                           "    surge: {wamit: radiation.1, ulen: 1}\n";
+  const fs::path model = write("model.yaml", deck);
+  const fs::path unordered = write("radiation.1", "-1 1 1 2.0\n0 1 1 1.0\n3.0 1 1 2.0 3.0\n2.0 1 1 2.0 3.0\n2.5 1 1 2.0 3.0\n");
+  expect_refused(model, unordered.string() + ":5:1:", {"expected periods decreasing down the file", "PER = 2.5 s"});
+  write("radiation.1", "3.0 1 1 2.0 3.0\n3.0 3 3 2.0 3.0\n2.0 1 1 2.0 3.0\n1.5 1 1 2.0 3.0\n1.5 3 3 2.0 3.0\n");
+  expect_refused(model, unordered.string() + ":3:1:", {"expected every (I, J) of the file at every period", "(3, 3)"});
+}
+
 }  // namespace
 }  // namespace floatdyn

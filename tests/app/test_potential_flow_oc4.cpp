@@ -84,7 +84,7 @@ Decay convolution_decay(double m, double k, const RadiationCoefficients& c, int 
     row.setZero();
     row(dof, dof) = keep;
   }
-  RadiationConvolution conv = radiation_convolution(single, 0.05, 100.0);
+  RadiationConvolution conv = radiation_convolution(single, 0.1, 100.0);
   const double mass = m + (*c.added_mass_infinite_frequency)(dof, dof), h = 0.1;
   double x = x0, v = 0.0;
   std::vector<double> ts, xs;
