@@ -16,12 +16,12 @@
 // the samples and the midpoints between them, is within the tolerance; if none is, the order with the
 // least error. The error is reported with the fit.
 //
-// What the error means for a decay (measured on OC4, tests/app/test_potential_flow_oc4.cpp): an error of a
-// few % of max |K| is a few % of max |B| in the frequency domain, which is large where B is small. At the
-// heave natural frequency (0.36 rad/s) B_33 is 2 % of its peak: the default fit (3 %) gives the heave decay
-// 54 % too much radiation damping, a fit to 0.3 % (orders up to 30) 0.7 %. In pitch (0.23 rad/s) B_55 is
-// ~1e-4 of its peak and no fit up to order 30 resolves it (the ratio comes out negative): for free decays
-// use RadiationConvolution, which follows B there to the interpolation error.
+// What the error means for a decay (measured on OC4, tests/app/test_potential_flow_oc4.cpp): an error of
+// 0.5 % of max |K| is about as much of max |B| in the frequency domain, which is large where B is small. At the
+// heave natural frequency (0.36 rad/s) B_33 is 2 % of its peak: the heave decay's radiation damping ratio
+// comes out +54 % with a 3 % fit, -14 % with the default 0.5 %, +0.7 % with 0.3 %: not converging with the
+// order. In pitch (0.23 rad/s) B_55 is ~1e-4 of its peak and no fit up to order 30 resolves it (the ratio
+// comes out negative). For free decays use RadiationConvolution, which follows B there to its interpolation.
 #pragma once
 
 #include <functional>
@@ -45,11 +45,11 @@ struct KernelRealization {
   double kernel(double t) const;  // C e^{A t} B = Re sum_i r_i e^{p_i t}
 };
 
-struct RealizationSettings {
+struct RealizationSettings {  // the defaults: OC4's kernels within 0.5 % of max |K| at orders 9-29
   double dt = 0.25;         // s, sample spacing (resolves up to pi / dt rad/s)
   double duration = 100.0;  // s, the kernel's support that is fitted (2 r dt)
-  int max_order = 16;
-  double tolerance = 0.03;  // of max |K|
+  int max_order = 30;
+  double tolerance = 0.005;  // of max |K|
 };
 
 // The realization of one order from the samples h_k = K(k dt) (at least 2 order + 1 samples).

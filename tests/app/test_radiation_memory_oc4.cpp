@@ -27,8 +27,8 @@ const RadiationCoefficients& oc4() {
   return c;
 }
 
-// The state-space fit with the default settings (ERA on K at 0.25 s over 100 s, orders up to 16,
-// tolerance 3 % of max |K|), made once for the tests that use it.
+// The state-space fit with the default settings (ERA on K at 0.25 s over 100 s, orders up to 30,
+// tolerance 0.5 % of max |K|), made once for the tests that use it.
 const RadiationStateSpace& oc4_state_space() {
   static const RadiationStateSpace ss = fit_radiation_state_space(oc4());
   return ss;
