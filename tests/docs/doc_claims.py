@@ -40,6 +40,23 @@ QS_SWAY = "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --dof s
 RAD_SWAY = "floatdyn decay validation/cases/case2-2-radiation.yaml --dof sway --amplitude 0.1"
 CASE1 = "floatdyn statics validation/cases/case1-statics.yaml"
 EA = "--set mooring.line_types[0].EA=7.65e5"
+# The case 2 tables of docs/validation.md: decays by deck, and the controlled comparison.
+CASE2_TABLE = [
+    "| surge | 6.559 | 3.34 | 6.529 | 3.11 |",
+    "| sway | 6.580 | 3.33 | 6.533 | 3.11 |",
+    "| heave | 2.307 | 3.39 | 2.249 | 3.36 |",
+    "| roll | 3.914 | 3.29 | 3.830 | 2.94 |",
+    "| pitch | 3.911 | 3.22 | 3.825 | 2.88 |",
+    "| yaw | 5.525 | 3.27 | 5.689 | 3.30 |",
+]
+CONTROLLED_TABLE = [
+    "| surge | 6.559, 3.34 % | 6.602, 2.71 % | 6.602, 3.01 % | +0.63 | +0.30 | 25 % |",
+    "| sway | 6.580, 3.33 % | 6.606, 2.70 % | 6.606, 3.00 % | +0.63 | +0.30 | 25 % |",
+    "| heave | 2.307, 3.39 % | 2.250, 3.30 % | 2.250, 3.36 % | +0.09 | +0.06 | 11 % |",
+    "| roll | 3.914, 3.29 % | 3.833, 2.81 % | 3.833, 2.83 % | +0.48 | +0.02 | 13 % |",
+    "| pitch | 3.911, 3.22 % | 3.827, 2.75 % | 3.827, 2.77 % | +0.47 | +0.02 | 13 % |",
+    "| yaw | 5.525, 3.27 % | 5.724, 2.95 % | 5.725, 3.30 % | +0.32 | +0.35 | 39 % |",
+]
 
 CLAIMS = [
     # README: the default simulation's summary (scripts/run), and the examples.
@@ -99,13 +116,13 @@ CLAIMS = [
                    "14.16", "6.24", "6.90", "3.69"]),
     # Cases 2.1-2.6 and the energy budget: the dynamic deck's decays.
     Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
-          context=["| surge | 6.559 | 3.34 | 6.529 | 3.11 |", "| sway | 6.580 | 3.33 | 6.533 | 3.11 |", "| heave | 2.307 | 3.39 | 2.249 | 3.36 |", "| roll | 3.914 | 3.29 | 3.830 | 2.94 |", "| pitch | 3.911 | 3.22 | 3.825 | 2.88 |", "| yaw | 5.525 | 3.27 | 5.689 | 3.30 |"],
+          context=CASE2_TABLE,
           numbers=["6.559", "6.580", "2.307", "3.914", "3.911", "5.525"],
           percent=["3.34", "3.33", "3.39", "3.29", "3.22", "3.27"]),
     Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
           run="floatdyn decay validation/cases/case2-decay-quasi-static.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
           fragments=["(and the same with `case2-decay-quasi-static.yaml`)"],
-          context=["| surge | 6.559 | 3.34 | 6.529 | 3.11 |", "| sway | 6.580 | 3.33 | 6.533 | 3.11 |", "| heave | 2.307 | 3.39 | 2.249 | 3.36 |", "| roll | 3.914 | 3.29 | 3.830 | 2.94 |", "| pitch | 3.911 | 3.22 | 3.825 | 2.88 |", "| yaw | 5.525 | 3.27 | 5.689 | 3.30 |"],
+          context=CASE2_TABLE,
           numbers=["6.529", "6.533", "2.249", "3.830", "3.825", "5.689"],
           percent=["3.11", "3.11", "3.36", "2.94", "2.88", "3.30"]),
     # The controlled comparison: (b) the catenary with the dynamic deck's EA and drag, (c) (b) + C_D^mooring.
@@ -113,14 +130,14 @@ CLAIMS = [
           run="floatdyn decay validation/cases/case2-decay.yaml --mooring quasi-static --all "
               "--amplitude 0.05,0.05,0.02,3,3,5 --json",
           fragments=["(b) `case2-decay.yaml --mooring quasi-static`"],
-          context=["| surge | 6.559, 3.34 % | 6.602, 2.71 % | 6.602, 3.01 % | +0.63 | +0.30 | 25 % |", "| sway | 6.580, 3.33 % | 6.606, 2.70 % | 6.606, 3.00 % | +0.63 | +0.30 | 25 % |", "| heave | 2.307, 3.39 % | 2.250, 3.30 % | 2.250, 3.36 % | +0.09 | +0.06 | 11 % |", "| roll | 3.914, 3.29 % | 3.833, 2.81 % | 3.833, 2.83 % | +0.48 | +0.02 | 13 % |", "| pitch | 3.911, 3.22 % | 3.827, 2.75 % | 3.827, 2.77 % | +0.47 | +0.02 | 13 % |", "| yaw | 5.525, 3.27 % | 5.724, 2.95 % | 5.725, 3.30 % | +0.32 | +0.35 | 39 % |"],
+          context=CONTROLLED_TABLE,
           numbers=["6.602", "6.606", "2.250", "3.833", "3.827", "5.724"],
           percent=["2.71", "2.70", "3.30", "2.81", "2.75", "2.95"]),
     Claim(VALIDATION, "floatdyn decay ... --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
           run="floatdyn decay validation/cases/case2-decay-quasi-static.yaml --set \"mooring.line_types[0].EA=1e4\" "
               "--all --amplitude 0.05,0.05,0.02,3,3,5 --json",
           fragments=["(c) `case2-decay-quasi-static.yaml --set \"mooring.line_types[0].EA=1e4\"`"],
-          context=["| surge | 6.559, 3.34 % | 6.602, 2.71 % | 6.602, 3.01 % | +0.63 | +0.30 | 25 % |", "| sway | 6.580, 3.33 % | 6.606, 2.70 % | 6.606, 3.00 % | +0.63 | +0.30 | 25 % |", "| heave | 2.307, 3.39 % | 2.250, 3.30 % | 2.250, 3.36 % | +0.09 | +0.06 | 11 % |", "| roll | 3.914, 3.29 % | 3.833, 2.81 % | 3.833, 2.83 % | +0.48 | +0.02 | 13 % |", "| pitch | 3.911, 3.22 % | 3.827, 2.75 % | 3.827, 2.77 % | +0.47 | +0.02 | 13 % |", "| yaw | 5.525, 3.27 % | 5.724, 2.95 % | 5.725, 3.30 % | +0.32 | +0.35 | 39 % |"],
+          context=CONTROLLED_TABLE,
           numbers=["6.602", "6.606", "2.250", "3.833", "3.827", "5.725"],
           percent=["3.01", "3.00", "3.36", "2.83", "2.77", "3.30"]),
     Claim(VALIDATION, "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json",
