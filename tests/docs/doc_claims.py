@@ -40,6 +40,7 @@ QS_SWAY = "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --dof s
 RAD_SWAY = "floatdyn decay validation/cases/case2-2-radiation.yaml --dof sway --amplitude 0.1"
 CASE1 = "floatdyn statics validation/cases/case1-statics.yaml"
 EA = "--set mooring.line_types[0].EA=7.65e5"
+RAYLEIGH = "hydro.rayleigh_damping.modes=[{period: 2.307, ratio: 0.01}, {period: 3.911, ratio: 0.01}]"
 # The case 2 tables of docs/validation.md: decays by deck, and the controlled comparison.
 CASE2_TABLE = [
     "| surge | 6.559 | 3.34 | 6.529 | 3.11 |",
@@ -140,6 +141,19 @@ CLAIMS = [
           context=CONTROLLED_TABLE,
           numbers=["6.602", "6.606", "2.250", "3.833", "3.827", "5.725"],
           percent=["3.01", "3.00", "3.36", "2.83", "2.77", "3.30"]),
+    # The Rayleigh bracket of the controlled comparison: (a) and (b) with 1 % on heave and pitch.
+    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json "
+                      "--set \"" + RAYLEIGH + "\"",
+          context=["| (a) dynamic: T [s], zeta | 6.574, 4.05 % | 6.594, 4.06 % | 2.307, 4.03 % | 3.917, 3.91 % | "
+                   "3.914, 3.84 % | 5.513, 3.88 % |"],
+          numbers=["6.574", "6.594", "2.307", "3.917", "3.914", "5.513"],
+          percent=["4.05", "4.06", "4.03", "3.91", "3.84", "3.88"]),
+    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --mooring quasi-static --all --amplitude "
+                      "0.05,0.05,0.02,3,3,5 --json --set \"" + RAYLEIGH + "\"",
+          context=["| (b) quasi-static, same EA and drag | 6.605, 3.59 % | 6.609, 3.59 % | 2.250, 3.96 % | 3.843, 3.47 % | "
+                   "3.828, 3.42 % | 5.726, 3.75 % |"],
+          numbers=["6.605", "6.609", "2.250", "3.843", "3.828", "5.726"],
+          percent=["3.59", "3.59", "3.96", "3.47", "3.42", "3.75"]),
     Claim(VALIDATION, "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json",
           context=["| 1.60 | 0.577 | 0.182 | 16.89 | -8 | 15.55 | 0.182 |", "| 1.80 | 0.697 | 0.138 | 15.47 | -32 | 13.90 | 0.139 |", "| 2.00 | 0.814 | 0.288 | 13.98 | -96 | 12.38 | 0.288 |", "| 2.20 | 0.926 | 0.861 | 16.24 | -81 | 15.53 | 0.860 |", "| 2.40 | 1.024 | 1.344 | 21.35 | -48 | 21.15 | 1.344 |", "| 2.60 | 1.149 | 1.407 | 19.93 | -23 | 19.55 | 1.407 |", "| 2.80 | 1.302 | 1.279 | 18.03 | -11 | 18.28 | 1.278 |", "| 3.00 | 1.468 | 1.175 | 21.17 | -7 | 22.85 | 1.173 |"],
           numbers=["0.577", "0.182", "16.89", "0.697", "0.138", "15.47", "0.814", "0.288", "13.98", "0.926", "0.861",
