@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iostream>
 #include <sstream>
 
 #include "src/io/input_error.hpp"
@@ -39,7 +40,13 @@ std::pair<ModelDescription, std::string> load_model(const std::string& path, con
   YamlReader reader = YamlReader::from_file(path);
   for (const std::string& s : sets) reader.set(s);
   ModelDescription model = read_model(reader);
+  pending_notes().insert(pending_notes().end(), model.notes.begin(), model.notes.end());
   return {std::move(model), reader.effective_text()};
+}
+
+std::vector<std::string>& pending_notes() {
+  static std::vector<std::string> notes;
+  return notes;
 }
 
 int dof_index(const std::string& name) {

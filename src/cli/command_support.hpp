@@ -23,6 +23,10 @@ std::vector<std::string> model_overrides(Arguments& args);
 // Reads the model with the --set overrides; returns the description and the effective text.
 std::pair<ModelDescription, std::string> load_model(const std::string& path, const std::vector<std::string>& sets);
 
+// The models' notes (ModelDescription::notes) that load_model collected: run_command_line prints them on stderr
+// once the command has ended without an input error (a refused input stays one line).
+std::vector<std::string>& pending_notes();
+
 // "surge" ... "yaw" -> 0 ... 5 (InputError naming --dof otherwise).
 int dof_index(const std::string& name);
 
@@ -31,5 +35,8 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 
 // floatdyn decay (decay_command.cpp).
 int command_decay(Arguments& args);
+
+// floatdyn import moordyn FILE (import_command.cpp).
+int command_import(Arguments& args);
 
 }  // namespace floatdyn::cli

@@ -71,6 +71,9 @@ const char* usage_text =
     "      Welch power spectral densities of the wave, the platform motions and the line tensions of a run\n"
     "  catenary --span X --height Z --length L --ea EA --weight W [--cb CB] [--json]\n"
     "      one elastic catenary line (W: weight per unit length in water, N/m; CB: seabed friction)\n"
+    "  import moordyn FILE [--model dynamic|quasi-static]\n"
+    "      prints the floatdyn mooring section (YAML) equivalent to a MoorDyn input file (v2, or v1's sections);\n"
+    "      a model file may also name the file directly: mooring: {moordyn_file: FILE}\n"
     "  version\n"
     "\n"
     "\n"
@@ -773,6 +776,29 @@ int command_catenary(Arguments& args) {
   return exit_ok;
 }
 
+// The subcommand named `command`; its exit status (exceptions pass through).
+int run_command(const std::string& command, Arguments& args) {
+  if (command == "run") return command_run(args);
+  if (command == "statics") return command_statics(args);
+  if (command == "catenary") return command_catenary(args);
+  if (command == "check") return command_check(args);
+  if (command == "decay") return command_decay(args);
+  if (command == "import") return command_import(args);
+  if (command == "rao") return command_rao(args);
+  if (command == "study") return command_study(args);
+  if (command == "spectrum") return command_spectrum(args);
+  if (command == "version" || command == "--version") {
+    std::cout << "floatdyn " << version_string << "\n";
+    return exit_ok;
+  }
+  if (command == "help" || command == "--help" || command == "-h") {
+    std::cout << usage_text;
+    return exit_ok;
+  }
+  std::cerr << "floatdyn: unknown command \"" << command << "\"\n" << usage_text;
+  return exit_bad_input;
+}
+
 }  // namespace
 
 int run_command_line(int argc, char** argv) {
@@ -788,24 +814,9 @@ int run_command_line(int argc, char** argv) {
     }
   Arguments args(argc, argv, 2, joined_command_line(argc, argv));
   try {
-    if (command == "run") return command_run(args);
-    if (command == "statics") return command_statics(args);
-    if (command == "catenary") return command_catenary(args);
-    if (command == "check") return command_check(args);
-    if (command == "decay") return command_decay(args);
-    if (command == "rao") return command_rao(args);
-    if (command == "study") return command_study(args);
-    if (command == "spectrum") return command_spectrum(args);
-    if (command == "version" || command == "--version") {
-      std::cout << "floatdyn " << version_string << "\n";
-      return exit_ok;
-    }
-    if (command == "help" || command == "--help" || command == "-h") {
-      std::cout << usage_text;
-      return exit_ok;
-    }
-    std::cerr << "floatdyn: unknown command \"" << command << "\"\n" << usage_text;
-    return exit_bad_input;
+    const int status = run_command(command, args);
+    for (const std::string& note : pending_notes()) std::cerr << "floatdyn: note: " << note << "\n";
+    return status;
   } catch (const InputError& e) {
     std::cerr << "floatdyn: " << e.what() << "\n";
     return exit_bad_input;

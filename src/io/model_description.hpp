@@ -206,6 +206,9 @@ struct ModelDescription {
   Matrix6 linear_stiffness = Matrix6::Zero();
   MooringDescription mooring;
   SimulationDescription simulation;
+  // Remarks on the input that do not stop the run (a MoorDyn file's options that floatdyn ignores, values the
+  // environment overrides), each one line "<file>[:<line>]: ..."; the commands print them on stderr.
+  std::vector<std::string> notes;
 
   // What an error about the value at key_path names: the file (or --set) it came from.
   std::string source_of(const std::string& key_path) const { return origins.source_of(key_path, file); }

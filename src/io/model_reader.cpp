@@ -13,6 +13,7 @@
 #include "src/io/damping_table.hpp"
 #include "src/io/elevation_file.hpp"
 #include "src/io/input_error.hpp"
+#include "src/io/moordyn_file.hpp"
 #include "src/io/numeric_table.hpp"
 
 namespace floatdyn {
@@ -394,7 +395,48 @@ std::vector<std::string> names_of(const std::vector<Item>& items) {
   return out;
 }
 
-MooringDescription read_mooring(const InputNode& node) {
+// A MoorDyn value that the model file's environment overrides: a note when the two differ.
+void note_option(ModelDescription& model, const MoorDynFile& f, const std::optional<MoorDynOption>& option,
+                 const std::string& name, const std::string& key, double value, const std::string& unit) {
+  if (!option || std::abs(option->value - value) <= 1e-9 * std::abs(value)) return;
+  model.notes.push_back(f.where(option->line) + ": " + name + " " + number_text(option->value) + " " + unit +
+                        " differs from environment." + key + " " + number_text(value) + " " + unit +
+                        ": floatdyn uses environment." + key);
+}
+
+// mooring.moordyn_file: the line types, points and lines of a MoorDyn input file (src/io/moordyn_file.hpp), in
+// place of the model file's own lists. Errors in them name the MoorDyn file and line (model.origins).
+void read_moordyn_mooring(const InputNode& node, ModelDescription& model, MooringDescription& m) {
+  // An overlay on a base model with its own lists empties them (`lines: []`): extends merges maps, not lists.
+  for (const std::string key : {"line_types", "points", "lines"})
+    if (node.has(key) && !(node.is_sequence(key) && node.sequence(key).empty()))
+      node.fail(key, "expected either moordyn_file or mooring." + key + ", not both (an empty list [] is allowed, to "
+                     "replace a base model's)");
+  const std::string file = relative_to_model(node, node.text("moordyn_file"));
+  const MoorDynFile f = read_moordyn_file(file);
+  m.line_types = f.line_types;
+  m.points = f.points;
+  m.lines = f.lines;
+  for (size_t i = 0; i < f.line_types.size(); ++i)
+    model.origins.replace("mooring.line_types." + f.line_types[i].name, f.where(f.line_type_rows[i]));
+  for (size_t i = 0; i < f.points.size(); ++i)
+    model.origins.replace("mooring.points." + f.points[i].name, f.where(f.point_rows[i]));
+  for (size_t i = 0; i < f.lines.size(); ++i)
+    model.origins.replace("mooring.lines[" + std::to_string(i) + "]", f.where(f.line_rows[i]));
+  const EnvironmentDescription& env = model.environment;
+  note_option(model, f, f.depth, "WtrDpth", "depth", env.depth, "m");
+  note_option(model, f, f.rho, "rho", "rho", env.rho, "kg/m^3");
+  note_option(model, f, f.g, "g", "g", env.g, "m/s^2");
+  if (!f.ignored_options.empty())
+    model.notes.push_back(file + ": MoorDyn options ignored (floatdyn's own integrator, statics and seabed settings "
+                                 "apply): " + joined(f.ignored_options));
+  if (f.output_channels > 0 || f.line_output_flags > 0)
+    model.notes.push_back(file + ": MoorDyn's output requests ignored (" + std::to_string(f.output_channels) +
+                          " OUTPUTS channels, " + std::to_string(f.line_output_flags) +
+                          " lines with output flags): floatdyn writes line tensions and motions itself");
+}
+
+MooringDescription read_mooring(const InputNode& node, ModelDescription& model) {
   MooringDescription m;
   m.model = node.choice("model", {"quasi-static", "dynamic"}, "quasi-static");
   const bool dynamic = m.model == "dynamic";
@@ -416,6 +458,11 @@ MooringDescription read_mooring(const InputNode& node) {
       }
       seabed->reject_unknown_keys();
     }
+  }
+  if (node.has("moordyn_file")) {
+    read_moordyn_mooring(node, model, m);
+    node.reject_unknown_keys();
+    return m;
   }
   for (const InputNode& t : node.sequence("line_types")) {
     LineTypeDescription lt;
@@ -659,7 +706,7 @@ ModelDescription read_model(YamlReader& reader) {
     read_rigid_masses(*turbine, "rigid_masses", model.masses);
     turbine->reject_unknown_keys();
   }
-  if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring);
+  if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring, model);
   model.simulation = read_simulation(root.child("simulation"));
   if (model.simulation.prescribed.type != "none" && model.mooring.lines.empty())
     throw InputError(model.source_of("mooring.lines"), "mooring.lines",
