@@ -352,15 +352,21 @@ void Parser::table_row(const Row& r) {
 
 // The point an AttachA/AttachB (or NodeAnch/NodeFair) entry names: "3", "P3", "C3", "Con3", "Point3".
 int Parser::point_of(const Row& r, std::size_t column) const {
-  std::string id;
-  const std::string word = type_word(r.tokens[column], id);
+  // Letters, then the number, then (rod ends only) A or B: "R2A".
+  const std::string& t = r.tokens[column];
+  std::size_t digits = 0;
+  while (digits < t.size() && std::isalpha(static_cast<unsigned char>(t[digits]))) ++digits;
+  std::size_t rest = digits;
+  while (rest < t.size() && std::isdigit(static_cast<unsigned char>(t[rest]))) ++rest;
+  const std::string word = upper(t.substr(0, digits)), id = t.substr(digits, rest - digits);
   if (word == "R" || word == "ROD")
     fail(r.line, "a line attached to a rod end (" + r.tokens[column] + ") is not supported: floatdyn has no MoorDyn rods");
-  if (!(word.empty() || word == "P" || word == "C" || word == "CON" || word == "POINT") || id.empty())
+  if (!(word.empty() || word == "P" || word == "C" || word == "CON" || word == "POINT") || id.empty() || rest != t.size())
     fail(r.line, "expected a point ID (\"3\" or \"P3\") in column " + std::to_string(column + 1) + ", got \"" +
                      r.tokens[column] + "\"");
-  const int k = std::stoi(id);
-  if (k < 1 || k > static_cast<int>(out_.points.size()))
+  int k = 0;
+  const auto [stop, error] = std::from_chars(id.data(), id.data() + id.size(), k);
+  if (error != std::errc() || stop != id.data() + id.size() || k < 1 || k > static_cast<int>(out_.points.size()))
     fail(r.line, "no point " + r.tokens[column] + " (points 1 to " + std::to_string(out_.points.size()) + " are defined)");
   return k - 1;
 }
