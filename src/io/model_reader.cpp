@@ -15,6 +15,7 @@
 #include "src/io/input_error.hpp"
 #include "src/io/moordyn_file.hpp"
 #include "src/io/numeric_table.hpp"
+#include "src/io/raft_file.hpp"
 
 namespace floatdyn {
 
@@ -129,11 +130,15 @@ void read_rigid_masses(const InputNode& section, const std::string& key, std::ve
 // hydro.axial_froude_krylov says for slender members (braces, pontoons: the paper's "DynPre"); vertical
 // members and heave plates always do, since their axial pressure is the bottom and plate pressure that the
 // paper's model has with and without DynPre (Eq. 3's p_b, p_t).
-bool axial_froude_krylov(const InputNode& node, const Member& m, bool global) {
-  if (node.has("axial_froude_krylov")) return node.boolean("axial_froude_krylov");
+bool default_axial_froude_krylov(const Member& m, bool global) {
   const Vector3 axis = (m.end_b - m.end_a).normalized();
   const bool vertical = std::abs(axis.z()) >= std::cos(10.0 * degree);
   return global || vertical || m.heave_plate.has_value();
+}
+
+bool axial_froude_krylov(const InputNode& node, const Member& m, bool global) {
+  if (node.has("axial_froude_krylov")) return node.boolean("axial_froude_krylov");
+  return default_axial_froude_krylov(m, global);
 }
 
 std::optional<HeavePlate> read_heave_plate(const InputNode& node) {
@@ -542,6 +547,23 @@ MooringDescription read_mooring(const InputNode& node, ModelDescription& model) 
   return m;
 }
 
+// platform.raft_file: the members of a RAFT design file as floatdyn members, and their shells, caps and ballast as
+// rigid masses (src/io/raft_file.hpp), added to the platform's own rigid_masses. The model file's `members` must
+// then be absent or empty (an overlay on a base model empties the base's list: `members: []`).
+void read_raft_platform(const InputNode& platform, ModelDescription& model) {
+  if (platform.has("members") && !(platform.is_sequence("members") && platform.sequence("members").empty()))
+    platform.fail("members", "expected either raft_file or platform.members, not both (an empty list [] is allowed, "
+                             "to replace a base model's)");
+  const RaftPlatform raft = read_raft_file(relative_to_model(platform, platform.text("raft_file")));
+  for (Member m : raft.members) {
+    m.axial_froude_krylov = default_axial_froude_krylov(m, model.hydro.axial_froude_krylov);
+    model.members.push_back(std::move(m));
+  }
+  model.masses.insert(model.masses.end(), raft.masses.begin(), raft.masses.end());
+  model.notes.insert(model.notes.end(), raft.notes.begin(), raft.notes.end());
+  if (model.masses.empty()) platform.fail("raft_file", "expected members with mass (t, rho_shell, ballast) in the design");
+}
+
 Vector6 pose(const InputNode& node, const std::string& key) {
   const std::vector<double> v = node.numbers(key, 6);
   Vector6 out;
@@ -688,10 +710,14 @@ ModelDescription read_model(YamlReader& reader) {
   }
   const InputNode platform = root.child("platform");
   read_rigid_masses(platform, "rigid_masses", model.masses);
-  if (model.masses.empty()) platform.fail("rigid_masses", "expected at least one rigid mass (the platform)");
-  for (const InputNode& member : platform.sequence("members")) {
-    std::vector<Member> copies = read_member(member, model.hydro.axial_froude_krylov);
-    model.members.insert(model.members.end(), copies.begin(), copies.end());
+  if (platform.has("raft_file")) {
+    read_raft_platform(platform, model);
+  } else {
+    if (model.masses.empty()) platform.fail("rigid_masses", "expected at least one rigid mass (the platform)");
+    for (const InputNode& member : platform.sequence("members")) {
+      std::vector<Member> copies = read_member(member, model.hydro.axial_froude_krylov);
+      model.members.insert(model.members.end(), copies.begin(), copies.end());
+    }
   }
   if (const auto linear = platform.optional_child("linear")) {
     model.linear_damping = matrix6(*linear, "damping");

@@ -395,6 +395,8 @@ void InputNode::fail_with(const std::string& key, const std::string& other_key, 
   fail(key, expected + " (" + join(path_, other_key) + " from " + other + ")");
 }
 
+void InputNode::ignore(const std::string& key) const { (void)lookup(key); }
+
 YAML::Node InputNode::lookup(const std::string& key) const {
   if (!node_.IsMap()) fail("", "expected a map, got " + describe(node_));
   log_->asked[path_].insert(key);

@@ -48,6 +48,8 @@ class InputNode {
   std::vector<InputNode> sequence(const std::string& key) const;  // a required sequence, items key[i]
   std::vector<InputNode> items() const;                           // this node as a sequence
   std::vector<std::string> keys() const;                          // this node as a map, in file order
+  // Marks key as read without reading it: a key of another program's format that floatdyn does not use.
+  void ignore(const std::string& key) const;
   bool is_sequence(const std::string& key) const;
   bool is_map(const std::string& key) const;
 
