@@ -415,8 +415,8 @@ void read_moordyn_mooring(const InputNode& node, ModelDescription& model, Moorin
   // An overlay on a base model with its own lists empties them (`lines: []`): extends merges maps, not lists.
   for (const std::string key : {"line_types", "points", "lines"})
     if (node.has(key) && !(node.is_sequence(key) && node.sequence(key).empty()))
-      node.fail(key, "expected either moordyn_file or mooring." + key + ", not both (an empty list [] is allowed, to "
-                     "replace a base model's)");
+      node.fail_with(key, "moordyn_file", "expected either moordyn_file or mooring." + key + ", not both (an empty list "
+                                          "[] is allowed, to replace a base model's)");
   const std::string file = relative_to_model(node, node.text("moordyn_file"));
   const MoorDynFile f = read_moordyn_file(file);
   m.line_types = f.line_types;
@@ -552,8 +552,8 @@ MooringDescription read_mooring(const InputNode& node, ModelDescription& model) 
 // then be absent or empty (an overlay on a base model empties the base's list: `members: []`).
 void read_raft_platform(const InputNode& platform, ModelDescription& model) {
   if (platform.has("members") && !(platform.is_sequence("members") && platform.sequence("members").empty()))
-    platform.fail("members", "expected either raft_file or platform.members, not both (an empty list [] is allowed, "
-                             "to replace a base model's)");
+    platform.fail_with("members", "raft_file", "expected either raft_file or platform.members, not both (an empty "
+                                               "list [] is allowed, to replace a base model's)");
   const RaftPlatform raft = read_raft_file(relative_to_model(platform, platform.text("raft_file")));
   for (Member m : raft.members) {
     m.axial_froude_krylov = default_axial_froude_krylov(m, model.hydro.axial_froude_krylov);

@@ -561,6 +561,7 @@ TEST(ModelFuzzer, EveryMutantGetsAResultOrOneInputErrorLine) {
   ASSERT_NE(mkdtemp(pattern.data()), nullptr);
   const fs::path dir = pattern;
   fs::copy(cases, dir / "cases");
+  fs::copy(cases.parent_path() / "data", dir / "data", fs::copy_options::recursive);  // the decks' MoorDyn and RAFT files
   std::vector<std::pair<std::string, std::string>> decks;
   for (const fs::directory_entry& e : fs::directory_iterator(cases))
     if (e.path().extension() == ".yaml") decks.emplace_back(e.path().filename().string(), slurp(e.path()));

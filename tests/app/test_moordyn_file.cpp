@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -302,6 +303,50 @@ TEST_F(MoorDynCommand, ModelFileMayNotGiveBothMoorDynAndItsOwnLines) {
   EXPECT_EQ(run("check " + model.string()), 2) << err_;
   EXPECT_NE(err_.find("mooring.line_types: expected either moordyn_file or mooring.line_types, not both"), std::string::npos)
       << err_;
+}
+
+// Fixed-seed mutants of the deck (a character deleted, a line deleted or doubled, a token replaced by a hostile
+// one): `import moordyn` prints the section (exit 0) or refuses in one line naming the file (exit 2), never more.
+TEST_F(MoorDynCommand, MutatedDecksGetASectionOrOneErrorLine) {
+  const std::string original = slurp(deck);
+  const std::vector<std::string> hostile = {"x", "-1", "0", "1e400", "nan", "R1A", "|", "2|3", "Free", "Body1", "-",
+                                            "99999999999", "--- LINES ---", "END", "1.5", "main", "(m)", "!", "#"};
+  std::mt19937 random(20261217);
+  const auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(random); };
+  for (int i = 0; i < 80; ++i) {
+    std::vector<std::string> lines;
+    std::istringstream in(original);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::string& line = lines[pick(lines.size())];
+    switch (i % 4) {
+      case 0:
+        if (!line.empty()) line.erase(pick(line.size()), 1);
+        break;
+      case 1: lines.erase(lines.begin() + static_cast<long>(pick(lines.size()))); break;
+      case 2: lines.insert(lines.begin() + static_cast<long>(pick(lines.size())), line); break;
+      default: {
+        std::istringstream words(line);
+        std::vector<std::string> tokens;
+        for (std::string w; words >> w;) tokens.push_back(w);
+        if (tokens.empty()) break;
+        tokens[pick(tokens.size())] = hostile[pick(hostile.size())];
+        line.clear();
+        for (const std::string& w : tokens) line += w + " ";
+      }
+    }
+    std::string text;
+    for (const std::string& l : lines) text += l + "\n";
+    const fs::path file = write("mutant.dat", text);
+    const int status = run("import moordyn " + file.string());
+    if (status == 0) {
+      EXPECT_NE(out_.find("mooring:"), std::string::npos) << text;
+      continue;
+    }
+    EXPECT_EQ(status, 2) << err_ << text;
+    EXPECT_EQ(std::count(err_.begin(), err_.end(), '\n'), 1) << err_;
+    EXPECT_EQ(err_.rfind("floatdyn: " + file.string(), 0), 0u) << err_;
+    EXPECT_TRUE(out_.empty()) << out_;
+  }
 }
 
 }  // namespace
