@@ -314,7 +314,8 @@ void Parser::read_option(const Row& r) {
         "ECHO", "WRITELOG", "DTM", "CFL", "TSCHEME", "KBOT", "KB", "CBOT", "CB", "DTIC", "TMAXIC", "CDSCALEIC",
         "ICDFAC", "THRESHIC", "ICTHRESH", "ICTMAX", "WAVEKIN", "WATERKIN", "DTWAVE", "WAVEKIN_RAMPT", "CURRENTS",
         "UNIFYCURRENTGRID", "WRITEUNITS", "FRICDAMP", "STATDYNFRICSCALE", "MC", "CV", "DTOUT", "ICGENDYNAMIC",
-        "DISABLEOUTPUT", "DISABLEOUTTIME", "INERTIALF", "INERTIALF_RAMPT", "OUTSWITCH"};
+        "DISABLEOUTPUT", "DISABLEOUTTIME", "INERTIALF", "INERTIALF_RAMPT", "OUTSWITCH", "DT", "ICDT", "FILEIC", "ICFILE",
+        "GENDYNAMICIC", "OWC", "WCTYPE"};
     if (std::find(ignored.begin(), ignored.end(), key) == ignored.end())
       fail(r.line, "unknown MoorDyn option \"" + name + "\" (known: WtrDpth, rho, g, FrictionCoefficient, mu_kA, mu_kT, "
                    "and the solver, initial-condition, seabed-stiffness, wave and output options, which floatdyn ignores)");
