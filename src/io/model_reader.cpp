@@ -14,7 +14,9 @@
 #include "src/io/wamit_radiation_file.hpp"
 #include "src/io/elevation_file.hpp"
 #include "src/io/input_error.hpp"
+#include "src/io/moordyn_file.hpp"
 #include "src/io/numeric_table.hpp"
+#include "src/io/raft_file.hpp"
 
 namespace floatdyn {
 
@@ -129,11 +131,15 @@ void read_rigid_masses(const InputNode& section, const std::string& key, std::ve
 // hydro.axial_froude_krylov says for slender members (braces, pontoons: the paper's "DynPre"); vertical
 // members and heave plates always do, since their axial pressure is the bottom and plate pressure that the
 // paper's model has with and without DynPre (Eq. 3's p_b, p_t).
-bool axial_froude_krylov(const InputNode& node, const Member& m, bool global) {
-  if (node.has("axial_froude_krylov")) return node.boolean("axial_froude_krylov");
+bool default_axial_froude_krylov(const Member& m, bool global) {
   const Vector3 axis = (m.end_b - m.end_a).normalized();
   const bool vertical = std::abs(axis.z()) >= std::cos(10.0 * degree);
   return global || vertical || m.heave_plate.has_value();
+}
+
+bool axial_froude_krylov(const InputNode& node, const Member& m, bool global) {
+  if (node.has("axial_froude_krylov")) return node.boolean("axial_froude_krylov");
+  return default_axial_froude_krylov(m, global);
 }
 
 std::optional<HeavePlate> read_heave_plate(const InputNode& node) {
@@ -395,7 +401,48 @@ std::vector<std::string> names_of(const std::vector<Item>& items) {
   return out;
 }
 
-MooringDescription read_mooring(const InputNode& node) {
+// A MoorDyn value that the model file's environment overrides: a note when the two differ.
+void note_option(ModelDescription& model, const MoorDynFile& f, const std::optional<MoorDynOption>& option,
+                 const std::string& name, const std::string& key, double value, const std::string& unit) {
+  if (!option || std::abs(option->value - value) <= 1e-9 * std::abs(value)) return;
+  model.notes.push_back(f.where(option->line) + ": " + name + " " + number_text(option->value) + " " + unit +
+                        " differs from environment." + key + " " + number_text(value) + " " + unit +
+                        ": floatdyn uses environment." + key);
+}
+
+// mooring.moordyn_file: the line types, points and lines of a MoorDyn input file (src/io/moordyn_file.hpp), in
+// place of the model file's own lists. Errors in them name the MoorDyn file and line (model.origins).
+void read_moordyn_mooring(const InputNode& node, ModelDescription& model, MooringDescription& m) {
+  // An overlay on a base model with its own lists empties them (`lines: []`): extends merges maps, not lists.
+  for (const std::string key : {"line_types", "points", "lines"})
+    if (node.has(key) && !(node.is_sequence(key) && node.sequence(key).empty()))
+      node.fail_with(key, "moordyn_file", "expected either moordyn_file or mooring." + key + ", not both (an empty list "
+                                          "[] is allowed, to replace a base model's)");
+  const std::string file = relative_to_model(node, node.text("moordyn_file"));
+  const MoorDynFile f = read_moordyn_file(file);
+  m.line_types = f.line_types;
+  m.points = f.points;
+  m.lines = f.lines;
+  for (size_t i = 0; i < f.line_types.size(); ++i)
+    model.origins.replace("mooring.line_types." + f.line_types[i].name, f.where(f.line_type_rows[i]));
+  for (size_t i = 0; i < f.points.size(); ++i)
+    model.origins.replace("mooring.points." + f.points[i].name, f.where(f.point_rows[i]));
+  for (size_t i = 0; i < f.lines.size(); ++i)
+    model.origins.replace("mooring.lines[" + std::to_string(i) + "]", f.where(f.line_rows[i]));
+  const EnvironmentDescription& env = model.environment;
+  note_option(model, f, f.depth, "WtrDpth", "depth", env.depth, "m");
+  note_option(model, f, f.rho, "rho", "rho", env.rho, "kg/m^3");
+  note_option(model, f, f.g, "g", "g", env.g, "m/s^2");
+  if (!f.ignored_options.empty())
+    model.notes.push_back(file + ": MoorDyn options ignored (floatdyn's own integrator, statics and seabed settings "
+                                 "apply): " + joined(f.ignored_options));
+  if (f.output_channels > 0 || f.line_output_flags > 0)
+    model.notes.push_back(file + ": MoorDyn's output requests ignored (" + std::to_string(f.output_channels) +
+                          " OUTPUTS channels, " + std::to_string(f.line_output_flags) +
+                          " lines with output flags): floatdyn writes line tensions and motions itself");
+}
+
+MooringDescription read_mooring(const InputNode& node, ModelDescription& model) {
   MooringDescription m;
   m.model = node.choice("model", {"quasi-static", "dynamic"}, "quasi-static");
   const bool dynamic = m.model == "dynamic";
@@ -417,6 +464,11 @@ MooringDescription read_mooring(const InputNode& node) {
       }
       seabed->reject_unknown_keys();
     }
+  }
+  if (node.has("moordyn_file")) {
+    read_moordyn_mooring(node, model, m);
+    node.reject_unknown_keys();
+    return m;
   }
   for (const InputNode& t : node.sequence("line_types")) {
     LineTypeDescription lt;
@@ -494,6 +546,23 @@ MooringDescription read_mooring(const InputNode& node) {
   }
   node.reject_unknown_keys();
   return m;
+}
+
+// platform.raft_file: the members of a RAFT design file as floatdyn members, and their shells, caps and ballast as
+// rigid masses (src/io/raft_file.hpp), added to the platform's own rigid_masses. The model file's `members` must
+// then be absent or empty (an overlay on a base model empties the base's list: `members: []`).
+void read_raft_platform(const InputNode& platform, ModelDescription& model) {
+  if (platform.has("members") && !(platform.is_sequence("members") && platform.sequence("members").empty()))
+    platform.fail_with("members", "raft_file", "expected either raft_file or platform.members, not both (an empty "
+                                               "list [] is allowed, to replace a base model's)");
+  const RaftPlatform raft = read_raft_file(relative_to_model(platform, platform.text("raft_file")));
+  for (Member m : raft.members) {
+    m.axial_froude_krylov = default_axial_froude_krylov(m, model.hydro.axial_froude_krylov);
+    model.members.push_back(std::move(m));
+  }
+  model.masses.insert(model.masses.end(), raft.masses.begin(), raft.masses.end());
+  model.notes.insert(model.notes.end(), raft.notes.begin(), raft.notes.end());
+  if (model.masses.empty()) platform.fail("raft_file", "expected members with mass (t, rho_shell, ballast) in the design");
 }
 
 Vector6 pose(const InputNode& node, const std::string& key) {
@@ -642,10 +711,14 @@ ModelDescription read_model(YamlReader& reader) {
   }
   const InputNode platform = root.child("platform");
   read_rigid_masses(platform, "rigid_masses", model.masses);
-  if (model.masses.empty()) platform.fail("rigid_masses", "expected at least one rigid mass (the platform)");
-  for (const InputNode& member : platform.sequence("members")) {
-    std::vector<Member> copies = read_member(member, model.hydro.axial_froude_krylov);
-    model.members.insert(model.members.end(), copies.begin(), copies.end());
+  if (platform.has("raft_file")) {
+    read_raft_platform(platform, model);
+  } else {
+    if (model.masses.empty()) platform.fail("rigid_masses", "expected at least one rigid mass (the platform)");
+    for (const InputNode& member : platform.sequence("members")) {
+      std::vector<Member> copies = read_member(member, model.hydro.axial_froude_krylov);
+      model.members.insert(model.members.end(), copies.begin(), copies.end());
+    }
   }
   if (const auto linear = platform.optional_child("linear")) {
     model.linear_damping = matrix6(*linear, "damping");
@@ -660,7 +733,7 @@ ModelDescription read_model(YamlReader& reader) {
     read_rigid_masses(*turbine, "rigid_masses", model.masses);
     turbine->reject_unknown_keys();
   }
-  if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring);
+  if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring, model);
   model.simulation = read_simulation(root.child("simulation"));
   if (model.simulation.prescribed.type != "none" && model.mooring.lines.empty())
     throw InputError(model.source_of("mooring.lines"), "mooring.lines",
