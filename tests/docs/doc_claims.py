@@ -73,6 +73,16 @@ CLAIMS = [
     Claim(README, "build/floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5"),
     Claim(README, "build/floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 "
                   "--mooring quasi-static", heavy=True),
+    Claim(README, "build/floatdyn statics validation/cases/oc4-semi-moordyn.yaml"),
+    Claim(README, "build/floatdyn check validation/cases/oc4-semi-raft.yaml"),
+    # docs/validation.md, OC4's own mooring against the MoorDyn deck, and the RAFT design's modes.
+    Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi.yaml",
+          context=["| oc4-semi.yaml (835.5 m), catenary | 1098.6 kN | 245.1 m | +5.6 mm |"], numbers=["1098.6", "245.1"]),
+    Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi-moordyn.yaml",
+          context=["| the MoorDyn deck (835.35 m), catenary | 1105.4 kN | 242.9 m | +3.9 mm |"],
+          numbers=["1105.4", "242.9"]),
+    Claim(VALIDATION, "floatdyn check validation/cases/oc4-semi-raft.yaml",
+          context=["has the coupled modes surge 126.2 s, heave 16.6 s, pitch 24.9 s"], numbers=["126.2", "16.6", "24.9"]),
     # docs/validation.md, OC4 free decay.
     Claim(VALIDATION, "floatdyn decay validation/cases/oc4-semi.yaml --all --amplitude 10,10,1,3,3,5 "
                       "--set simulation.dt=0.1 --set simulation.output_dt=0.5",
