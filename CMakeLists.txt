@@ -32,6 +32,23 @@ find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
+# The optional Python module (src/python/): built when Debian's pybind11 and the headers of /usr/bin/python3
+# are found. Its libraries are then compiled position-independent, so that the module (a shared object) can
+# link them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(FLOATDYN_PYTHON_MODULE ON)
+  message(STATUS "floatdyn: building the Python module for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+else()
+  set(FLOATDYN_PYTHON_MODULE OFF)
+  message(STATUS "floatdyn: not building the Python module (needs python3-dev and python3-pybind11)")
+endif()
 
 # The version string stored in every result file (project version plus the git commit) is written at build
 # time by src/write_version.cmake.
@@ -39,6 +56,9 @@ find_library(KLU_LIBRARY klu REQUIRED)
 add_subdirectory(integrators)
 add_subdirectory(models)
 add_subdirectory(src)
+if(FLOATDYN_PYTHON_MODULE)
+  add_subdirectory(src/python)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -41,3 +41,12 @@ set_tests_properties(notebook_paper_cases PROPERTIES TIMEOUT 900)
 add_test(NAME doc_claims
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_claims.py $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
 set_tests_properties(doc_claims PROPERTIES TIMEOUT 900)
+
+# The Python module (built when pybind11 and the Python headers are found): tests/python/test_module.py with
+# the interpreter it was built for, against the CLI's outputs for the same decks.
+if(FLOATDYN_PYTHON_MODULE)
+  add_test(NAME python_module
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py $<TARGET_FILE:floatdyn>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" TIMEOUT 120)
+endif()

@@ -36,7 +36,10 @@ std::vector<std::string> model_overrides(Arguments& args) {
 
 // Reads the model with the --set overrides; returns the description and the effective text.
 std::pair<ModelDescription, std::string> load_model(const std::string& path, const std::vector<std::string>& sets) {
-  YamlReader reader = YamlReader::from_file(path);
+  return load_model(YamlReader::from_file(path), sets);
+}
+
+std::pair<ModelDescription, std::string> load_model(YamlReader reader, const std::vector<std::string>& sets) {
   for (const std::string& s : sets) reader.set(s);
   ModelDescription model = read_model(reader);
   return {std::move(model), reader.effective_text()};

@@ -7,8 +7,10 @@
 #include <utility>
 #include <vector>
 
+#include "models/mooring/catenary.hpp"
 #include "src/cli/arguments.hpp"
 #include "src/io/model_description.hpp"
+#include "src/io/yaml_reader.hpp"
 
 namespace floatdyn::cli {
 
@@ -22,6 +24,8 @@ std::vector<std::string> model_overrides(Arguments& args);
 
 // Reads the model with the --set overrides; returns the description and the effective text.
 std::pair<ModelDescription, std::string> load_model(const std::string& path, const std::vector<std::string>& sets);
+// The same for a model already parsed (YamlReader::from_string: the Python module's dict).
+std::pair<ModelDescription, std::string> load_model(YamlReader reader, const std::vector<std::string>& sets);
 
 // "surge" ... "yaw" -> 0 ... 5 (InputError naming --dof otherwise).
 int dof_index(const std::string& name);
@@ -31,5 +35,16 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 
 // floatdyn decay (decay_command.cpp).
 int command_decay(Arguments& args);
+
+// floatdyn catenary (catenary_command.cpp): the line of --span, --height, --length, --ea, --weight and --cb,
+// its solution (InputError naming the option for a bad value), and the command.
+struct CatenaryRequest {
+  CatenaryLine line{};
+  double span = 0.0;    // m, horizontal anchor-to-fairlead distance
+  double height = 0.0;  // m, fairlead above the anchor
+};
+CatenaryRequest catenary_request(Arguments& args);
+CatenarySolution solve_catenary_request(const CatenaryRequest& request);
+int command_catenary(Arguments& args);
 
 }  // namespace floatdyn::cli

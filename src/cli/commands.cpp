@@ -21,6 +21,7 @@
 #include "src/cli/command_support.hpp"
 #include "src/cli/json.hpp"
 #include "src/cli/output_path.hpp"
+#include "src/cli/report_json.hpp"
 #include "src/analysis/spectral_summary.hpp"
 #include "src/io/hdf5_file.hpp"
 #include "src/io/input_error.hpp"
@@ -237,50 +238,24 @@ int command_statics(Arguments& args) {
   const bool json = args.flag("--json");
   const std::string model_path = args.positional("MODEL");
   args.finish();
-  auto [model, text] = load_model(model_path, sets);
-  BuiltModel built = build_model(model, SeaCondition::still_water);
-  const Eigen::VectorXd state = model_equilibrium(model, built);
-  const Vector6 q = state.head<6>();
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(state.size());
-  const std::vector<LineOutput> lines = line_outputs(built, 0.0, state, zero, zero);
-  Eigen::VectorXd residual(state.size());
-  built.system->residual(0.0, state, zero, zero, residual);
-  // A prescribed platform is held where the motion puts it: only the lines' rows are in equilibrium.
-  const bool prescribed = model.simulation.prescribed.type != "none";
-  const Eigen::VectorXd balanced = prescribed ? Eigen::VectorXd(residual.tail(residual.size() - body_dofs)) : residual;
-  const double residual_norm = balanced.size() > 0 ? balanced.cwiseAbs().maxCoeff() : 0.0;  // none: catenaries alone
+  const auto [model, text] = load_model(model_path, sets);
+  const StaticReport report = static_report(model);
   if (json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("platform").begin_object().key("offset").array(std::vector<double>(q.data(), q.data() + 6)).end_object();
-    w.key("lines").begin_array();
-    for (const LineOutput& l : lines) {
-      w.begin_object()
-          .key("name").string(l.name)
-          .key("fairlead_tension").number(l.fairlead_tension)
-          .key("anchor_tension").number(l.anchor_tension)
-          .key("seabed_length").number(l.seabed_length)
-          .end_object();
-    }
-    w.end_array();
-    w.key("residual").number(residual_norm);
-    w.key("unrestrained").begin_array();
-    for (int i : built.system->unrestrained()) w.string(dof_names[i]);
-    w.end_array();
-    w.end_object();
-    std::cout << w.str() << "\n";
+    std::cout << statics_json(report) << "\n";
     return exit_ok;
   }
+  const Vector6& q = report.offset;
+  const std::vector<LineOutput>& lines = report.lines;
   std::ostringstream out;
   out << std::fixed << "static equilibrium of " << (model.name.empty() ? model.file : model.name) << " ("
-      << model.mooring.model << " mooring, max |R| = " << std::scientific << std::setprecision(2) << residual_norm
+      << model.mooring.model << " mooring, max |R| = " << std::scientific << std::setprecision(2) << report.residual_norm
       << std::fixed << ")\n";
-  out << std::setprecision(4) << (prescribed ? "platform (prescribed, at t = 0): surge " : "platform offset: surge ") << q[0] << " m, sway " << q[1] << " m, heave " << q[2]
+  out << std::setprecision(4) << (report.prescribed ? "platform (prescribed, at t = 0): surge " : "platform offset: surge ") << q[0] << " m, sway " << q[1] << " m, heave " << q[2]
       << " m, roll " << q[3] * rad_to_deg << " deg, pitch " << q[4] * rad_to_deg << " deg, yaw "
       << q[5] * rad_to_deg << " deg\n";
-  if (!built.system->unrestrained().empty())
+  if (!report.unrestrained.empty())
     out << "unrestrained (no restoring stiffness, held at the start position): "
-        << unrestrained_list(built.system->unrestrained()) << "\n";
+        << unrestrained_list(report.unrestrained) << "\n";
   double largest = 0.0;
   for (const LineOutput& l : lines) largest = std::max(largest, l.fairlead_tension);
   const ForceUnit unit = force_unit(largest);
@@ -294,8 +269,6 @@ int command_statics(Arguments& args) {
   return exit_ok;
 }
 
-std::vector<double> diagonal(const Matrix6& M) { return {M(0, 0), M(1, 1), M(2, 2), M(3, 3), M(4, 4), M(5, 5)}; }
-
 int command_check(Arguments& args) {
   const std::vector<std::string> sets = model_overrides(args);
   const bool json = args.flag("--json");
@@ -306,53 +279,7 @@ int command_check(Arguments& args) {
   const ModelCheck c = check_model(model);
   const EquivalentDrag drag = current > 0.0 ? equivalent_drag(model, current) : EquivalentDrag{};
   if (json) {
-    JsonWriter w;
-    w.begin_object();
-    w.key("mass").number(c.mass);
-    w.key("centre_of_gravity").array({c.centre_of_gravity[0], c.centre_of_gravity[1], c.centre_of_gravity[2]});
-    w.key("equilibrium").array(std::vector<double>(c.equilibrium.data(), c.equilibrium.data() + 6));
-    w.key("displaced_volume").number(c.displaced_volume);
-    w.key("mass_matrix_diagonal").array(diagonal(c.mass_matrix));
-    w.key("hydrostatic_stiffness_diagonal").array(diagonal(c.hydrostatic_stiffness));
-    w.key("mooring_stiffness_diagonal").array(diagonal(c.mooring_stiffness));
-    w.key("total_stiffness_diagonal").array(diagonal(c.total_stiffness));
-    w.key("natural_periods").array(std::vector<double>(c.natural_periods.data(), c.natural_periods.data() + 6));
-    w.key("unrestrained").begin_array();
-    for (int i : c.unrestrained) w.string(dof_names[i]);
-    w.end_array();
-    w.key("coupled_modes").begin_array();
-    for (const CoupledMode& m : c.coupled_modes)
-      w.begin_object()
-          .key("period")
-          .number(m.period)
-          .key("dominant_dof")
-          .string(dof_names[m.dominant_dof])
-          .key("shape")
-          .array(std::vector<double>(m.shape.data(), m.shape.data() + 6))
-          .end_object();
-    w.end_array();
-    w.key("radiation_damping").array(std::vector<double>(c.radiation_damping.data(), c.radiation_damping.data() + 6));
-    w.key("rayleigh_damping_diagonal").array(diagonal(c.rayleigh_damping));
-    w.key("lines").begin_array();
-    for (const LineCheck& l : c.lines) {
-      w.begin_object().key("name").string(l.name).key("fairlead_tension").number(l.fairlead_tension);
-      w.key("anchor_tension").number(l.anchor_tension).key("seabed_length").number(l.seabed_length);
-      if (l.elements > 0) {
-        w.key("elements").number(l.elements).key("element_length").number(l.element_length);
-        w.key("axial_damping").number(l.axial_damping).key("axial_damping_ratio").number(l.axial_damping_ratio);
-        w.key("axial_mode_frequency").number(l.axial_mode_frequency);
-      }
-      w.end_object();
-    }
-    w.end_array();
-    if (current > 0.0) {
-      w.key("equivalent_drag").begin_object().key("current").number(drag.current);
-      w.key("projected_area").number(drag.projected_area).key("platform_cd").number(drag.platform_cd);
-      w.key("line_force").number(drag.line_force).key("mooring_cd").number(drag.mooring_cd);
-      w.key("quasi_static_cd").number(drag.quasi_static_cd).end_object();
-    }
-    w.end_object();
-    std::cout << w.str() << "\n";
+    std::cout << check_json(c, current > 0.0 ? &drag : nullptr) << "\n";
     return exit_ok;
   }
   std::ostringstream out;
@@ -728,47 +655,6 @@ int command_spectrum(Arguments& args) {
         << std::setprecision(2) << std::setw(9) << m.peak_period << std::setw(11) << m.mean_period << std::defaultfloat
         << "\n";
   }
-  std::cout << out.str();
-  return exit_ok;
-}
-
-int command_catenary(Arguments& args) {
-  CatenaryLine line;
-  const double span = args.number("--span", "horizontal anchor-to-fairlead distance, m");
-  const double height = args.number("--height", "fairlead height above the anchor, m");
-  line.length = args.positive("--length", "unstretched length, m");
-  line.axial_stiffness = args.positive("--ea", "axial stiffness EA, N");
-  line.weight = args.positive("--weight", "weight per unit length in water, N/m");
-  line.seabed_friction = args.has("--cb") ? args.non_negative("--cb", "seabed friction coefficient") : 0.0;
-  const bool json = args.flag("--json");
-  args.finish();
-  if (span < 0.0) throw InputError("command line", "--span", "expected a non-negative distance (m)");
-  if (height <= 0.0) throw InputError("command line", "--height", "expected a positive height (m)");
-  CatenarySolution s;
-  try {
-    s = solve_catenary(line, span, height);
-  } catch (const CatenaryError& e) {
-    throw InputError("command line", "--length", e.what());
-  }
-  if (json) {
-    JsonWriter w;
-    w.begin_object()
-        .key("fairlead_h").number(s.fairlead_h)
-        .key("fairlead_v").number(s.fairlead_v)
-        .key("anchor_h").number(s.anchor_h)
-        .key("anchor_v").number(s.anchor_v)
-        .key("seabed_length").number(s.seabed_length)
-        .key("fairlead_tension").number(std::hypot(s.fairlead_h, s.fairlead_v))
-        .end_object();
-    std::cout << w.str() << "\n";
-    return exit_ok;
-  }
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1);
-  out << "fairlead: H " << s.fairlead_h / 1e3 << " kN, V " << s.fairlead_v / 1e3 << " kN, tension "
-      << std::hypot(s.fairlead_h, s.fairlead_v) / 1e3 << " kN\n";
-  out << "anchor:   H " << s.anchor_h / 1e3 << " kN, V " << s.anchor_v / 1e3 << " kN\n";
-  out << std::setprecision(2) << "on the seabed: " << s.seabed_length << " m\n";
   std::cout << out.str();
   return exit_ok;
 }

@@ -120,6 +120,7 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
     RunSeries& s = summary.series;
     s.time.push_back(t);
     s.position.push_back(f.q);
+    s.velocity.push_back(f.v);
     s.elevation.push_back(f.elevation);
     s.fairlead_tension.resize(f.lines.size());
     for (size_t i = 0; i < f.lines.size(); ++i) s.fairlead_tension[i].push_back(f.lines[i].fairlead_tension);

@@ -34,6 +34,7 @@ struct RunOptions {
 struct RunSeries {
   std::vector<double> time;                          // s
   std::vector<Vector6> position;                     // m, rad
+  std::vector<Vector6> velocity;                     // m/s, rad/s
   std::vector<double> elevation;                     // m, at the origin
   std::vector<std::vector<double>> fairlead_tension; // per line, N
   std::vector<std::string> line_names;
