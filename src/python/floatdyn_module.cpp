@@ -12,7 +12,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cstdio>
+#include <charconv>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,11 +39,12 @@ namespace {
 // working directory (the reader takes them relative to this name's folder, which is empty).
 constexpr const char* dict_source = "<dict>";
 
-// A number as the command line would spell it, exactly (17 significant digits round-trip a double).
+// A number as the command line would spell it: the shortest text that reads back as the same double (2.1,
+// not 2.1000000000000001), so that messages echo it as the user wrote it.
 std::string number_text(double x) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  return buffer;
+  const std::to_chars_result end = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, end.ptr);
 }
 
 // A 1-D numpy array that takes over `values` (no copy).

@@ -113,7 +113,8 @@ class TestRun(unittest.TestCase):
                 a.visit(lambda n: names.append(n) if isinstance(a[n], h5py.Dataset) else None)
                 self.assertIn("platform/acceleration", names)
                 for n in names:
-                    np.testing.assert_array_equal(a[n][:], b[n][:], err_msg=n)
+                    if not n.endswith("wall_time"):  # the only datasets that differ between two runs
+                        np.testing.assert_array_equal(a[n][()], b[n][()], err_msg=n)
 
     def test_output_may_not_be_the_model(self):
         with self.assertRaises(ValueError) as e:
@@ -165,6 +166,13 @@ class TestErrors(unittest.TestCase):
             with self.assertRaises(ValueError) as e:
                 call()
             self.assertEqual("floatdyn: " + str(e.exception), message)
+
+    def test_bad_duration_is_the_cli_message(self):
+        failed = cli("run", REGULAR, "--set", "simulation.duration=2.1", "-o", "/dev/null/never.h5", check=False)
+        self.assertEqual(failed.returncode, 2)
+        with self.assertRaises(ValueError) as e:
+            floatdyn.Model(model_path(REGULAR)).run(duration=2.1)
+        self.assertEqual("floatdyn: " + str(e.exception), failed.stderr.strip())
 
     def test_bad_file_names_it(self):
         with self.assertRaises(ValueError) as e:
