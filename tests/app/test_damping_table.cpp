@@ -19,6 +19,7 @@
 #include "src/io/damping_table.hpp"
 #include "src/io/wamit_radiation_file.hpp"
 #include "src/io/input_error.hpp"
+#include "tests/support/input_files.hpp"
 
 namespace floatdyn {
 namespace {
@@ -34,31 +35,9 @@ const std::map<std::pair<int, int>, Coefficients> analytic = {
     {{1, 1}, {8e4, 2e5}}, {{3, 3}, {2e5, 5e5}}, {{5, 5}, {9e7, 3e8}}, {{1, 5}, {-1e6, -4e6}}, {{5, 1}, {-1e6, -4e6}}};
 constexpr double f0 = 0.15;
 
-class DampingFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "floatdyn-damping-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
-};
+class DampingFiles : public testing::InputFilesTest {};
+using testing::message_of;
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
 
 }  // namespace
 

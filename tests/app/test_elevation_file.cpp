@@ -15,36 +15,15 @@
 #include "models/waves/wave_field.hpp"
 #include "src/io/elevation_file.hpp"
 #include "src/io/input_error.hpp"
+#include "tests/support/input_files.hpp"
 
 namespace floatdyn {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ElevationFile : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "floatdyn-eta-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  static std::string message_of(const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "no InputError thrown";
-    return "";
-  }
-  fs::path dir_;
-};
+class ElevationFile : public testing::InputFilesTest {};
+using testing::message_of;
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "src/io/input_error.hpp"
+#include "tests/support/input_files.hpp"
 #include "src/io/wamit_excitation_file.hpp"
 #include "src/io/wamit_hydrostatics_file.hpp"
 #include "src/io/wamit_radiation_file.hpp"
@@ -29,31 +30,9 @@ const std::string oc4_dir = std::string(FLOATDYN_SOURCE_DIR) + "/validation/data
 constexpr double rho = 1025.0, g = 9.80665;
 constexpr double pi = std::numbers::pi;
 
-class WamitFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "floatdyn-wamit-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
-};
+class WamitFiles : public testing::InputFilesTest {};
+using testing::message_of;
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "tests/support/input_files.hpp"
 #include "src/io/yaml_reader.hpp"
 
 namespace floatdyn {
@@ -36,15 +37,7 @@ simulation:
 YamlReader model() { return YamlReader::from_string(model_text, "model.yaml"); }
 
 // The one-line message of the InputError that f throws; a test failure if it throws nothing else.
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return "";
-}
+using testing::message_of;
 
 TEST(YamlReader, ReadsValuesOfEveryType) {
   const YamlReader reader = model();
