@@ -379,26 +379,16 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     const bool friction = mu_a > 0.0 || mu_t > 0.0;
     const Vector3 chord = X[k + 1] - X[k - 1];
     if (seabed_.contact() == SeabedContact::penalty) {
-      const PenaltyNormalForce pf =
-          penalty_normal_force(seabed_.penalty_settings(), tributary_[k], plane.distance(X[k]), nrm.dot(V[k]));
-      Vector3 force = pf.total * nrm;
-      FrictionForce ff{};
-      if (friction) {
-        ff = seabed_friction(plane, mu_a, mu_t, v_c, pf.elastic, V[k], chord);
-        force += ff.force;
-      }
-      out.r_[k] -= force;
-      out.seabed_force[k] = force;
-      out.normal_force[k] = pf.total;
+      const PenaltyNodeLoad load = seabed_penalty_node_load(plane, seabed_.penalty_settings(), v_c, tributary_[k], mu_a,
+                                                            mu_t, X[k], V[k], chord, jacobian);
+      out.r_[k] -= load.force;
+      out.seabed_force[k] = load.force;
+      out.normal_force[k] = load.normal;
       if (!jacobian) continue;
-      block(out.k_, i, i) -= pf.d_total_d_distance * nrm * nrm.transpose();
-      block(out.c_, i, i) -= pf.d_total_d_normal_velocity * nrm * nrm.transpose();
-      if (friction) {
-        block(out.k_, i, i) -= pf.d_elastic_d_distance * ff.d_normal_force * nrm.transpose();
-        block(out.c_, i, i) -= ff.d_velocity;
-        block(out.k_, i, i + 1) -= ff.d_chord;
-        block(out.k_, i, i - 1) += ff.d_chord;
-      }
+      block(out.k_, i, i) -= load.d_position;
+      block(out.c_, i, i) -= load.d_velocity;
+      block(out.k_, i, i + 1) -= load.d_chord;
+      block(out.k_, i, i - 1) += load.d_chord;
       continue;
     }
     if (!contacts_.held(i)) continue;

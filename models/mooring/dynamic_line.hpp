@@ -140,6 +140,13 @@ class DynamicLine {
   double arclength(int node) const { return arclength_[static_cast<size_t>(node)]; }  // m, from the anchor
   double element_length(int e) const { return element_length_[static_cast<size_t>(e)]; }
   const LineType& element_type(int e) const;
+  // Per node 0..N: tributary length (L_{i-1} + L_i) / 2 (m), its length-weighted seabed friction
+  // coefficients, point mass (kg) and volume (m^3) of a joint.
+  double tributary_length(int node) const { return tributary_[static_cast<size_t>(node)]; }
+  double friction_axial(int node) const { return friction_axial_[static_cast<size_t>(node)]; }
+  double friction_transverse(int node) const { return friction_transverse_[static_cast<size_t>(node)]; }
+  double point_mass(int node) const { return point_mass_[static_cast<size_t>(node)]; }
+  double point_volume(int node) const { return point_volume_[static_cast<size_t>(node)]; }
 
   // World position of node i (0..N) for free-node coordinates x and the fairlead position.
   Vector3 node_position(int i, const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const;

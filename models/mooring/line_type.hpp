@@ -26,6 +26,10 @@ struct LineType {
   double friction_axial = 0.0;       // -, seabed Coulomb coefficient along the line
   double friction_transverse = 0.0;  // -, seabed Coulomb coefficient across the line
 
+  // Beam lines only (beam_line.hpp): a line type with EI > 0 is made of beam elements.
+  double bending_stiffness = 0.0;    // N m^2, EI (0: a truss line, no bending)
+  double torsional_stiffness = 0.0;  // N m^2, GJ (0 with EI > 0: EI / (1 + nu), nu = 0.3, an isotropic section)
+
   // Displaced volume per unit length, pi d^2 / 4 (m^2).
   double area() const { return std::numbers::pi * diameter * diameter / 4.0; }
   // Weight per unit length in water, (m - rho pi d^2 / 4) g (N/m); rho in kg/m^3, g in m/s^2.
@@ -72,6 +76,8 @@ inline void check_line_type(const LineType& t, const std::string& where = "line 
   require(non_negative(t.friction_axial), "axial seabed friction coefficient must be >= 0", t.friction_axial);
   require(non_negative(t.friction_transverse), "transverse seabed friction coefficient must be >= 0",
           t.friction_transverse);
+  require(non_negative(t.bending_stiffness), "bending stiffness EI must be >= 0 N m^2", t.bending_stiffness);
+  require(non_negative(t.torsional_stiffness), "torsional stiffness GJ must be >= 0 N m^2", t.torsional_stiffness);
 }
 
 }  // namespace floatdyn

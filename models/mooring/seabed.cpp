@@ -129,4 +129,29 @@ Seabed Seabed::constraint(const SeabedPlane& plane, double friction_velocity) {
 
 int ContactSet::count() const { return static_cast<int>(std::count(held_.begin(), held_.end(), char{1})); }
 
+PenaltyNodeLoad seabed_penalty_node_load(const SeabedPlane& plane, const SeabedPenalty& penalty, double friction_velocity,
+                                         double tributary_length, double mu_a, double mu_t, const Vector3& x,
+                                         const Vector3& v, const Vector3& chord, bool derivatives) {
+  const Vector3& n = plane.normal;
+  const PenaltyNormalForce pf = penalty_normal_force(penalty, tributary_length, plane.distance(x), n.dot(v));
+  const bool friction = mu_a > 0.0 || mu_t > 0.0;
+  PenaltyNodeLoad load;
+  load.normal = pf.total;
+  load.force = pf.total * n;
+  FrictionForce ff{};
+  if (friction) {
+    ff = seabed_friction(plane, mu_a, mu_t, friction_velocity, pf.elastic, v, chord);
+    load.force += ff.force;
+  }
+  if (!derivatives) return load;
+  load.d_position = pf.d_total_d_distance * n * n.transpose();
+  load.d_velocity = pf.d_total_d_normal_velocity * n * n.transpose();
+  if (friction) {
+    load.d_position += pf.d_elastic_d_distance * ff.d_normal_force * n.transpose();
+    load.d_velocity += ff.d_velocity;
+    load.d_chord = ff.d_chord;
+  }
+  return load;
+}
+
 }  // namespace floatdyn

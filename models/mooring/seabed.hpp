@@ -87,6 +87,24 @@ struct FrictionForce {
 FrictionForce seabed_friction(const SeabedPlane& plane, double mu_a, double mu_t, double v_c, double normal_force,
                               const Vector3& velocity, const Vector3& chord);
 
+struct SeabedPenalty;
+
+// Penalty mode: the whole seabed load on one line node (normal penalty force plus friction) and its partial
+// derivatives, shared by the truss line (dynamic_line.hpp) and the beam line (beam_line.hpp).
+struct PenaltyNodeLoad {
+  Vector3 force = Vector3::Zero();  // N, on the node
+  double normal = 0.0;              // N, the penalty normal force F_n
+  Matrix3 d_position = Matrix3::Zero();  // dF/dx_i, N/m
+  Matrix3 d_velocity = Matrix3::Zero();  // dF/dx'_i, N s/m
+  Matrix3 d_chord = Matrix3::Zero();     // dF/dc, N/m, c = x_{i+1} - x_{i-1}
+};
+
+// For a node at x moving at v with tributary length l (m), friction coefficients mu_a, mu_t and the chord c
+// along the line at the node; derivatives only if asked for.
+PenaltyNodeLoad seabed_penalty_node_load(const SeabedPlane& plane, const SeabedPenalty& penalty, double friction_velocity,
+                                         double tributary_length, double mu_a, double mu_t, const Vector3& x,
+                                         const Vector3& v, const Vector3& chord, bool derivatives);
+
 enum class SeabedContact {
   none,        // no seabed
   penalty,     // (a) smoothed penalty

@@ -1,0 +1,237 @@
+#include "models/mooring/beam_line.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "models/mooring/line_hydrodynamics.hpp"
+
+namespace floatdyn {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("beam line: " + what);
+}
+
+constexpr double isotropic_torsion_ratio = 1.0 / 1.3;  // GJ / EI = 1 / (1 + nu), nu = 0.3
+
+// The horizontal unit direction from the anchor to the fairlead.
+Vector3 reference_axis(const Vector3& anchor, const Vector3& fairlead) {
+  Vector3 d = fairlead - anchor;
+  d.z() = 0.0;
+  require(d.allFinite() && d.norm() > 1e-9 * (1.0 + (fairlead - anchor).norm()),
+          "the fairlead must not be on the anchor's vertical (the straight reference is horizontal)");
+  return d.normalized();
+}
+
+// The section of a beam line's type (see the header).
+BeamSection line_section(const LineType& t) {
+  BeamSection s;
+  s.axial_stiffness = t.axial_stiffness;
+  s.shear_stiffness_y = s.shear_stiffness_z = t.axial_stiffness;
+  s.bending_stiffness_y = s.bending_stiffness_z = t.bending_stiffness;
+  s.torsional_stiffness =
+      t.torsional_stiffness > 0.0 ? t.torsional_stiffness : isotropic_torsion_ratio * t.bending_stiffness;
+  s.mass_per_length = t.mass_per_length;
+  const double d2 = t.diameter * t.diameter;
+  s.polar_inertia_per_length = t.mass_per_length * d2 / 8.0;
+  s.inertia_y_per_length = s.inertia_z_per_length = t.mass_per_length * d2 / 16.0;
+  return s;
+}
+
+// The line laid straight from the anchor along `axis`, node frames the identity, weightless (the weight in
+// water is a line load), with the anchor's twist spring.
+BeamStructure straight_structure(const DynamicLine& truss, const Vector3& axis) {
+  std::vector<BeamNode> nodes;
+  for (int i = 0; i < truss.nodes(); ++i) nodes.push_back({truss.anchor() + truss.arclength(i) * axis, Matrix3::Identity()});
+  const Vector3 across = Vector3::UnitZ().cross(axis);
+  std::vector<BeamElementSpec> elements;
+  for (int e = 0; e < truss.elements(); ++e) {
+    const LineType& t = truss.element_type(e);
+    require(t.bending_stiffness > 0.0, "every section of a beam line needs EI > 0 (element " + std::to_string(e) + ")");
+    const double beta = t.axial_damping / t.axial_stiffness;  // s
+    elements.push_back({e, e + 1, line_section(t), across, RayleighCoefficients{0.0, beta}});
+  }
+  BeamSpringSpec twist;
+  twist.node_a = -1;
+  twist.node_b = 0;
+  twist.stiffness.bottomRightCorner<3, 3>() =
+      (line_section(truss.element_type(0)).torsional_stiffness / truss.element_length(0)) * axis * axis.transpose();
+  const BeamMassModel mass =
+      truss.settings().mass == MassModel::lumped ? BeamMassModel::lumped : BeamMassModel::consistent;
+  BeamStructure structure(std::move(nodes), elements, mass, Vector3::Zero(), {twist});
+  for (int i = 1; i < truss.elements(); ++i)
+    if (truss.point_mass(i) > 0.0) structure.add_point_mass({i, truss.point_mass(i), Matrix3::Zero()});
+  return structure;
+}
+
+}  // namespace
+
+BeamLine::BeamLine(std::vector<LineSection> sections, const Vector3& anchor, const Vector3& fairlead, Seabed seabed,
+                   DynamicLineSettings settings, std::vector<LineJoint> joints)
+    : truss_(std::move(sections), anchor, std::move(seabed), settings, std::move(joints)),
+      axis_(reference_axis(anchor, fairlead)),
+      structure_(straight_structure(truss_, axis_)) {
+  require(truss_.seabed().contact() != SeabedContact::constraint,
+          "the constraint seabed mode is not available for beam lines (use penalty)");
+  const int n = elements();
+  for (int i = 0; i <= n; ++i)
+    for (int j = std::max(0, i - 1); j <= std::min(n, i + 1); ++j)
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) {
+          const int r = local(6 * i + a), c = local(6 * j + b);
+          if (r >= 0 && c >= 0) entries_.emplace_back(r, c);
+        }
+  std::sort(entries_.begin(), entries_.end());
+  entry_start_.assign(static_cast<size_t>(coordinates() + 1), 0);
+  for (const auto& [r, c] : entries_) ++entry_start_[static_cast<size_t>(r + 1)];
+  for (size_t r = 1; r < entry_start_.size(); ++r) entry_start_[r] += entry_start_[r - 1];
+}
+
+int BeamLine::local(int s) const {
+  const int i = s / 6, c = s % 6;
+  if (c >= 3) return translations() + 3 * i + (c - 3);
+  if (i == 0 || i == elements()) return -1;
+  return 3 * (i - 1) + c;
+}
+
+int BeamLine::entry(int row, int column) const {
+  const auto first = entries_.begin() + entry_start_[static_cast<size_t>(row)];
+  const auto last = entries_.begin() + entry_start_[static_cast<size_t>(row + 1)];
+  const auto it = std::lower_bound(first, last, std::pair<int, int>{row, column});
+  return static_cast<int>(it - entries_.begin());
+}
+
+Eigen::VectorXd BeamLine::initial_positions(const Vector3& fairlead, double rho, double g) const {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(coordinates());
+  x.head(translations()) = truss_.initial_positions(fairlead, rho, g);
+  const int n = elements();
+  for (int i = 0; i <= n; ++i) {
+    // The rotation taking the reference axis onto the chord direction, about axis x chord.
+    const Vector3 chord = node_position(std::min(i + 1, n), x, fairlead) - node_position(std::max(i - 1, 0), x, fairlead);
+    const Vector3 t = chord.normalized();
+    const Vector3 k = axis_.cross(t);
+    const double angle = std::atan2(k.norm(), axis_.dot(t));
+    if (k.norm() > 0.0) x.segment<3>(translations() + 3 * i) = angle * k.normalized();
+  }
+  return x;
+}
+
+void BeamLine::evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                        const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                        const PointMotion<double>& fairlead, BeamLineEvaluation& out) const {
+  evaluate_impl(t, sea, x, xd, xdd, fairlead, false, 0.0, 0.0, 0.0, out);
+}
+
+void BeamLine::evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                        const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                        const PointMotion<double>& fairlead, double c_q, double c_v, double c_a,
+                        BeamLineEvaluation& out) const {
+  evaluate_impl(t, sea, x, xd, xdd, fairlead, true, c_q, c_v, c_a, out);
+}
+
+void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                             const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                             const PointMotion<double>& fairlead, bool jacobian, double c_q, double c_v, double c_a,
+                             BeamLineEvaluation& out) const {
+  const int n = elements();
+  const auto nodes_count = static_cast<size_t>(n + 1);
+  // The structure's coordinates: free ones from x, the ends' positions from the anchor and the fairlead.
+  const int size = structure_.coordinates();
+  Eigen::VectorXd q(size), v(size), a(size);
+  for (int s = 0; s < size; ++s) {
+    const int l = local(s);
+    q[s] = l >= 0 ? x[l] : 0.0;
+    v[s] = l >= 0 ? xd[l] : 0.0;
+    a[s] = l >= 0 ? xdd[l] : 0.0;
+  }
+  q.head<3>() = anchor();
+  q.segment<3>(6 * n) = fairlead.position;
+  v.segment<3>(6 * n) = fairlead.velocity;
+  a.segment<3>(6 * n) = fairlead.acceleration;
+  Eigen::VectorXd r;
+  structure_.residual(q, v, a, r);
+
+  out.hydrodynamic_force.assign(nodes_count, Vector3::Zero());
+  out.seabed_force.assign(nodes_count, Vector3::Zero());
+  if (jacobian) out.jacobian.assign(entries_.size(), 0.0);
+  // Adds c_q K + c_v C + c_a M (3 x 3, translations of nodes i and j) to the Jacobian, free rows and columns.
+  const auto add_block = [&](int i, int j, const Matrix3& k, const Matrix3& c, const Matrix3& m) {
+    if (i == 0 || i == n || j == 0 || j == n) return;
+    const Matrix3 combined = c_q * k + c_v * c + c_a * m;
+    for (int p = 0; p < 3; ++p)
+      for (int s = 0; s < 3; ++s) out.jacobian[static_cast<size_t>(entry(3 * (i - 1) + p, 3 * (j - 1) + s))] -= combined(p, s);
+  };
+  const auto position = [&](int i) -> Vector3 { return q.segment<3>(6 * i); };
+  const auto velocity = [&](int i) -> Vector3 { return v.segment<3>(6 * i); };
+  const auto acceleration = [&](int i) -> Vector3 { return a.segment<3>(6 * i); };
+
+  // Weight in water, half of each element's to each node; Morison per element (the truss line's loads).
+  const double rho = sea.rho(), g = sea.g();
+  const bool lumped = truss_.settings().mass == MassModel::lumped;
+  const double own = lumped ? 0.5 : 1.0 / 3.0, other = lumped ? 0.0 : 1.0 / 6.0;
+  const bool moving_water = !(sea.waves.still() && sea.current.none());
+  ElementLoad hydro;
+  for (int e = 0; e < n; ++e) {
+    const LineType& type = truss_.element_type(e);
+    const double L = truss_.element_length(e);
+    const double half_weight = 0.5 * type.weight_in_water(rho, g) * L;
+    r[6 * e + 2] += half_weight;
+    r[6 * (e + 1) + 2] += half_weight;
+    const ElementFlow flow =
+        moving_water ? sample_element_flow(sea, 0.5 * (position(e) + position(e + 1)), t, jacobian) : ElementFlow{};
+    morison_element_load(type, L, rho, flow, position(e), position(e + 1), velocity(e), velocity(e + 1),
+                         acceleration(e), acceleration(e + 1), own, other, jacobian, hydro);
+    for (int p = 0; p < 2; ++p) {
+      r.segment<3>(6 * (e + p)) -= hydro.force[static_cast<size_t>(p)];
+      out.hydrodynamic_force[static_cast<size_t>(e + p)] += hydro.force[static_cast<size_t>(p)];
+      if (!jacobian) continue;
+      for (int s = 0; s < 2; ++s) {
+        const auto up = static_cast<size_t>(p), us = static_cast<size_t>(s);
+        add_block(e + p, e + s, hydro.d_position[up][us], hydro.d_velocity[up][us], hydro.d_acceleration[up][us]);
+      }
+    }
+  }
+  // Joints: weight in water of the point mass and volume (their mass is in the structure).
+  for (int i = 1; i < n; ++i) r[6 * i + 2] += (truss_.point_mass(i) - rho * truss_.point_volume(i)) * g;
+
+  // Seabed penalty and friction on the free nodes.
+  const Seabed& seabed = truss_.seabed();
+  for (int i = 1; i < n && seabed.contact() == SeabedContact::penalty; ++i) {
+    const PenaltyNodeLoad load = seabed_penalty_node_load(
+        seabed.plane(), seabed.penalty_settings(), seabed.friction_velocity(), truss_.tributary_length(i),
+        truss_.friction_axial(i), truss_.friction_transverse(i), position(i), velocity(i),
+        position(i + 1) - position(i - 1), jacobian);
+    r.segment<3>(6 * i) -= load.force;
+    out.seabed_force[static_cast<size_t>(i)] = load.force;
+    if (!jacobian) continue;
+    const Matrix3 zero = Matrix3::Zero();
+    add_block(i, i, load.d_position, load.d_velocity, zero);
+    add_block(i, i + 1, load.d_chord, zero, zero);
+    add_block(i, i - 1, -load.d_chord, zero, zero);
+  }
+
+  out.residual.resize(coordinates());
+  for (int s = 0; s < size; ++s)
+    if (const int l = local(s); l >= 0) out.residual[l] = r[s];
+  out.fairlead_force = -r.segment<3>(6 * n);
+  out.anchor_force = -r.head<3>();
+  out.tension.resize(static_cast<size_t>(n));
+  out.bending_moment.resize(static_cast<size_t>(n));
+  for (int e = 0; e < n; ++e) {
+    const BeamResultants resultants = structure_.resultants(e, q, v);
+    out.tension[static_cast<size_t>(e)] = resultants.force[0];
+    out.bending_moment[static_cast<size_t>(e)] = std::hypot(resultants.moment[1], resultants.moment[2]);
+  }
+  if (!jacobian) return;
+  const Eigen::SparseMatrix<double> J = structure_.jacobian(q, v, a, c_q, c_v, c_a);
+  for (int column = 0; column < J.outerSize(); ++column)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(J, column); it; ++it) {
+      const int row = local(static_cast<int>(it.row())), col = local(static_cast<int>(it.col()));
+      if (row >= 0 && col >= 0) out.jacobian[static_cast<size_t>(entry(row, col))] += it.value();
+    }
+}
+
+}  // namespace floatdyn

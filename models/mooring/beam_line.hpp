@@ -1,0 +1,116 @@
+// A dynamic mooring line with bending stiffness (issue 13): a power cable, a riser, a jumper. The line of
+// dynamic_line.hpp with its truss elements replaced by geometrically exact beam elements (beam_element.hpp,
+// assembled by beam_structure.hpp); the loads on the line are the truss line's, through the same functions:
+// Morison per element (line_hydrodynamics.hpp, morison_element_load), weight in water per element
+// (LineType::weight_in_water, half to each node), point masses and volumes at the section joints, and the
+// seabed penalty contact and friction on the free nodes (seabed.hpp, seabed_penalty_node_load).
+//
+// Nodes 0..N along the line, node 0 the anchor, node N the fairlead. Every node has a rotation vector
+// psi_i (rad, on a reference rotation: beam_structure.hpp); the free nodes 1..N-1 also their positions.
+// Coordinates x = [x_1; ...; x_{N-1}; psi_0; ...; psi_N], 3 (N - 1) + 3 (N + 1) of them; the translations come
+// first and in the same order as the truss line's, so node_position is the same.
+// Ends: both pinned. The anchor's position is fixed, the fairlead's is the body point's (PointMotion); the
+// rotations at both ends are free (no moment), except that the anchor holds the line's twist about the
+// reference axis through a torsional spring GJ / L_1 to the ground (L_1 the first element): with both ends
+// free in rotation a uniform twist of an isotropic line costs no energy and the static Jacobian would be
+// singular.
+//
+// Section of the elements of a LineType (beam_section.hpp): EA, EI_y = EI_z = EI, GJ (EI / 1.3 if not
+// given), shear stiffness GA_y = GA_z = EA (a cable's shear deformation is negligible; one-point
+// integration does not lock), mass m, rotary inertia m d^2 / 16 about the bending axes and m d^2 / 8 about
+// the axis (a solid circle of diameter d). The axial damping BA becomes the elements' stiffness-proportional
+// damping beta = BA / EA on every strain (beam_element.hpp). Unlike the truss, the beam takes compression.
+// The stress-free shape is straight: the structure's reference state is the line laid straight from the
+// anchor along the horizontal direction to the fairlead given at construction.
+//
+// Residual rows (N for translations, N m for rotations): the beam structure's rows
+//   R = M a + f_int(x, R, x', omega)  (translations),  T^T (J alpha + omega x J omega + m_int)  (rotations)
+// minus the loads above on the translations. Jacobian J = c_q dR/dx + c_v dR/dx' + c_a dR/dx'': the beam
+// structure's exact one (dual numbers) plus the loads' hand-written blocks.
+//
+// Not yet: the constraint seabed mode, clamped or free ends, the coupling partials a body needs
+// (so a BeamLine is not yet part of LineAssembly), rebasing of the rotations (the rotation vectors stay
+// below 2 pi for a line that turns by less than that from its straight reference).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "models/common/vec.hpp"
+#include "models/mooring/dynamic_line.hpp"
+#include "models/mooring/seabed.hpp"
+#include "models/structure/beam_structure.hpp"
+#include "models/structure/body_motion.hpp"
+#include "models/waves/sea_state.hpp"
+
+namespace floatdyn {
+
+struct BeamLineEvaluation {
+  Eigen::VectorXd residual;      // coordinates() rows
+  std::vector<double> jacobian;  // values in BeamLine::pattern_entries() order (if requested)
+  Vector3 fairlead_force = Vector3::Zero();  // N, by the line on the fairlead, -R_N (translation rows)
+  Vector3 anchor_force = Vector3::Zero();    // N, by the line on the anchor, -R_0
+  std::vector<double> tension;               // N, axial section force at each element's midpoint
+  std::vector<double> bending_moment;        // N m, |M_2, M_3| at each element's midpoint
+  std::vector<Vector3> hydrodynamic_force;   // N, per node 0..N
+  std::vector<Vector3> seabed_force;         // N, per node (0 for nodes 0 and N)
+
+  double fairlead_tension() const { return fairlead_force.norm(); }
+};
+
+class BeamLine {
+ public:
+  // std::invalid_argument as DynamicLine, and for a section whose type has no EI > 0, a constraint-mode
+  // seabed, or a fairlead (reference direction) on the anchor's vertical.
+  BeamLine(std::vector<LineSection> sections, const Vector3& anchor, const Vector3& fairlead, Seabed seabed = {},
+           DynamicLineSettings settings = {}, std::vector<LineJoint> joints = {});
+
+  int elements() const { return truss_.elements(); }
+  int nodes() const { return truss_.nodes(); }
+  int translations() const { return truss_.coordinates(); }       // 3 (N - 1)
+  int coordinates() const { return translations() + 3 * nodes(); }  // 3 (N - 1) + 3 (N + 1)
+  const Vector3& anchor() const { return truss_.anchor(); }
+  double unstretched_length() const { return truss_.unstretched_length(); }
+  double arclength(int node) const { return truss_.arclength(node); }
+  // The truss line of the same sections, anchor, seabed and joints (its geometry and initial profile).
+  const DynamicLine& truss() const { return truss_; }
+  const BeamStructure& structure() const { return structure_; }
+
+  Vector3 node_position(int i, const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const {
+    return truss_.node_position(i, x, fairlead);
+  }
+  // The truss line's initial positions (DynamicLine::initial_positions) and every node's frame turned from
+  // the reference axis onto the local chord direction (the mean of the adjacent elements').
+  Eigen::VectorXd initial_positions(const Vector3& fairlead, double rho, double g) const;
+
+  void evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                const PointMotion<double>& fairlead, BeamLineEvaluation& out) const;
+  void evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                const PointMotion<double>& fairlead, double c_q, double c_v, double c_a,
+                BeamLineEvaluation& out) const;
+
+  // (row, column) of every Jacobian entry (local): all coordinates of node pairs (i, j), |i - j| <= 1.
+  const std::vector<std::pair<int, int>>& pattern_entries() const { return entries_; }
+
+ private:
+  void evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                     const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                     const PointMotion<double>& fairlead, bool jacobian, double c_q, double c_v, double c_a,
+                     BeamLineEvaluation& out) const;
+  // Local coordinate of structure coordinate s = 6 i + c, -1 for the prescribed end positions.
+  int local(int s) const;
+  // Index in entries_ of the local pair (row, column), which must be in the pattern.
+  int entry(int row, int column) const;
+
+  DynamicLine truss_;
+  Vector3 axis_;  // unit, the reference (straight) direction of the line
+  BeamStructure structure_;
+  std::vector<std::pair<int, int>> entries_;
+  std::vector<int> entry_start_;  // per local row, the first entry of that row (entries_ sorted by row)
+};
+
+}  // namespace floatdyn
