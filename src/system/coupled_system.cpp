@@ -46,6 +46,10 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_
                              std::vector<AttachedLine> lines)
     : body_(std::move(body)), sea_(std::move(sea)) {
   if (!lines.empty() && !sea_) throw std::invalid_argument("CoupledSystem: dynamic lines need a sea state");
+  for (const AttachedLine& l : lines)
+    if (l.line.beam)
+      throw std::invalid_argument("CoupledSystem: beam line " + l.line.name +
+                                  ": beam lines run with prescribed fairlead motion only (LineProblem) for now");
   lines_ = assemble(lines, fairleads_);
   size_ = body_dofs + lines_.size();
   std::vector<std::pair<Index, Index>> entries;

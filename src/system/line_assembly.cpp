@@ -21,31 +21,32 @@ LineAssembly::LineAssembly(std::vector<NamedLine> lines, int first_coordinate, i
     if (lines_[k].name.empty()) lines_[k].name = "line" + std::to_string(k + 1);
     offsets_.push_back(first_coordinate + size_);
     event_offsets_.push_back(first_event + events_);
-    size_ += lines_[k].line.coordinates();
+    size_ += coordinates(static_cast<int>(k));
     events_ += lines_[k].line.num_events();
   }
   evaluations_.resize(lines_.size());
+  beam_evaluations_.resize(lines_.size());
   positions_.resize(lines_.size());
 }
 
 Eigen::Ref<const Eigen::VectorXd> LineAssembly::part(const Eigen::VectorXd& y, int k) const {
-  return y.segment(offset(k), line(k).coordinates());
+  return y.segment(offset(k), coordinates(k));
 }
 
 Eigen::Ref<Eigen::VectorXd> LineAssembly::part(Eigen::VectorXd& y, int k) const {
-  return y.segment(offset(k), line(k).coordinates());
+  return y.segment(offset(k), coordinates(k));
 }
 
 void LineAssembly::add_pattern_entries(std::vector<std::pair<Index, Index>>& entries) const {
   for (int k = 0; k < count(); ++k)
-    for (const auto& [r, c] : line(k).pattern_entries()) entries.emplace_back(offset(k) + r, offset(k) + c);
+    for (const auto& [r, c] : pattern_entries(k)) entries.emplace_back(offset(k) + r, offset(k) + c);
 }
 
 void LineAssembly::locate(const SparsePattern& pattern) {
   for (int k = 0; k < count(); ++k) {
     std::vector<Index>& positions = positions_[static_cast<size_t>(k)];
     positions.clear();
-    for (const auto& [r, c] : line(k).pattern_entries()) positions.push_back(pattern.position(offset(k) + r, offset(k) + c));
+    for (const auto& [r, c] : pattern_entries(k)) positions.push_back(pattern.position(offset(k) + r, offset(k) + c));
   }
 }
 
@@ -53,6 +54,25 @@ void LineAssembly::evaluate(int k, double t, const SeaState& sea, const Eigen::V
                             const Eigen::VectorXd& a, const PointMotion<double>& fairlead, bool jacobian,
                             double c_q, double c_v, double c_a) {
   LineEvaluation& ev = evaluations_[static_cast<size_t>(k)];
+  if (const BeamLine* b = beam(k)) {
+    BeamLineEvaluation& be = beam_evaluations_[static_cast<size_t>(k)];
+    if (jacobian)
+      b->evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, c_q, c_v, c_a, be);
+    else
+      b->evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, be);
+    ev.residual = be.residual;
+    ev.jacobian = be.jacobian;
+    ev.fairlead_force = be.fairlead_force;
+    ev.anchor_force = be.anchor_force;
+    ev.tension = be.tension;
+    ev.damping_tension.assign(be.tension.size(), 0.0);
+    ev.hydrodynamic_force = be.hydrodynamic_force;
+    ev.seabed_force = be.seabed_force;
+    ev.normal_force.resize(be.seabed_force.size());
+    for (size_t i = 0; i < be.seabed_force.size(); ++i)
+      ev.normal_force[i] = line(k).seabed().plane().normal.dot(be.seabed_force[i]);
+    return;
+  }
   if (jacobian)
     line(k).evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, c_q, c_v, c_a, ev);
   else
@@ -71,7 +91,7 @@ Status LineAssembly::write_residual(int k, Eigen::VectorXd& r, std::string& erro
 
 Status LineAssembly::write_jacobian(int k, SparseMatrix& J, std::string& error) const {
   const std::vector<double>& values = evaluation(k).jacobian;
-  const auto& entries = line(k).pattern_entries();
+  const auto& entries = pattern_entries(k);
   const std::vector<Index>& positions = positions_[static_cast<size_t>(k)];
   for (size_t e = 0; e < values.size(); ++e) {
     if (!std::isfinite(values[e])) {
@@ -87,6 +107,7 @@ Status LineAssembly::write_jacobian(int k, SparseMatrix& J, std::string& error) 
 bool LineAssembly::mark_algebraic_rows(std::vector<bool>& rows) const {
   bool any = false;
   for (int k = 0; k < count(); ++k) {
+    if (beam(k)) continue;  // penalty seabed only: no algebraic rows
     const std::vector<bool> local = line(k).algebraic_rows();
     for (size_t i = 0; i < local.size(); ++i) {
       rows[static_cast<size_t>(offset(k)) + i] = local[i];
@@ -117,15 +138,19 @@ bool LineAssembly::handle_events(const std::vector<int>& which, const std::vecto
 
 std::string LineAssembly::coordinate_name(int i) const {
   for (int k = count() - 1; k >= 0; --k)
-    if (i >= offset(k) && i < offset(k) + line(k).coordinates()) {
+    if (i >= offset(k) && i < offset(k) + coordinates(k)) {
       const int local = i - offset(k);
+      if (beam(k) && local >= beam(k)->translations()) {  // rotation vectors of nodes 0..N
+        const int r = local - beam(k)->translations();
+        return name(k) + ".node" + std::to_string(r / 3) + ".psi_" + axes[r % 3];
+      }
       return name(k) + ".node" + std::to_string(local / 3 + 1) + "." + axes[local % 3];
     }
   return {};
 }
 
 void LineAssembly::place_on_catenary(int k, const Vector3& fairlead, double rho, double g, Eigen::VectorXd& q) const {
-  part(q, k) = line(k).initial_positions(fairlead, rho, g);
+  part(q, k) = beam(k) ? beam(k)->initial_positions(fairlead, rho, g) : line(k).initial_positions(fairlead, rho, g);
 }
 
 void LineAssembly::hold_nodes_near_seabed(int k, const Eigen::VectorXd& q, const Vector3& fairlead) {

@@ -9,14 +9,20 @@
 #include <vector>
 
 #include "integrators/problem.hpp"
+#include <optional>
+
+#include "models/mooring/beam_line.hpp"
 #include "models/mooring/dynamic_line.hpp"
 #include "models/waves/sea_state.hpp"
 
 namespace floatdyn {
 
+// A truss line, or a beam line (beam_line.hpp): then `line` is its truss (beam->truss(), the same sections,
+// anchor and seabed: geometry and names), and the coordinates, residual and Jacobian are the beam's.
 struct NamedLine {
   std::string name;  // for coordinate names and outputs
   DynamicLine line;
+  std::optional<BeamLine> beam = std::nullopt;
 };
 
 class LineAssembly {
@@ -32,8 +38,16 @@ class LineAssembly {
   const DynamicLine& line(int k) const { return lines_[static_cast<size_t>(k)].line; }
   DynamicLine& line(int k) { return lines_[static_cast<size_t>(k)].line; }
   int offset(int k) const { return offsets_[static_cast<size_t>(k)]; }
+  const BeamLine* beam(int k) const { return lines_[static_cast<size_t>(k)].beam ? &*lines_[static_cast<size_t>(k)].beam : nullptr; }
+  // Line k's coordinates: the truss line's, or the beam line's (translations, then rotations).
+  int coordinates(int k) const { return beam(k) ? beam(k)->coordinates() : line(k).coordinates(); }
+  const std::vector<std::pair<int, int>>& pattern_entries(int k) const {
+    return beam(k) ? beam(k)->pattern_entries() : line(k).pattern_entries();
+  }
   // Index of the first of the last free node's three coordinates (the node next to the fairlead).
   int last_node(int k) const { return offset(k) + line(k).coordinates() - 3; }
+  // For a beam line, the fields it fills: residual, jacobian, fairlead_force, anchor_force, tension (the axial
+  // section force), hydrodynamic_force, seabed_force, normal_force (no fairlead partials: see beam_line.hpp).
   const LineEvaluation& evaluation(int k) const { return evaluations_[static_cast<size_t>(k)]; }
 
   Eigen::Ref<const Eigen::VectorXd> part(const Eigen::VectorXd& y, int k) const;
@@ -80,6 +94,7 @@ class LineAssembly {
   int events_ = 0;
   std::vector<std::vector<Index>> positions_;  // per line, J value position of each pattern entry
   std::vector<LineEvaluation> evaluations_;
+  std::vector<BeamLineEvaluation> beam_evaluations_;
 };
 
 }  // namespace floatdyn

@@ -13,7 +13,7 @@ constexpr int max_contact_updates = 50;
 
 LineAssembly assemble(std::vector<DrivenLine>& lines) {
   std::vector<NamedLine> named;
-  for (DrivenLine& l : lines) named.push_back({l.name, std::move(l.line)});
+  for (DrivenLine& l : lines) named.push_back({l.name, std::move(l.line), std::move(l.beam)});
   return LineAssembly(std::move(named), 0, 0);
 }
 

@@ -15,6 +15,7 @@
 // set settles.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,9 @@ namespace floatdyn {
 
 struct DrivenLine {
   std::string name;  // for coordinate names; empty: "line<k>" with k counted from 1
-  DynamicLine line;
+  DynamicLine line;  // for a beam line its truss, beam->truss()
   PrescribedMotion fairlead;
+  std::optional<BeamLine> beam = std::nullopt;  // a beam line (beam_line.hpp)
 };
 
 class LineProblem final : public SecondOrderProblem {

@@ -1,0 +1,127 @@
+// A beam line (beam_line.hpp) in the prescribed-motion LineProblem: with EI -> 0 it agrees with the truss line
+// of the same chain in statics and along a short forced-surge run (Newmark), and the CoupledSystem refuses it
+// (no body coupling yet).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "integrators/newmark.hpp"
+#include "src/system/coupled_system.hpp"
+#include "src/system/line_problem.hpp"
+#include "src/system/static_equilibrium.hpp"
+
+namespace floatdyn {
+namespace {
+
+constexpr double rho = 1025.0;
+constexpr double g = 9.80665;
+const Vector3 oc4_anchor(418.8, 725.383, -200.0);
+const Vector3 oc4_fairlead(20.434, 35.393, -14.0);
+
+// The OC4 chain (MODEL §6) with Morison coefficients and a nearly zero EI = 10 N m^2 (sqrt(EI / T) ~ 4 mm).
+LineType chain() {
+  LineType t;
+  t.diameter = 0.0766;
+  t.mass_per_length = 113.35;
+  t.axial_stiffness = 7.536e8;
+  t.added_mass_normal = 1.0;
+  t.drag_normal = 1.2;
+  t.bending_stiffness = 10.0;
+  return t;
+}
+
+SeaState still_water() {
+  WaveSettings s;
+  s.depth = 200.0;
+  SeaState sea;
+  sea.waves = WaveField(s, {});
+  return sea;
+}
+
+Seabed seabed() {
+  const LineType t = chain();
+  return Seabed::penalty(SeabedPlane::flat(200.0),
+                         SeabedPenalty::for_line(t.weight_in_water(rho, g), t.mass_per_length, 0.01));
+}
+
+// Surge 5 m, period 20 s, ramped over 10 s.
+PrescribedMotion surge() { return PrescribedMotion::harmonic(oc4_fairlead, Vector3(5.0, 0.0, 0.0), 20.0, 0.0, 10.0); }
+
+LineProblem truss_problem() {
+  DynamicLine line({LineSection{chain(), 835.5, 20}}, oc4_anchor, seabed());
+  std::vector<DrivenLine> lines;
+  lines.push_back({"chain", std::move(line), surge()});
+  return LineProblem(std::move(lines), still_water());
+}
+
+LineProblem beam_problem() {
+  BeamLine beam({LineSection{chain(), 835.5, 20}}, oc4_anchor, oc4_fairlead, seabed());
+  std::vector<DrivenLine> lines;
+  lines.push_back({"cable", beam.truss(), surge(), std::move(beam)});
+  return LineProblem(std::move(lines), still_water());
+}
+
+// Fairlead tension (N) at every step of Newmark (1/4, 1/2), h, to t_end, from the static equilibrium.
+std::vector<double> fairlead_tensions(LineProblem& problem, double h, double t_end) {
+  const StaticResult rest = problem.solve_static();
+  NewmarkSettings settings;
+  settings.step = h;
+  NewmarkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, rest.q, Eigen::VectorXd::Zero(problem.size()));
+  std::vector<double> tension;
+  const long steps = std::lround(t_end / h);
+  for (long k = 0; k <= steps; ++k) {
+    if (k > 0) integrator.advance_to(static_cast<double>(k) * h);
+    Eigen::VectorXd r(problem.size());
+    EXPECT_EQ(problem.residual(integrator.time(), integrator.q(), integrator.v(), integrator.a(), r), Status::ok);
+    tension.push_back(problem.evaluation(0).fairlead_tension());
+  }
+  return tension;
+}
+
+TEST(BeamLineProblem, NamesTheRotationCoordinates) {
+  LineProblem problem = beam_problem();
+  EXPECT_EQ(problem.size(), 3 * 19 + 3 * 21);
+  EXPECT_EQ(problem.coordinate_name(0), "cable.node1.x");
+  EXPECT_EQ(problem.coordinate_name(3 * 19), "cable.node0.psi_x");
+  EXPECT_EQ(problem.coordinate_name(3 * 19 + 3 * 20 + 2), "cable.node20.psi_z");
+}
+
+TEST(BeamLineProblem, TinyBendingStiffnessAgreesWithTheTrussLineInStaticsAndForcedSurge) {
+  LineProblem truss = truss_problem();
+  LineProblem beam = beam_problem();
+  const StaticResult truss_rest = truss.solve_static();
+  const StaticResult beam_rest = beam.solve_static();
+  const double position_error =
+      (beam_rest.q.head(truss.size()) - truss_rest.q).cwiseAbs().maxCoeff() / truss.line(0).unstretched_length();
+  EXPECT_LT(position_error, 1e-4);
+
+  const std::vector<double> t_truss = fairlead_tensions(truss, 0.05, 8.0);
+  const std::vector<double> t_beam = fairlead_tensions(beam, 0.05, 8.0);
+  ASSERT_EQ(t_truss.size(), t_beam.size());
+  double worst = 0.0, largest = 0.0, smallest = 1e300;
+  for (size_t k = 0; k < t_truss.size(); ++k) {
+    worst = std::max(worst, std::abs(t_beam[k] - t_truss[k]));
+    largest = std::max(largest, t_truss[k]);
+    smallest = std::min(smallest, t_truss[k]);
+  }
+  std::printf("[ beam line ] EI -> 0: statics positions within %.2e of the length; forced surge, fairlead tension "
+              "%.1f .. %.1f kN, within %.2e of its largest\n",
+              position_error, 1e-3 * smallest, 1e-3 * largest, worst / largest);
+  EXPECT_GT(largest - smallest, 1e4);  // the surge does change the tension
+  EXPECT_LT(worst / largest, 1e-4);
+}
+
+TEST(BeamLineProblem, CoupledSystemRefusesBeamLinesForNow) {
+  BeamLine beam({LineSection{chain(), 835.5, 20}}, oc4_anchor, oc4_fairlead, seabed());
+  std::vector<AttachedLine> lines;
+  lines.push_back({NamedLine{"cable", beam.truss(), std::move(beam)}, Vector3(20.434, 35.393, -14.0)});
+  EXPECT_THROW(CoupledSystem(nullptr, std::make_shared<SeaState>(still_water()), std::move(lines)),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace floatdyn
