@@ -72,6 +72,8 @@ struct LineTypeDescription {
   double drag_tangential = 0.0;    // Cdt, on pi d L
   double friction_axial = 0.0;     // seabed Coulomb coefficient along the line
   double friction_transverse = 0.0;  // across the line
+  double bending_stiffness = 0.0;    // N m^2, EI: > 0 makes the line a beam line (dynamic model only)
+  double torsional_stiffness = 0.0;  // N m^2, GJ (0: EI / 1.3, models/mooring/beam_line.hpp)
 };
 
 struct MooringPointDescription {

@@ -446,6 +446,16 @@ MooringDescription read_mooring(const InputNode& node) {
       lt.friction_axial = t.non_negative("friction_axial", lt.seabed_friction, "axial seabed friction coefficient");
       lt.friction_transverse =
           t.non_negative("friction_transverse", lt.seabed_friction, "transverse seabed friction coefficient");
+      // A line type with EI > 0 makes beam lines (models/mooring/beam_line.hpp); EI = 0 a truss line.
+      lt.bending_stiffness = t.non_negative("EI", 0.0, "bending stiffness EI, N m^2");
+      if (t.has("GJ")) {
+        if (lt.bending_stiffness == 0.0) t.fail("GJ", "expected GJ only on a line type with EI > 0 (a beam line)");
+        lt.torsional_stiffness = t.positive("GJ", "torsional stiffness GJ, N m^2");
+      }
+    } else if (t.has("EI") || t.has("GJ")) {
+      t.fail(t.has("EI") ? "EI" : "GJ",
+             "expected no bending stiffness on a quasi-static mooring (EI and GJ make beam lines, which need "
+             "mooring.model: dynamic)");
     }
     t.reject_unknown_keys();
     if (find_by_name(m.line_types, lt.name) >= 0) t.fail("name", "expected a unique line type name");
@@ -665,6 +675,17 @@ ModelDescription read_model(YamlReader& reader) {
   if (model.simulation.prescribed.type != "none" && model.mooring.lines.empty())
     throw InputError(model.source_of("mooring.lines"), "mooring.lines",
                      "expected at least one line (a prescribed motion drives the lines)");
+  for (size_t j = 0; j < model.mooring.line_types.size(); ++j) {
+    if (model.mooring.line_types[j].bending_stiffness == 0.0) continue;
+    const std::string path = "mooring.line_types[" + std::to_string(j) + "].EI";
+    if (model.simulation.prescribed.type == "none")
+      throw InputError(model.source_of(path), path,
+                       "expected a simulation.prescribed_motion with a beam line type (EI > 0): beam lines are not "
+                       "yet coupled to the platform");
+    if (model.mooring.seabed.contact == "constraint")
+      throw InputError(model.source_of(path), path,
+                       "expected mooring.seabed.contact: penalty with a beam line type (EI > 0), got constraint");
+  }
   if (model.mooring.seabed.contact == "constraint" && model.simulation.integrator != "ida")
     throw InputError(model.source_of("mooring.seabed.contact"), "mooring.seabed.contact",
                      "expected simulation.integrator: ida with contact: constraint (its algebraic rows need a DAE "

@@ -119,6 +119,8 @@ LineType line_type_of(const LineTypeDescription& t, double element_length) {
   out.drag_tangential = t.drag_tangential;
   out.friction_axial = t.friction_axial;
   out.friction_transverse = t.friction_transverse;
+  out.bending_stiffness = t.bending_stiffness;
+  out.torsional_stiffness = t.torsional_stiffness;
   return out;
 }
 
@@ -147,8 +149,14 @@ std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
     check_line_ends(model, l, type, false);
     const Vector3 anchor = m.points[static_cast<size_t>(l.anchor_index)].position;
     try {
-      DynamicLine line({{line_type_of(type, l.length / l.elements), l.length, l.elements}}, anchor, seabed_for(model, type), settings);
-      out.push_back({{l.name, std::move(line)}, m.points[static_cast<size_t>(l.fairlead_index)].position});
+      const std::vector<LineSection> sections{{line_type_of(type, l.length / l.elements), l.length, l.elements}};
+      const Vector3& fairlead = m.points[static_cast<size_t>(l.fairlead_index)].position;
+      if (type.bending_stiffness > 0.0) {  // a beam line, straight reference towards the fairlead at rest
+        BeamLine beam(sections, anchor, fairlead, seabed_for(model, type), settings);
+        out.push_back({{l.name, beam.truss(), std::move(beam)}, fairlead});
+      } else {
+        out.push_back({{l.name, DynamicLine(sections, anchor, seabed_for(model, type), settings)}, fairlead});
+      }
     } catch (const std::invalid_argument& e) {
       const std::string path = "mooring.lines[" + std::to_string(i) + "]";
       throw InputError(model.source_of(path), path, e.what());
@@ -162,13 +170,17 @@ double submerged_weight(const LineTypeDescription& type, double rho, double g) {
   return (type.mass_per_length - rho * area) * g;
 }
 
-BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
-  BuiltModel out;
+std::shared_ptr<const SeaState> build_sea(const ModelDescription& model, SeaCondition condition) {
   try {
-    out.sea = make_sea(model.environment, condition);
+    return make_sea(model.environment, condition);
   } catch (const std::invalid_argument& e) {
     throw InputError(model.source_of("environment.waves"), "environment.waves", e.what());
   }
+}
+
+BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
+  BuiltModel out;
+  out.sea = build_sea(model, condition);
   const MassProperties mass = combine(model.masses);
   out.body = std::make_shared<RigidBody>(mass);
   out.body->add_load(std::make_unique<GravityLoad>(mass, model.environment.g));
@@ -183,6 +195,13 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
     // hang between two points above the seabed) is accepted whenever its own statics finds one.
     if (model.mooring.model == "dynamic") {
       dynamic_lines = build_dynamic_lines(model);
+      for (size_t i = 0; i < dynamic_lines.size(); ++i)
+        if (dynamic_lines[i].line.beam) {
+          const std::string path = "mooring.lines[" + std::to_string(i) + "].type";
+          throw InputError(model.source_of(path), path,
+                           "expected a line type without EI here: beam lines run only in a prescribed-motion run, "
+                           "not yet coupled to the platform");
+        }
     } else {
       auto mooring = make_mooring(model, model.mooring);
       out.mooring = mooring.get();

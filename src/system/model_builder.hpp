@@ -32,6 +32,8 @@ double submerged_weight(const LineTypeDescription& type, double rho, double g);
 // Throws InputError (file and key path of the description) for a model the physics cannot take, such as a
 // line that no catenary equilibrium allows at the platform's rest position.
 BuiltModel build_model(const ModelDescription& model, SeaCondition condition = SeaCondition::as_described);
+// The model's sea alone (InputError for bad waves), for runs that model no platform (prescribed motion).
+std::shared_ptr<const SeaState> build_sea(const ModelDescription& model, SeaCondition condition);
 
 // The model's mooring lines as dynamic lines (mooring.model dynamic), each with its fairlead body point.
 std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model);

@@ -183,7 +183,8 @@ PrescribedMotion platform_motion(const PrescribedMotionDescription& p, const Vec
 std::vector<DrivenLine> driven_lines(const ModelDescription& model) {
   std::vector<DrivenLine> driven;
   for (AttachedLine& l : build_dynamic_lines(model))
-    driven.push_back({l.line.name, std::move(l.line.line), platform_motion(model.simulation.prescribed, l.fairlead)});
+    driven.push_back({l.line.name, std::move(l.line.line), platform_motion(model.simulation.prescribed, l.fairlead),
+                      std::move(l.line.beam)});
   return driven;
 }
 
@@ -228,11 +229,12 @@ RunSummary run_prescribed(const ModelDescription& model, const RunOptions& optio
   const SimulationDescription& sim = model.simulation;
   RunSummary summary = start_summary(sim);
   // As a coupled run: the lines start from their static equilibrium in still water, then the sea is described.
-  const BuiltModel still = build_model(model, SeaCondition::still_water);
-  LineProblem still_problem(driven_lines(model), *still.sea);
+  // No platform is modelled: only the seas are built (a beam line has no CoupledSystem yet).
+  const std::shared_ptr<const SeaState> still_sea = build_sea(model, SeaCondition::still_water);
+  LineProblem still_problem(driven_lines(model), *still_sea);
   const Eigen::VectorXd q0 = still_problem.solve_static().q;
-  const BuiltModel built = build_model(model, SeaCondition::as_described);
-  LineProblem problem(driven_lines(model), *built.sea);
+  const std::shared_ptr<const SeaState> sea = build_sea(model, SeaCondition::as_described);
+  LineProblem problem(driven_lines(model), *sea);
   problem.copy_contacts_from(still_problem);
   std::unique_ptr<TimeIntegrator> integrator =
       make_integrator(sim, problem, std::vector<bool>(static_cast<size_t>(problem.size()), false));
@@ -244,7 +246,7 @@ RunSummary run_prescribed(const ModelDescription& model, const RunOptions& optio
   const PrescribedMotion platform = platform_motion(sim.prescribed, Vector3::Zero());
   Eigen::VectorXd scratch(problem.size());
   const auto frame = [&](double t) {
-    Frame f = prescribed_frame(platform, *built.sea, t);
+    Frame f = prescribed_frame(platform, *sea, t);
     problem.residual(t, integrator->q(), integrator->v(), integrator->a(), scratch);  // refreshes the evaluations
     std::vector<Vector3> fairleads;
     for (int k = 0; k < problem.lines(); ++k) fairleads.push_back(problem.fairlead(k).at(t).position);

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "integrators/newmark.hpp"
+#include "src/io/input_error.hpp"
+#include "src/io/model_reader.hpp"
+#include "src/system/simulation.hpp"
 #include "src/system/coupled_system.hpp"
 #include "src/system/line_problem.hpp"
 #include "src/system/static_equilibrium.hpp"
@@ -121,6 +124,55 @@ TEST(BeamLineProblem, CoupledSystemRefusesBeamLinesForNow) {
   lines.push_back({NamedLine{"cable", beam.truss(), std::move(beam)}, Vector3(20.434, 35.393, -14.0)});
   EXPECT_THROW(CoupledSystem(nullptr, std::make_shared<SeaState>(still_water()), std::move(lines)),
                std::invalid_argument);
+}
+
+const std::string surge_case = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-line-surge.yaml";
+
+ModelDescription surge_model(const std::vector<std::string>& sets) {
+  YamlReader reader = YamlReader::from_file(surge_case);
+  for (const std::string& s : sets) reader.set(s);
+  return read_model(reader);
+}
+
+// The model file's EI key: the OC4 surge deck (reduced: 20 elements, 10 s) with EI = 10 N m^2 runs as a beam line
+// and gives the truss line's fairlead tension.
+TEST(BeamLineProblem, ModelFileWithEIRunsAsABeamLineAndMatchesTheTrussLine) {
+  const std::vector<std::string> reduced = {"mooring.lines[0].elements=20", "simulation.duration=10",
+                                            "simulation.output_dt=0.5"};
+  std::vector<std::string> with_ei = reduced;
+  with_ei.push_back("mooring.line_types[0].EI=10");
+  RunOptions options;
+  options.keep_series = true;
+  const RunSummary truss = run_simulation(surge_model(reduced), options);
+  const RunSummary beam = run_simulation(surge_model(with_ei), options);
+  ASSERT_EQ(beam.series.fairlead_tension.size(), 1u);
+  ASSERT_EQ(beam.series.time.size(), truss.series.time.size());
+  for (size_t i = 0; i < truss.series.time.size(); ++i)
+    EXPECT_NEAR(beam.series.fairlead_tension[0][i] / truss.series.fairlead_tension[0][i], 1.0, 1e-4)
+        << "t = " << truss.series.time[i];
+}
+
+// Bad EI / GJ: one InputError naming the key.
+TEST(BeamLineProblem, BadBendingStiffnessIsAnInputErrorNamingTheKey) {
+  const auto message = [](const std::vector<std::string>& sets, const std::string& deck = surge_case) -> std::string {
+    try {
+      YamlReader reader = YamlReader::from_file(deck);
+      for (const std::string& s : sets) reader.set(s);
+      read_model(reader);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message({"mooring.line_types[0].EI=-1"}).find("mooring.line_types[0].EI"), std::string::npos);
+  EXPECT_NE(message({"mooring.line_types[0].GJ=5"}).find("mooring.line_types[0].GJ"), std::string::npos);
+  const std::string quasi_static = message({"mooring.model=quasi-static", "mooring.line_types[0]={name: chain, "
+                                            "diameter: 0.0766, mass_per_length: 113.35, EA: 7.536e8, EI: 1e4}"});
+  EXPECT_NE(quasi_static.find("mooring.line_types[0].EI"), std::string::npos) << quasi_static;
+  EXPECT_NE(quasi_static.find("quasi-static"), std::string::npos) << quasi_static;
+  const std::string coupled = message({"mooring.model=dynamic", "mooring.line_types[0].EI=1e4"},
+                                      std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi.yaml");
+  EXPECT_NE(coupled.find("mooring.line_types[0].EI"), std::string::npos) << coupled;
 }
 
 }  // namespace
