@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/input_files.hpp"
 #include "src/io/yaml_limits.hpp"
 
 namespace floatdyn {
@@ -46,19 +47,8 @@ std::string replaced(std::string text, const std::string& what, const std::strin
   return text;
 }
 
-class HostileInput : public ::testing::Test {
+class HostileInput : public testing::InputFilesTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "floatdyn-hostile-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
 
   // `floatdyn <command> <arguments>` with a 20 s limit (exit 124 if it runs over).
   Outcome run(const std::string& arguments, const std::string& command = "check") const {
@@ -84,7 +74,6 @@ class HostileInput : public ::testing::Test {
 
   std::string deck() const { return slurp(base_deck); }
 
-  fs::path dir_;
 };
 
 TEST_F(HostileInput, RecursiveMapAliasIsRefusedWithItsPlace) {

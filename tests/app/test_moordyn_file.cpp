@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/input_files.hpp"
 #include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/io/moordyn_file.hpp"
@@ -167,19 +168,8 @@ TEST(MoorDynFile, VersionOneLayoutGivesTheSameSystem) {
 }
 
 // A scratch folder and the floatdyn executable, bounded by `timeout`.
-class MoorDynCommand : public ::testing::Test {
+class MoorDynCommand : public testing::InputFilesTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "floatdyn-moordyn-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return dir_ / name;
-  }
 
   // Exit status of `floatdyn <arguments>`; out_ and err_ hold what it printed.
   int run(const std::string& arguments) {
@@ -216,7 +206,6 @@ class MoorDynCommand : public ::testing::Test {
     EXPECT_TRUE(out_.empty()) << out_;
   }
 
-  fs::path dir_;
   std::string out_, err_;
 };
 

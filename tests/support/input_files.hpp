@@ -23,11 +23,11 @@ class InputFilesTest : public ::testing::Test {
     dir_ = pattern;
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
-  // Writes text to the file `name` in the folder; returns its path.
-  std::string write(const std::string& name, const std::string& text) const {
+  // Writes text (as bytes) to the file `name` in the folder; returns its path.
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
     const std::filesystem::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
   }
   std::filesystem::path dir_;
 };
