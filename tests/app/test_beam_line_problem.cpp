@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "integrators/newmark.hpp"
+#include "tests/support/oc4_line.hpp"
 #include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/system/simulation.hpp"
@@ -21,8 +22,8 @@ namespace {
 
 constexpr double rho = 1025.0;
 constexpr double g = 9.80665;
-const Vector3 oc4_anchor(418.8, 725.383, -200.0);
-const Vector3 oc4_fairlead(20.434, 35.393, -14.0);
+using testing::oc4_anchor;
+using testing::oc4_fairlead;
 
 // The OC4 chain (MODEL §6) with Morison coefficients and a nearly zero EI = 10 N m^2 (sqrt(EI / T) ~ 4 mm).
 LineType chain() {

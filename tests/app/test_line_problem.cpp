@@ -12,6 +12,7 @@
 
 #include "integrators/ida_integrator.hpp"
 #include "integrators/newmark.hpp"
+#include "tests/support/oc4_line.hpp"
 #include "models/mooring/catenary.hpp"
 #include "src/system/line_problem.hpp"
 #include "src/system/static_equilibrium.hpp"
@@ -31,8 +32,8 @@ constexpr double rho = 1025.0;
 constexpr double g = 9.80665;
 
 // OC4 DeepCwind line 1 (MODEL §6, §7): span 796.732 m, height 186 m.
-const Vector3 oc4_anchor(418.8, 725.383, -200.0);
-const Vector3 oc4_fairlead(20.434, 35.393, -14.0);
+using testing::oc4_anchor;
+using testing::oc4_fairlead;
 
 LineType oc4_type() {
   LineType t;

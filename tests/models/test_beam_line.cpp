@@ -12,6 +12,7 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
+#include "tests/support/oc4_line.hpp"
 #include "models/mooring/beam_line.hpp"
 #include "models/mooring/dynamic_line.hpp"
 #include "models/mooring/seabed.hpp"
@@ -26,8 +27,8 @@ using testing::relative_difference;
 constexpr double rho = 1025.0;
 constexpr double g = 9.80665;
 
-const Vector3 oc4_anchor(418.8, 725.383, -200.0);
-const Vector3 oc4_fairlead(20.434, 35.393, -14.0);
+using testing::oc4_anchor;
+using testing::oc4_fairlead;
 
 // OC4 DeepCwind chain (MODEL §6) with bending stiffness EI.
 LineType chain(double bending_stiffness) {

@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include "tests/support/oc4_line.hpp"
 #include "models/mooring/catenary.hpp"
 #include "models/mooring/dynamic_line.hpp"
 #include "models/mooring/line_hydrodynamics.hpp"
@@ -51,8 +52,8 @@ LineType busy_type() {
   return t;
 }
 
-const Vector3 oc4_anchor(418.8, 725.383, -200.0);
-const Vector3 oc4_fairlead(20.434, 35.393, -14.0);
+using testing::oc4_anchor;
+using testing::oc4_fairlead;
 
 SeaState waves_and_current() {
   WaveSettings s;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/oc4_line.hpp"
 #include "models/mooring/quasi_static_line.hpp"
 
 namespace floatdyn {
@@ -17,8 +18,8 @@ CatenaryLine oc4_line(double friction = 0.0) {
   const double w = (113.35 - 1025.0 * std::numbers::pi * 0.0766 * 0.0766 / 4.0) * 9.80665;
   return CatenaryLine{835.5, 7.536e8, w, friction};
 }
-const Vector3 oc4_anchor(418.8, 725.383, -200.0);
-const Vector3 oc4_fairlead(20.434, 35.393, -14.0);
+using testing::oc4_anchor;
+using testing::oc4_fairlead;
 
 TEST(QuasiStaticLine, KeepsItsDescription) {
   const QuasiStaticLine line("line 1", oc4_line(0.5), oc4_anchor);
