@@ -1,6 +1,7 @@
 #include "models/waves/series_kinematics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -12,6 +13,10 @@ namespace {
 constexpr int max_order = 60;           // (k r)^61 / 61! < 1e-41 for k r = 5: never reached
 constexpr std::size_t max_nodes = 20000;  // the cache is cleared beyond this (a far-drifting body)
 constexpr double max_index = 1073741824.0;  // 2^30 lattice spacings
+// The reach levels' radii d_l = 2^{-l/4} of |delta|.
+constexpr std::array<double, 9> reach_radius{1.0, 0.84089641525371454, 0.70710678118654752, 0.59460355750136054,
+                                             0.5, 0.42044820762685727, 0.35355339059327376, 0.29730177875068027,
+                                             0.25};
 
 std::uint64_t key_of(std::size_t group, long row, long column) {
   return (static_cast<std::uint64_t>(group) << 56) ^ (static_cast<std::uint64_t>(row & 0xffffff) << 32) ^
@@ -114,6 +119,7 @@ SeriesKinematics& SeriesKinematics::operator=(SeriesKinematics&& other) noexcept
     last_node_ = {};
     phasor_filled_ = {};
     moment_sets_ = 0;
+    widened_sets_ = 0;
   }
   return *this;
 }
@@ -146,7 +152,8 @@ int SeriesKinematics::phasors(double t) const {
 
 // The components of a node's A functions (mirror: its B functions) above the truncation bound (a prefix of
 // the group, up to the last one that is not negligible), their time-independent factors e^{k c}
-// (e^{-2kh} e^{k c~}) and the order N.
+// (e^{-2kh} e^{k c~}) and, for each reach level d_l, the order N and start[n] for the points with
+// |delta| <= d_l (the bound with k_j r d_l for k_j r).
 SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc, double xic, bool mirror,
                                                        bool surface) const {
   Series s;
@@ -155,56 +162,72 @@ SeriesKinematics::Series SeriesKinematics::make_series(const Group& g, double zc
   // Each component may leave out tolerance / (2 count) of each scale, either whole (negligible at this node)
   // or as the tail of its series.
   const double share = tolerance / (2.0 * static_cast<double>(count));
-  std::vector<double> magnitude(count);  // e^{k Re c}; for B, e^{-2kh} e^{-k zc} = e^{-k (2h + zc)}
-  std::vector<int> own_order(count, -1);  // each component's N_j (-1: negligible here)
-  int order = -1;
+  std::vector<double> weight(count);  // max over families of |W_fj| / scale_f, times e^{k Re c}
   for (std::size_t j = 0; j < count; ++j) {
-    magnitude[j] = mirror ? g.mirror[j] * std::exp(-g.k[j] * zc) : std::exp(g.k[j] * zc);
-    const double kr = g.k[j] * r;
-    double largest = 0.0;  // max over families of |W_fj| / scale_f
+    // e^{k Re c}; for B, e^{-2kh} e^{-k zc} = e^{-k (2h + zc)}
+    const double magnitude = mirror ? g.mirror[j] * std::exp(-g.k[j] * zc) : std::exp(g.k[j] * zc);
+    double largest = 0.0;
     for (int f = surface ? families - 1 : 0; f < (surface ? families : families - 1); ++f)
       if (g.scale[f] > 0.0) largest = std::max(largest, std::abs(g.w[f][j]) / g.scale[f]);
-    const double bound = largest * magnitude[j] * std::exp(kr);  // of the component's terms over |delta| <= 1
-    if (!(bound > share)) continue;
-    s.count = static_cast<int>(j) + 1;
-    double term = 1.0;  // (k r)^n / n!
-    int n = 0;
-    while (n < max_order && bound * term * kr / (n + 1) > share) {
-      term *= kr / (n + 1);
-      ++n;
-    }
-    own_order[j] = n;
-    order = std::max(order, n);
+    weight[j] = largest * magnitude;
   }
-  s.order = order;
-  // start[n] = min { j : N_j >= n }: the moment of order n sums from there (a component with N_j < n has
-  // its term n in the tail its own bound allows for).
-  s.start.assign(std::max(order, 0) + 1, s.count);
-  for (int j = s.count - 1; j >= 0; --j)
-    for (int n = 0; n <= own_order[j]; ++n) s.start[n] = j;
-  s.base_re.resize(s.count);
-  s.base_im.resize(s.count);
-  for (int j = 0; j < s.count; ++j) {
+  std::vector<int> own_order(count);  // each component's N_j at one level (-1: negligible there)
+  for (int l = 0; l < reach_levels; ++l) {
+    const double d = reach_radius[l];
+    Truncation& tr = s.level[l];
+    std::fill(own_order.begin(), own_order.end(), -1);
+    for (std::size_t j = 0; j < count; ++j) {
+      const double krd = g.k[j] * r * d;
+      const double bound = weight[j] * std::exp(krd);  // of the component's terms over |delta| <= d
+      if (!(bound > share)) continue;
+      tr.count = static_cast<int>(j) + 1;
+      double term = 1.0;  // (k r d)^n / n!
+      int n = 0;
+      while (n < max_order && bound * term * krd / (n + 1) > share) {
+        term *= krd / (n + 1);
+        ++n;
+      }
+      own_order[j] = n;
+      tr.order = std::max(tr.order, n);
+    }
+    // start[n] = min { j : N_j >= n }: the moment of order n sums from there (a component with N_j < n has
+    // its term n in the tail its own bound allows for).
+    tr.start.assign(std::max(tr.order, 0) + 1, tr.count);
+    for (int j = tr.count - 1; j >= 0; --j)
+      for (int n = 0; n <= own_order[j]; ++n) tr.start[n] = j;
+  }
+  const int kept = s.level[0].count;  // the widest level keeps the most components
+  s.base_re.resize(kept);
+  s.base_im.resize(kept);
+  for (int j = 0; j < kept; ++j) {
+    const double magnitude = mirror ? g.mirror[j] * std::exp(-g.k[j] * zc) : std::exp(g.k[j] * zc);
     const double phase = g.k[j] * xic;  // e^{k c} = e^{k Re c} (cos k xic + i sin k xic)
-    s.base_re[j] = magnitude[j] * std::cos(phase);
-    s.base_im[j] = magnitude[j] * std::sin(phase);
+    s.base_re[j] = magnitude * std::cos(phase);
+    s.base_im[j] = magnitude * std::sin(phase);
   }
   return s;
 }
 
-// mu_n = sum_j W_fj C_j(t) base_j (k_j r)^n / n! for the node's families (surface or flow), into slot `slot`.
-// The sums over j are written as SIMD reductions (#pragma omp simd, compiled with -fopenmp-simd).
-void SeriesKinematics::form_moments(const Group& g, bool surface, double t, int slot, Series& s) const {
-  const int terms = (s.order + 1) * families;
-  std::vector<double>& mr = s.mu_re[slot];
-  std::vector<double>& mi = s.mu_im[slot];
+int SeriesKinematics::level_of(double d) {
+  int l = 0;
+  while (l + 1 < reach_levels && reach_radius[l + 1] >= d) ++l;
+  return l;
+}
+
+// mu_n = sum_j W_fj C_j(t) base_j (k_j r)^n / n! for the node's families (surface or flow), to the
+// truncation of reach level `level`, into mr, mi. The sums over j are written as SIMD reductions
+// (#pragma omp simd, compiled with -fopenmp-simd).
+void SeriesKinematics::form_moments(const Group& g, bool surface, double t, const Series& s, int level,
+                                    std::vector<double>& mr, std::vector<double>& mi) const {
+  const Truncation& tr = s.level[level];
+  const int terms = (tr.order + 1) * families;
   mr.assign(terms, 0.0);
   mi.assign(terms, 0.0);
-  if (s.order < 0) return;
+  if (tr.order < 0) return;
   const int p = phasors(t);
   const double* cr = phasor_re_[p].data() + g.first;
   const double* ci = phasor_im_[p].data() + g.first;
-  const int count = s.count;
+  const int count = tr.count;
   work_re_.resize(count);
   work_im_.resize(count);
   double* er = work_re_.data();
@@ -216,25 +239,44 @@ void SeriesKinematics::form_moments(const Group& g, bool surface, double t, int 
     er[j] = cr[j] * br[j] - ci[j] * bi[j];
     ei[j] = cr[j] * bi[j] + ci[j] * br[j];
   }
-  accumulate_moments(g.k.data(), g.w[0].data(), g.w[1].data(), g.w[2].data(), g.w[3].data(), count, s.order,
-                     s.start.data(), g.radius, surface, er, ei, mr.data(), mi.data());
+  accumulate_moments(g.k.data(), g.w[0].data(), g.w[1].data(), g.w[2].data(), g.w[3].data(), count, tr.order,
+                     tr.start.data(), g.radius, surface, er, ei, mr.data(), mi.data());
   ++moment_sets_;
 }
 
-int SeriesKinematics::moments_for(const Group& g, Node& n, double t) const {
-  for (int s = 0; s < 2; ++s)
-    if (n.filled[s] && n.time[s] == t) return s;
-  const int slot = 1 - n.newest;
-  form_moments(g, n.surface, t, slot, n.a);
-  if (!n.surface) form_moments(g, false, t, slot, n.b);
-  if (n.surface) {  // Re(i^n mu_n) of the surface family, i^n = 1, i, -1, -i
+// The node's moments at t (A and B, or the surface's with Re(i^n mu_n), i^n = 1, i, -1, -i) to `level`.
+void SeriesKinematics::form_moments_of_node(const Group& g, Node& n, double t, int slot, int level) const {
+  form_moments(g, n.surface, t, n.a, level, n.a.mu_re[slot], n.a.mu_im[slot]);
+  if (!n.surface) form_moments(g, false, t, n.b, level, n.b.mu_re[slot], n.b.mu_im[slot]);
+  if (n.surface) {
     std::vector<double>& c = n.surface_re[slot];
-    c.resize(n.a.order + 1);
-    for (int k = 0; k <= n.a.order; ++k) {
+    const int order = n.a.level[level].order;
+    c.resize(order + 1);
+    for (int k = 0; k <= order; ++k) {
       const double re = n.a.mu_re[slot][k * families + 3], im = n.a.mu_im[slot][k * families + 3];
       c[k] = k % 4 == 0 ? re : k % 4 == 1 ? -im : k % 4 == 2 ? -re : im;
     }
   }
+  n.formed[slot] = level;
+}
+
+// A slot at t whose moments reach d is used as it is; one whose moments stop short of d is formed again to
+// the widest point asked of it. A new time is formed to the reach the node's points used at the previous
+// time (the whole disc at a node's first time), or d if wider.
+int SeriesKinematics::moments_for(const Group& g, Node& n, double t, double d) const {
+  for (int s = 0; s < 2; ++s)
+    if (n.filled[s] && n.time[s] == t) {
+      n.reach[s] = std::max(n.reach[s], d);
+      if (n.formed[s] > level_of(d)) {
+        form_moments_of_node(g, n, t, s, level_of(n.reach[s]));
+        ++widened_sets_;
+      }
+      return s;
+    }
+  const int slot = 1 - n.newest;
+  const double previous = n.filled[n.newest] ? n.reach[n.newest] : 1.0;
+  form_moments_of_node(g, n, t, slot, level_of(std::max(previous, d)));
+  n.reach[slot] = d;
   n.time[slot] = t;
   n.filled[slot] = true;
   n.newest = slot;
@@ -319,20 +361,21 @@ bool SeriesKinematics::surface(double x, double y, double t, bool slope, wave_de
     const Group& g = groups_[gi];
     const double xi = x * g.cos_b + y * g.sin_b;
     Node& n = node(static_cast<int>(gi), xi, 0.0, true);
-    if (n.a.order < 0) continue;
-    const int slot = moments_for(g, n, t);
+    if (n.a.order() < 0) continue;
     // On the surface delta = i d, d = (xi - xic) / r, and eta = Re S = sum_n Re(i^n mu_n) d^n: a real
     // polynomial whose coefficients moments_for keeps (surface_re); d eta / d xi = (d eta / d d) / r.
-    const double* c = n.surface_re[slot].data();
     const double d = (xi - n.xic) / g.radius;
+    const int slot = moments_for(g, n, t, std::abs(d));
+    const double* c = n.surface_re[slot].data();
+    const int order = n.a.level[level_of(std::abs(d))].order;
     double eta = 0.0, eta_d = 0.0;
     if (slope) {
-      for (int k = n.a.order; k >= 0; --k) {
+      for (int k = order; k >= 0; --k) {
         eta_d = eta_d * d + eta;
         eta = eta * d + c[k];
       }
     } else {
-      for (int k = n.a.order; k >= 0; --k) eta = eta * d + c[k];
+      for (int k = order; k >= 0; --k) eta = eta * d + c[k];
     }
     out.eta += eta;
     const double eta_xi = eta_d / g.radius;
@@ -358,14 +401,17 @@ bool SeriesKinematics::flow(double x, double y, double zp, double t, bool partia
     const Group& g = groups_[gi];
     const double xi = x * g.cos_b + y * g.sin_b;
     Node& n = node(static_cast<int>(gi), xi, zp, false);
-    const int slot = moments_for(g, n, t);
     const double di = (xi - n.xic) / g.radius;
+    const double dr = (zp - n.zc) / g.radius;
+    const double reach = std::sqrt(dr * dr + di * di);  // |delta| (<= ~1), the same for B's mirrored delta
+    const int slot = moments_for(g, n, t, reach);
+    const int level = level_of(reach);
     std::array<double, families> ar{}, ai{}, apr{}, api{}, br{}, bi{}, bpr{}, bpi{};
-    if (n.a.order >= 0)
-      horner(n.a.mu_re[slot].data(), n.a.mu_im[slot].data(), n.a.order, (zp - n.zc) / g.radius, di, partials,
+    if (n.a.level[level].order >= 0)
+      horner(n.a.mu_re[slot].data(), n.a.mu_im[slot].data(), n.a.level[level].order, dr, di, partials,
              ar.data(), ai.data(), apr.data(), api.data());
-    if (n.b.order >= 0)  // B at zeta~ = -z' + i xi about c~ = -zc + i xic
-      horner(n.b.mu_re[slot].data(), n.b.mu_im[slot].data(), n.b.order, -(zp - n.zc) / g.radius, di, partials,
+    if (n.b.level[level].order >= 0)  // B at zeta~ = -z' + i xi about c~ = -zc + i xic
+      horner(n.b.mu_re[slot].data(), n.b.mu_im[slot].data(), n.b.level[level].order, -dr, di, partials,
              br.data(), bi.data(), bpr.data(), bpi.data());
     // Each output is Re(alpha A + beta B) for a family f; its partials are Re(alpha A' - beta B') in z' and
     // Re(i alpha A' + i beta B') in xi, with A' = (dA/ddelta) / r.

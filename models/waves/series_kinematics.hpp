@@ -30,6 +30,14 @@
 // per time at which the field is asked (Newton iterations and Jacobian columns at one time share them), and
 // each point then costs a Horner evaluation of degree N.
 //
+// Reach levels. The same bound with k_j r d in place of k_j r holds for the points with |delta| <= d, with
+// fewer terms and fewer components: each node keeps the truncation (order, components, start[n]) for the
+// radii d_l = 2^{-l/4}, l = 0..8. A point is summed to the order of the least radius that covers it, and a
+// node's moments at a new time are formed only to the radius its points used at the previous time (formed
+// again, wider, if a point falls outside it), since the points that share a node barely move between two
+// times. Every point keeps the remainder bound above, so this is exact to the same tolerance; it saves the
+// terms beyond a point's own reach (OC4 and the tank deck use about 0.7 of each node's radius).
+//
 // Lattice: flow nodes c = -m s + i n s (m >= 0 rows below the surface, n columns along the heading), spacing
 // s = sqrt(2) r with k r = 5 at the group's largest wave number, carry A_v, A_a, A_p and the B's; surface
 // nodes c = i 2 n r on z' = 0 carry S alone (eta is asked on that line only). A point uses its nearest node. The
@@ -83,10 +91,11 @@ class SeriesKinematics {
   // false as above.
   bool flow(double x, double y, double zp, double t, bool partials, wave_detail::FlowPartials& out) const;
 
-  // Number of lattice nodes whose moments were formed, and of (node, time) moment sets formed (for tests
-  // and benchmarks).
+  // Number of lattice nodes whose moments were formed, of (node, time) moment sets formed, and of those
+  // formed again wider for a point beyond the reach of the first (for tests and benchmarks).
   std::size_t nodes() const { return nodes_.size(); }
   std::size_t moment_sets() const { return moment_sets_; }
+  std::size_t widened_moment_sets() const { return widened_sets_; }
 
  private:
   static constexpr int families = 4;  // v, a, p (flow nodes), and the surface weights a_j (surface nodes)
@@ -100,12 +109,17 @@ class SeriesKinematics {
     std::array<double, families> scale{};           // sum_j |W_fj|
     std::size_t first = 0;                          // index of its first component in the phasor cache
   };
+  static constexpr int reach_levels = 9;  // radii d_l = 2^{-l/4} of |delta|, l = 0..8 (1 down to 1/4)
+  struct Truncation {  // the series of one node for the points with |delta| <= d_l
+    int order = -1;          // N (-1: no component)
+    int count = 0;           // components 0..count-1 of the group (the rest are negligible here)
+    std::vector<int> start;  // start[n]: the least j whose own series reaches order n
+  };
   struct Series {  // one node's A (or B) functions
-    int order = -1;                        // N (-1: no component)
-    int count = 0;                         // components 0..count-1 of the group (the rest are negligible here)
-    std::vector<int> start;                // start[n]: the least j whose own series reaches order n
+    std::array<Truncation, reach_levels> level;  // level[0]: the whole disc |delta| <= 1
     std::vector<double> base_re, base_im;  // e^{k_j c} (B: e^{-2 k_j h} e^{k_j c~}), time-independent
     std::array<std::vector<double>, 2> mu_re, mu_im;  // moments [n * families + f], per time slot
+    int order() const { return level[0].order; }
   };
   struct Node {
     double zc = 0.0, xic = 0.0;  // node c = zc + i xic
@@ -114,12 +128,18 @@ class SeriesKinematics {
     std::array<std::vector<double>, 2> surface_re;  // surface node: Re(i^n mu_n), per slot
     std::array<double, 2> time{};  // the time of each moment slot
     std::array<bool, 2> filled{};
+    std::array<int, 2> formed{};      // the reach level each slot's moments were formed to
+    std::array<double, 2> reach{};    // the largest |delta| asked of each slot
     int newest = 0;
   };
 
+  static int level_of(double d);  // the least radius d_l >= d (level 0 beyond it)
   Node& node(int group, double xi, double zp, bool surface) const;  // the nearest node, formed on first use
-  int moments_for(const Group& g, Node& n, double t) const;  // slot index holding the moments at t
-  void form_moments(const Group& g, bool surface, double t, int slot, Series& s) const;
+  // The slot index holding the moments at t, formed at least to the radius d of the point asking.
+  int moments_for(const Group& g, Node& n, double t, double d) const;
+  void form_moments_of_node(const Group& g, Node& n, double t, int slot, int level) const;
+  void form_moments(const Group& g, bool surface, double t, const Series& s, int level,
+                    std::vector<double>& mr, std::vector<double>& mi) const;
   Series make_series(const Group& g, double zc, double xic, bool mirror, bool surface) const;
   int phasors(double t) const;  // the slot of phasor_re_/phasor_im_ holding C_j(t) for every component
 
@@ -134,6 +154,7 @@ class SeriesKinematics {
   mutable std::array<bool, 2> phasor_filled_{};
   mutable int phasor_newest_ = 0;
   mutable std::size_t moment_sets_ = 0;
+  mutable std::size_t widened_sets_ = 0;
   std::size_t component_count_ = 0;
 };
 

@@ -160,6 +160,35 @@ TEST(SeriesKinematics, MomentsAreSharedAcrossPointsAndTimes) {
   EXPECT_EQ(s.moment_sets(), 2 * sets);
 }
 
+// A node's moments at a new time are formed only to the reach its points used at the previous time; a point
+// beyond it at that time forms them again, wider, and every point keeps the stated tolerance.
+TEST(SeriesKinematics, APointBeyondThePreviousReachWidensTheMoments) {
+  const double depth = 200.0;
+  const auto cs = sea(200, depth, {0.0}, 1);
+  const WaveField series = field(cs, depth, true, false), direct = field(cs, depth, false, false);
+  const Amplitudes a = amplitudes(cs, depth);
+  const double r = SeriesKinematics::reach / a.k, s = std::sqrt(2.0) * r;  // the lattice of series_kinematics.hpp
+  const Vector3 node(40.0 * s, 0.0, -3.0 * s), near = node + Vector3(0.05 * r, 0.0, 0.0),
+                far = node + Vector3(0.68 * r, 0.0, 0.68 * r);  // |delta| 0.05 and 0.96
+  const auto expect_direct = [&](const Vector3& p, double t) {
+    const FlowAt<double> x = series.flow(p, t), y = direct.flow(p, t);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(x.velocity[i], y.velocity[i], 2e-12 * a.u);
+      EXPECT_NEAR(x.acceleration[i], y.acceleration[i], 2e-12 * a.a);
+    }
+    EXPECT_NEAR(x.dynamic_pressure, y.dynamic_pressure, 2e-12 * a.p);
+  };
+  const SeriesKinematics& sk = series.series();
+  expect_direct(near, 3.0);  // the node's first time: the whole disc
+  expect_direct(near, 3.1);  // formed to the previous reach, 0.05 (the least radius, 1/4)
+  EXPECT_EQ(sk.widened_moment_sets(), 0u);
+  expect_direct(far, 3.1);  // beyond 1/4: formed again, to 0.96
+  EXPECT_EQ(sk.widened_moment_sets(), 1u);
+  expect_direct(near, 3.2);  // formed to 0.96 now: both points without widening
+  expect_direct(far, 3.2);
+  EXPECT_EQ(sk.widened_moment_sets(), 1u);
+}
+
 TEST(SeriesKinematics, FewComponentsAndTheSwitchUseTheDirectSums) {
   EXPECT_TRUE(field(sea(7, 100.0, {0.0}, 1), 100.0, true).series().empty());
   EXPECT_FALSE(field(sea(8, 100.0, {0.0}, 1), 100.0, true).series().empty());
