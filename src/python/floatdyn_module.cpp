@@ -13,6 +13,7 @@
 #include <pybind11/stl.h>
 
 #include <charconv>
+#include <csignal>
 #include <memory>
 #include <optional>
 #include <string>
@@ -161,10 +162,25 @@ class Model {
       cli::check_output_path(*output, cli::model_input_files(path_ ? *path_ : dict_source, text));
       options.output_path = *output;
     }
+    // Ctrl-C: Python's SIGINT handler only records the signal while the run holds no interpreter lock; the
+    // run asks Python between output rows, ends there as the CLI does on SIGINT (every row written, the
+    // file's status "interrupted at t = ..."), and KeyboardInterrupt is raised once the run has returned.
+    options.poll_interrupt = [] {
+      py::gil_scoped_acquire locked;
+      if (PyErr_CheckSignals() == 0) return 0;
+      PyErr_Clear();  // raised again below, after the run has ended cleanly
+      return SIGINT;
+    };
     RunSummary summary;
     {
       py::gil_scoped_release unlocked;
       summary = run_simulation(model, options);
+    }
+    if (summary.interrupted_by != 0) {
+      const std::string where = options.output_path.empty() ? "" : "; the rows up to it are in " + options.output_path;
+      PyErr_SetString(PyExc_KeyboardInterrupt,
+                      ("floatdyn: run interrupted at t = " + number_text(summary.end_time) + " s" + where).c_str());
+      throw py::error_already_set();
     }
     RunSeries& s = summary.series;
     py::dict tensions;

@@ -130,6 +130,7 @@ void integrate_and_record(const SimulationDescription& sim, const RunOptions& op
   const Clock::time_point integration_start = Clock::now();
   const auto interrupted = [&] {
     summary.interrupted_by = options.stop_on_interrupt ? pending_interrupt() : 0;
+    if (summary.interrupted_by == 0 && options.poll_interrupt) summary.interrupted_by = options.poll_interrupt();
     return summary.interrupted_by != 0;
   };
   try {

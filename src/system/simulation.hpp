@@ -28,6 +28,10 @@ struct RunOptions {
   // End the run at the next output row after a SIGINT or SIGTERM (src/system/interrupt.hpp; the caller
   // installs the handlers): RunSummary::interrupted_by says so, the file's status is "interrupted at t = ...".
   bool stop_on_interrupt = false;
+  // Also asked between output rows: a signal number (SIGINT for a Python KeyboardInterrupt) ends the run there
+  // as that signal would, 0 goes on. For a caller whose own interrupt handling cannot reach the loop (the
+  // Python module runs without the interpreter lock, so Python's SIGINT handler runs only when asked).
+  std::function<int()> poll_interrupt;
 };
 
 // The output time series of a run, kept in memory when RunOptions::keep_series is set.

@@ -122,6 +122,50 @@ class TestRun(unittest.TestCase):
         self.assertTrue(str(e.exception).startswith("command line: -o: "), str(e.exception))
 
 
+class TestInterrupt(unittest.TestCase):
+    """Ctrl-C during Model.run: the run ends at the next output row with every row written, as the CLI does on
+    SIGINT (status "interrupted at t = ..."), and KeyboardInterrupt is raised. The independent value is the
+    run's own length: 100 h of simulated time would take far longer than the seconds the test allows."""
+
+    CHILD = """
+import sys, floatdyn
+model = floatdyn.Model(sys.argv[1])
+print("started", flush=True)
+try:
+    model.run(duration=360000, output=sys.argv[2])
+except KeyboardInterrupt as e:
+    print("KeyboardInterrupt:", e, flush=True)
+    sys.exit(3)
+sys.exit(0)
+"""
+
+    def test_ctrl_c_ends_the_run_cleanly_and_raises(self):
+        import signal
+        import time
+        with tempfile.TemporaryDirectory() as scratch:
+            out = os.path.join(scratch, "run.h5")
+            child = subprocess.Popen([sys.executable, "-c", self.CHILD, model_path(REGULAR), out],
+                                     stdout=subprocess.PIPE, text=True, env=os.environ.copy())
+            self.assertEqual(child.stdout.readline().strip(), "started")
+            time.sleep(1.5)  # into the run (reading the model and statics take well under a second)
+            child.send_signal(signal.SIGINT)
+            try:
+                stdout, _ = child.communicate(timeout=30)
+            except subprocess.TimeoutExpired:
+                child.kill()
+                self.fail("the run did not end within 30 s of SIGINT")
+            self.assertEqual(child.returncode, 3, stdout)
+            self.assertIn("KeyboardInterrupt: floatdyn: run interrupted at t = ", stdout)
+            with h5py.File(out, "r", swmr=True) as f:
+                status = f.attrs["status"]
+                self.assertTrue(status.startswith("interrupted at t = "), status)
+                t = f["time"][:]
+                self.assertGreater(len(t), 1)
+                self.assertLess(t[-1], 360000.0)
+                self.assertEqual(f["platform/position"].shape[0], len(t))
+                self.assertIn(f"t = {t[-1]:g} s", stdout)
+
+
 class TestCatenary(unittest.TestCase):
     def test_closed_form_elastic_catenary_on_the_seabed(self):
         # The OC4 chain (w = 698.1 N/m in water, EA = 7.536e8 N), anchor 796.7 m from the fairlead, 186 m below.
