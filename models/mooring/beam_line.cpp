@@ -156,10 +156,19 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
 
   out.hydrodynamic_force.assign(nodes_count, Vector3::Zero());
   out.seabed_force.assign(nodes_count, Vector3::Zero());
-  if (jacobian) out.jacobian.assign(entries_.size(), 0.0);
-  // Adds c_q K + c_v C + c_a M (3 x 3, translations of nodes i and j) to the Jacobian, free rows and columns.
+  if (jacobian) {
+    out.jacobian.assign(entries_.size(), 0.0);
+    clear_fairlead_coupling(out);
+  }
+  // Adds c_q K + c_v C + c_a M (3 x 3, translations of nodes i and j; K, C, M the derivatives of a load on node i
+  // with respect to node j's position, velocity and acceleration) to the Jacobian, free rows and columns; the
+  // blocks between the fairlead and node N-1 to the fairlead coupling.
   const auto add_block = [&](int i, int j, const Matrix3& k, const Matrix3& c, const Matrix3& m) {
-    if (i == 0 || i == n || j == 0 || j == n) return;
+    if (i == 0 || j == 0) return;
+    if (i == n || j == n) {
+      add_fairlead_load_block(i == n, j == n, k, c, m, out);
+      return;
+    }
     const Matrix3 combined = c_q * k + c_v * c + c_a * m;
     for (int p = 0; p < 3; ++p)
       for (int s = 0; s < 3; ++s) out.jacobian[static_cast<size_t>(entry(3 * (i - 1) + p, 3 * (j - 1) + s))] -= combined(p, s);
@@ -232,6 +241,92 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
       const int row = local(static_cast<int>(it.row())), col = local(static_cast<int>(it.col()));
       if (row >= 0 && col >= 0) out.jacobian[static_cast<size_t>(entry(row, col))] += it.value();
     }
+  add_fairlead_structure_blocks(q, v, a, out);
+}
+
+std::array<int, 9> BeamLine::fairlead_neighbours() const {
+  std::array<int, 9> out{};
+  const std::array<int, 9> s = neighbour_structure_coordinates();
+  for (size_t c = 0; c < out.size(); ++c) out[c] = local(s[c]);
+  return out;
+}
+
+std::array<int, 9> BeamLine::neighbour_structure_coordinates() const {
+  const int n = elements();
+  std::array<int, 9> out{};
+  for (int c = 0; c < 3; ++c) {
+    out[static_cast<size_t>(c)] = 6 * (n - 1) + c;          // x_{N-1}
+    out[static_cast<size_t>(3 + c)] = 6 * (n - 1) + 3 + c;  // psi_{N-1}
+    out[static_cast<size_t>(6 + c)] = 6 * n + 3 + c;        // psi_N
+  }
+  return out;
+}
+
+void BeamLine::clear_fairlead_coupling(BeamLineEvaluation& out) {
+  out.force_d_fairlead_position.setZero();
+  out.force_d_fairlead_velocity.setZero();
+  out.force_d_fairlead_acceleration.setZero();
+  out.force_d_neighbour_position.setZero();
+  out.force_d_neighbour_velocity.setZero();
+  out.force_d_neighbour_acceleration.setZero();
+  out.neighbour_rows_d_fairlead_position.setZero();
+  out.neighbour_rows_d_fairlead_velocity.setZero();
+  out.neighbour_rows_d_fairlead_acceleration.setZero();
+}
+
+// A load block between the fairlead (node N) and node N-1 (or the fairlead and itself): the load on the
+// fairlead enters F = -R_N with its sign, the load on node N-1 enters that node's rows R -= load.
+void BeamLine::add_fairlead_load_block(bool row_is_fairlead, bool column_is_fairlead, const Matrix3& k,
+                                       const Matrix3& c, const Matrix3& m, BeamLineEvaluation& out) {
+  if (row_is_fairlead && column_is_fairlead) {
+    out.force_d_fairlead_position += k;
+    out.force_d_fairlead_velocity += c;
+    out.force_d_fairlead_acceleration += m;
+  } else if (row_is_fairlead) {  // column: node N-1's position, the first three neighbours
+    out.force_d_neighbour_position.leftCols<3>() += k;
+    out.force_d_neighbour_velocity.leftCols<3>() += c;
+    out.force_d_neighbour_acceleration.leftCols<3>() += m;
+  } else {  // row: node N-1's translation rows
+    out.neighbour_rows_d_fairlead_position.topRows<3>() -= k;
+    out.neighbour_rows_d_fairlead_velocity.topRows<3>() -= c;
+    out.neighbour_rows_d_fairlead_acceleration.topRows<3>() -= m;
+  }
+}
+
+// The structure's part of the coupling: dR/dq, dR/dv, dR/da of the terms on the fairlead node (every entry in
+// its rows and columns, BeamStructure::node_jacobian), split into the fairlead's rows and columns.
+void BeamLine::add_fairlead_structure_blocks(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                             const Eigen::VectorXd& a, BeamLineEvaluation& out) const {
+  const int fairlead = 6 * elements();
+  const std::array<int, 9> neighbours = neighbour_structure_coordinates();
+  const auto neighbour = [&](Eigen::Index s) -> int {
+    for (size_t c = 0; c < neighbours.size(); ++c)
+      if (neighbours[c] == s) return static_cast<int>(c);
+    return -1;
+  };
+  const auto is_fairlead = [&](Eigen::Index s) { return s >= fairlead && s < fairlead + 3; };
+  Matrix3* force_d_fairlead[3] = {&out.force_d_fairlead_position, &out.force_d_fairlead_velocity,
+                                  &out.force_d_fairlead_acceleration};
+  Eigen::Matrix<double, 3, 9>* force_d_neighbour[3] = {
+      &out.force_d_neighbour_position, &out.force_d_neighbour_velocity, &out.force_d_neighbour_acceleration};
+  Eigen::Matrix<double, 9, 3>* rows_d_fairlead[3] = {&out.neighbour_rows_d_fairlead_position,
+                                                     &out.neighbour_rows_d_fairlead_velocity,
+                                                     &out.neighbour_rows_d_fairlead_acceleration};
+  for (int which = 0; which < 3; ++which) {
+    const Eigen::SparseMatrix<double> J =
+        structure_.node_jacobian(elements(), q, v, a, which == 0, which == 1, which == 2);
+    for (int column = 0; column < J.outerSize(); ++column)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(J, column); it; ++it) {
+        const Eigen::Index row = it.row(), col = it.col();
+        if (is_fairlead(row) && is_fairlead(col)) {
+          (*force_d_fairlead[which])(row - fairlead, col - fairlead) -= it.value();
+        } else if (is_fairlead(row)) {
+          if (const int c = neighbour(col); c >= 0) (*force_d_neighbour[which])(row - fairlead, c) -= it.value();
+        } else if (is_fairlead(col)) {
+          if (const int r = neighbour(row); r >= 0) (*rows_d_fairlead[which])(r, col - fairlead) += it.value();
+        }
+      }
+  }
 }
 
 }  // namespace floatdyn

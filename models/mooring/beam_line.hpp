@@ -28,11 +28,14 @@
 // minus the loads above on the translations. Jacobian J = c_q dR/dx + c_v dR/dx' + c_a dR/dx'': the beam
 // structure's exact one (dual numbers) plus the loads' hand-written blocks.
 //
-// Not yet: the constraint seabed mode, clamped or free ends, the coupling partials a body needs
-// (so a BeamLine is not yet part of LineAssembly), rebasing of the rotations (the rotation vectors stay
-// below 2 pi for a line that turns by less than that from its straight reference).
+// Fairlead coupling: the partials of the fairlead force and of the rows next to the fairlead that a body
+// carrying the fairlead needs for an exact coupled Jacobian (BeamLineEvaluation, fairlead_neighbours).
+//
+// Not yet: the constraint seabed mode, clamped or free ends, rebasing of the rotations (the rotation vectors
+// stay below 2 pi for a line that turns by less than that from its straight reference).
 #pragma once
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -56,6 +59,21 @@ struct BeamLineEvaluation {
   std::vector<double> bending_moment;        // N m, |M_2, M_3| at each element's midpoint
   std::vector<Vector3> hydrodynamic_force;   // N, per node 0..N
   std::vector<Vector3> seabed_force;         // N, per node (0 for nodes 0 and N)
+
+  // The fairlead coupling (filled with the Jacobian), as DynamicLine's (dynamic_line.hpp): the partial
+  // derivatives of fairlead_force F with respect to the fairlead's position, velocity and acceleration
+  // (N/m, N s/m, kg) and to the coordinates x_c = BeamLine::fairlead_neighbours() (node N-1's position, the
+  // rotation vectors of nodes N-1 and N: N/m and N/rad, per second and per second squared for the rates),
+  // and the partial derivatives of x_c's residual rows with respect to the fairlead's motion.
+  Matrix3 force_d_fairlead_position = Matrix3::Zero();
+  Matrix3 force_d_fairlead_velocity = Matrix3::Zero();
+  Matrix3 force_d_fairlead_acceleration = Matrix3::Zero();
+  Eigen::Matrix<double, 3, 9> force_d_neighbour_position = Eigen::Matrix<double, 3, 9>::Zero();
+  Eigen::Matrix<double, 3, 9> force_d_neighbour_velocity = Eigen::Matrix<double, 3, 9>::Zero();
+  Eigen::Matrix<double, 3, 9> force_d_neighbour_acceleration = Eigen::Matrix<double, 3, 9>::Zero();
+  Eigen::Matrix<double, 9, 3> neighbour_rows_d_fairlead_position = Eigen::Matrix<double, 9, 3>::Zero();
+  Eigen::Matrix<double, 9, 3> neighbour_rows_d_fairlead_velocity = Eigen::Matrix<double, 9, 3>::Zero();
+  Eigen::Matrix<double, 9, 3> neighbour_rows_d_fairlead_acceleration = Eigen::Matrix<double, 9, 3>::Zero();
 
   double fairlead_tension() const { return fairlead_force.norm(); }
 };
@@ -95,6 +113,10 @@ class BeamLine {
 
   // (row, column) of every Jacobian entry (local): all coordinates of node pairs (i, j), |i - j| <= 1.
   const std::vector<std::pair<int, int>>& pattern_entries() const { return entries_; }
+  // The local coordinates coupled to the fairlead (BeamLineEvaluation's partials): node N-1's position (x, y,
+  // z), then the rotation vectors of nodes N-1 and N. The fairlead force depends on no other coordinate,
+  // and no other row depends on the fairlead's motion.
+  std::array<int, 9> fairlead_neighbours() const;
 
  private:
   void evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -105,6 +127,13 @@ class BeamLine {
   int local(int s) const;
   // Index in entries_ of the local pair (row, column), which must be in the pattern.
   int entry(int row, int column) const;
+  // Structure coordinates of fairlead_neighbours().
+  std::array<int, 9> neighbour_structure_coordinates() const;
+  static void clear_fairlead_coupling(BeamLineEvaluation& out);
+  static void add_fairlead_load_block(bool row_is_fairlead, bool column_is_fairlead, const Matrix3& k,
+                                      const Matrix3& c, const Matrix3& m, BeamLineEvaluation& out);
+  void add_fairlead_structure_blocks(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                                     BeamLineEvaluation& out) const;
 
   DynamicLine truss_;
   Vector3 axis_;  // unit, the reference (straight) direction of the line

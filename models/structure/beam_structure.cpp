@@ -237,11 +237,28 @@ Eigen::SparseMatrix<double> BeamStructure::jacobian(const Eigen::Ref<const Eigen
                                                     const Eigen::Ref<const Eigen::VectorXd>& v,
                                                     const Eigen::Ref<const Eigen::VectorXd>& a, double c_q,
                                                     double c_v, double c_a) const {
+  return jacobian_of_terms(-1, q, v, a, c_q, c_v, c_a);
+}
+
+Eigen::SparseMatrix<double> BeamStructure::node_jacobian(int i, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                         const Eigen::Ref<const Eigen::VectorXd>& v,
+                                                         const Eigen::Ref<const Eigen::VectorXd>& a, double c_q,
+                                                         double c_v, double c_a) const {
+  if (i < 0 || i >= nodes()) throw std::invalid_argument("beam structure: node_jacobian of a node out of range");
+  return jacobian_of_terms(i, q, v, a, c_q, c_v, c_a);
+}
+
+Eigen::SparseMatrix<double> BeamStructure::jacobian_of_terms(int only, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                             const Eigen::Ref<const Eigen::VectorXd>& v,
+                                                             const Eigen::Ref<const Eigen::VectorXd>& a, double c_q,
+                                                             double c_v, double c_a) const {
+  const auto wanted = [only](int node_a, int node_b) { return only < 0 || node_a == only || node_b == only; };
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<size_t>(36 * nodes() + 144 * elements()));
   // Seeding coordinate j with (c_q, c_v, c_a) in (q_j, v_j, a_j) gives column j of J.
   using D6 = Dual<6>;
   for (int i = 0; i < nodes(); ++i) {
+    if (!wanted(i, i)) continue;
     Vec6<D6> qd, vd, ad;
     for (int j = 0; j < 6; ++j) {
       qd[j] = D6(q[6 * i + j]);
@@ -258,6 +275,7 @@ Eigen::SparseMatrix<double> BeamStructure::jacobian(const Eigen::Ref<const Eigen
   using D12 = Dual<12>;
   for (int e = 0; e < elements(); ++e) {
     const BeamElementSpec& s = specs_[static_cast<size_t>(e)];
+    if (!wanted(s.node_a, s.node_b)) continue;
     const int offset[2] = {6 * s.node_a, 6 * s.node_b};
     Vec12<D12> qd, vd, ad;
     for (int j = 0; j < 12; ++j) {
@@ -276,6 +294,7 @@ Eigen::SparseMatrix<double> BeamStructure::jacobian(const Eigen::Ref<const Eigen
   }
   for (int k = 0; k < springs(); ++k) {
     const BeamSpringSpec& s = spring_specs_[static_cast<size_t>(k)];
+    if (!wanted(s.node_a, s.node_b)) continue;
     const int first = s.node_a >= 0 ? 0 : 6;  // a ground spring has only node B's coordinates
     const int offset[2] = {6 * std::max(s.node_a, 0), 6 * s.node_b};
     Vec12<D12> qd = Vec12<D12>::Zero(), vd = Vec12<D12>::Zero();

@@ -118,6 +118,13 @@ class BeamStructure {
                                        const Eigen::Ref<const Eigen::VectorXd>& v,
                                        const Eigen::Ref<const Eigen::VectorXd>& a, double c_q, double c_v,
                                        double c_a) const;
+  // The part of jacobian() from the terms on node i (its node rows, the elements and springs that join it):
+  // every entry of J in node i's rows and in its columns, exactly; other entries partly. For the coupling of
+  // one node to something outside the structure (a mooring line's fairlead on a body).
+  Eigen::SparseMatrix<double> node_jacobian(int i, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                            const Eigen::Ref<const Eigen::VectorXd>& v,
+                                            const Eigen::Ref<const Eigen::VectorXd>& a, double c_q, double c_v,
+                                            double c_a) const;
 
   BeamEnergy energy(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v) const;
   // Section forces at the midpoint of element e (beam_element.hpp).
@@ -146,6 +153,11 @@ class BeamStructure {
   // The 6 rows of node i's lumped inertia, mass-proportional damping, gravity and loads.
   template <class T>
   Vec6<T> node_rows(int i, const Vec6<T>& q, const Vec6<T>& v, const Vec6<T>& a) const;
+  // jacobian() from the terms on node `only` (every term if only < 0).
+  Eigen::SparseMatrix<double> jacobian_of_terms(int only, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                const Eigen::Ref<const Eigen::VectorXd>& v,
+                                                const Eigen::Ref<const Eigen::VectorXd>& a, double c_q, double c_v,
+                                                double c_a) const;
 
   std::vector<BeamNode> nodes_;
   std::vector<BeamElementSpec> specs_;

@@ -751,10 +751,10 @@ ModelDescription read_model(YamlReader& reader) {
   for (size_t j = 0; j < model.mooring.line_types.size(); ++j) {
     if (model.mooring.line_types[j].bending_stiffness == 0.0) continue;
     const std::string path = "mooring.line_types[" + std::to_string(j) + "].EI";
-    if (model.simulation.prescribed.type == "none")
-      throw InputError(model.source_of(path), path,
-                       "expected a simulation.prescribed_motion with a beam line type (EI > 0): beam lines are not "
-                       "yet coupled to the platform");
+    if (model.simulation.power)
+      throw InputError(model.source_of("simulation.output.power"), "simulation.output.power",
+                       "expected false with a beam line type (EI > 0, " + path +
+                           "): the power budget of beam lines is not written yet");
     if (model.mooring.seabed.contact == "constraint")
       throw InputError(model.source_of(path), path,
                        "expected mooring.seabed.contact: penalty with a beam line type (EI > 0), got constraint");

@@ -40,16 +40,21 @@ Vec3<BodyDual> composed(const Vector3& value, const Matrix3& d_position, const M
   return out;
 }
 
+// The dual derivatives of a row whose partials in the point's position, velocity and acceleration are given.
+BodyDual composed_row(const Eigen::Matrix<double, 1, 3>& d_position, const Eigen::Matrix<double, 1, 3>& d_velocity,
+                      const Eigen::Matrix<double, 1, 3>& d_acceleration, const PointMotion<BodyDual>& p) {
+  BodyDual out(0.0);
+  for (int c = 0; c < 3; ++c)
+    out.d += d_position[c] * p.position[c].d + d_velocity[c] * p.velocity[c].d + d_acceleration[c] * p.acceleration[c].d;
+  return out;
+}
+
 }  // namespace
 
 CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_ptr<const SeaState> sea,
                              std::vector<AttachedLine> lines)
     : body_(std::move(body)), sea_(std::move(sea)) {
   if (!lines.empty() && !sea_) throw std::invalid_argument("CoupledSystem: dynamic lines need a sea state");
-  for (const AttachedLine& l : lines)
-    if (l.line.beam)
-      throw std::invalid_argument("CoupledSystem: beam line " + l.line.name +
-                                  ": beam lines run with prescribed fairlead motion only (LineProblem) for now");
   lines_ = assemble(lines, fairleads_);
   size_ = body_dofs + lines_.size();
   std::vector<std::pair<Index, Index>> entries;
@@ -57,7 +62,7 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_
     for (Index c = 0; c < body_dofs; ++c) entries.emplace_back(r, c);
   lines_.add_pattern_entries(entries);
   for (int k = 0; k < lines_.count(); ++k)
-    for (Index n = lines_.last_node(k); n < lines_.last_node(k) + 3; ++n)
+    for (Index n : lines_.fairlead_coupling(k).coordinates)
       for (Index b = 0; b < body_dofs; ++b) {
         entries.emplace_back(n, b);
         entries.emplace_back(b, n);
@@ -69,6 +74,7 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_
 std::vector<bool> CoupledSystem::angle_coordinates() const {
   std::vector<bool> angle(static_cast<size_t>(size()), false);
   for (int i = 3; i < body_dofs; ++i) angle[static_cast<size_t>(i)] = true;
+  for (int i = body_dofs; i < size(); ++i) angle[static_cast<size_t>(i)] = lines_.is_rotation(i);
   return angle;
 }
 
@@ -162,18 +168,20 @@ Status CoupledSystem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::
     const Vec3<BodyDual> F = composed(ev.fairlead_force, ev.force_d_fairlead_position, ev.force_d_fairlead_velocity,
                                       ev.force_d_fairlead_acceleration, p);
     rd -= md.generalized_force(p.position, F);
-    const Index node = lines_.last_node(k);
-    // Line rows x body columns: the last free node's rows through the fairlead's motion.
-    const Vec3<BodyDual> rows = composed(Vector3::Zero(), ev.rows_d_fairlead_position, ev.rows_d_fairlead_velocity,
-                                         ev.rows_d_fairlead_acceleration, p);
-    // Body rows x the last free node's columns: the force's partials, projected like a force.
+    const FairleadCoupling& coupling = lines_.fairlead_coupling(k);
     const Vector3 r_f = m.point_position(fairlead);
-    for (int c = 0; c < 3; ++c) {
-      for (int j = 0; j < body_dofs; ++j) add_to_pattern(J, node + c, j, rows[c].d[j]);
-      const Vector3 dF = c_q * ev.force_d_node_position.col(c) + c_v * ev.force_d_node_velocity.col(c) +
-                         c_a * ev.force_d_node_acceleration.col(c);
+    for (size_t c = 0; c < coupling.coordinates.size(); ++c) {
+      const Index column = coupling.coordinates[c];
+      const auto e = static_cast<Eigen::Index>(c);
+      // Line rows x body columns: the rows next to the fairlead through the fairlead's motion.
+      const BodyDual row = composed_row(coupling.rows_d_fairlead_position.row(e), coupling.rows_d_fairlead_velocity.row(e),
+                                        coupling.rows_d_fairlead_acceleration.row(e), p);
+      for (int j = 0; j < body_dofs; ++j) add_to_pattern(J, column, j, row.d[j]);
+      // Body rows x those coordinates' columns: the force's partials, projected like a force.
+      const Vector3 dF = c_q * coupling.force_d_position.col(e) + c_v * coupling.force_d_velocity.col(e) +
+                         c_a * coupling.force_d_acceleration.col(e);
       const Vector6 dQ = m.generalized_force(r_f, dF);
-      for (int i = 0; i < body_dofs; ++i) add_to_pattern(J, i, node + c, -dQ[i]);
+      for (int i = 0; i < body_dofs; ++i) add_to_pattern(J, i, column, -dQ[i]);
     }
     if (const Status s = lines_.write_jacobian(k, J, last_error_); s != Status::ok) return s;
   }
@@ -226,10 +234,27 @@ Eigen::VectorXd CoupledSystem::solve_lines_equilibrium(const Vector6& q_body) {
   return equilibrium_from(q_body, body_dofs);
 }
 
+bool CoupledSystem::has_beam_lines() const {
+  for (int k = 0; k < lines_.count(); ++k)
+    if (lines_.beam(k)) return true;
+  return false;
+}
+
+// A beam line's rotations are tied to its chords by the shear stiffness (GA = EA) and, with a small EI, held
+// in little else: from the catenary guess a Newton step of the whole system moves the body and the nodes and
+// leaves the rotations far from the new chords (OC4, EI = 10 N m^2: no convergence in 100 iterations). The lines
+// settle first with the body held at its guess (penalty seabed only, so no contact set to update).
+Eigen::VectorXd CoupledSystem::settled_beam_lines(const Eigen::VectorXd& q) {
+  StaticSettings settings;
+  settings.held_leading = body_dofs;
+  return solve_static_equilibrium(*this, q, settings).q;
+}
+
 Eigen::VectorXd CoupledSystem::equilibrium_from(const Vector6& q_body, int held_leading) {
   Eigen::VectorXd q = initial_state(q_body);
   if (held_leading >= size_) return q;  // everything held (the body, and no dynamic lines): nothing to solve
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(size_);
+  if (held_leading < body_dofs && has_beam_lines()) q = settled_beam_lines(q);
   StaticSettings settings;
   settings.held_leading = held_leading;
   settings.free_candidates = held_leading == 0 ? body_dofs : 0;

@@ -78,6 +78,8 @@ class CoupledSystem : public SecondOrderProblem {
  private:
   Status fail(const std::exception& e);
   Eigen::VectorXd equilibrium_from(const Vector6& q_body, int held_leading);
+  bool has_beam_lines() const;
+  Eigen::VectorXd settled_beam_lines(const Eigen::VectorXd& q);
   Status evaluate_all_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                             bool jacobian, double c_q, double c_v, double c_a);
 

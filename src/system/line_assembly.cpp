@@ -27,6 +27,24 @@ LineAssembly::LineAssembly(std::vector<NamedLine> lines, int first_coordinate, i
   evaluations_.resize(lines_.size());
   beam_evaluations_.resize(lines_.size());
   positions_.resize(lines_.size());
+  couplings_.resize(lines_.size());
+  for (int k = 0; k < count(); ++k) {
+    FairleadCoupling& c = couplings_[static_cast<size_t>(k)];
+    if (const BeamLine* b = beam(k))
+      for (int local : b->fairlead_neighbours()) c.coordinates.push_back(offset(k) + local);
+    else
+      for (int i = 0; i < 3; ++i) c.coordinates.push_back(last_node(k) + i);
+    const auto m = static_cast<Eigen::Index>(c.coordinates.size());
+    for (auto* f : {&c.force_d_position, &c.force_d_velocity, &c.force_d_acceleration}) f->setZero(3, m);
+    for (auto* r : {&c.rows_d_fairlead_position, &c.rows_d_fairlead_velocity, &c.rows_d_fairlead_acceleration})
+      r->setZero(m, 3);
+  }
+}
+
+bool LineAssembly::is_rotation(int i) const {
+  for (int k = 0; k < count(); ++k)
+    if (beam(k) && i >= offset(k) + beam(k)->translations() && i < offset(k) + coordinates(k)) return true;
+  return false;
 }
 
 Eigen::Ref<const Eigen::VectorXd> LineAssembly::part(const Eigen::VectorXd& y, int k) const {
@@ -71,12 +89,31 @@ void LineAssembly::evaluate(int k, double t, const SeaState& sea, const Eigen::V
     ev.normal_force.resize(be.seabed_force.size());
     for (size_t i = 0; i < be.seabed_force.size(); ++i)
       ev.normal_force[i] = line(k).seabed().plane().normal.dot(be.seabed_force[i]);
+    if (!jacobian) return;
+    ev.force_d_fairlead_position = be.force_d_fairlead_position;
+    ev.force_d_fairlead_velocity = be.force_d_fairlead_velocity;
+    ev.force_d_fairlead_acceleration = be.force_d_fairlead_acceleration;
+    FairleadCoupling& c = couplings_[static_cast<size_t>(k)];
+    c.force_d_position = be.force_d_neighbour_position;
+    c.force_d_velocity = be.force_d_neighbour_velocity;
+    c.force_d_acceleration = be.force_d_neighbour_acceleration;
+    c.rows_d_fairlead_position = be.neighbour_rows_d_fairlead_position;
+    c.rows_d_fairlead_velocity = be.neighbour_rows_d_fairlead_velocity;
+    c.rows_d_fairlead_acceleration = be.neighbour_rows_d_fairlead_acceleration;
     return;
   }
-  if (jacobian)
-    line(k).evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, c_q, c_v, c_a, ev);
-  else
+  if (!jacobian) {
     line(k).evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, ev);
+    return;
+  }
+  line(k).evaluate(t, sea, part(q, k), part(v, k), part(a, k), fairlead, c_q, c_v, c_a, ev);
+  FairleadCoupling& c = couplings_[static_cast<size_t>(k)];
+  c.force_d_position = ev.force_d_node_position;
+  c.force_d_velocity = ev.force_d_node_velocity;
+  c.force_d_acceleration = ev.force_d_node_acceleration;
+  c.rows_d_fairlead_position = ev.rows_d_fairlead_position;
+  c.rows_d_fairlead_velocity = ev.rows_d_fairlead_velocity;
+  c.rows_d_fairlead_acceleration = ev.rows_d_fairlead_acceleration;
 }
 
 Status LineAssembly::write_residual(int k, Eigen::VectorXd& r, std::string& error) const {

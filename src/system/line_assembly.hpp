@@ -17,6 +17,18 @@
 
 namespace floatdyn {
 
+// How a line's fairlead couples to the body that carries it (from the last evaluation with the Jacobian): F the
+// force by the line on the fairlead (LineEvaluation::fairlead_force, with its partials in the fairlead's own
+// motion there), r_f the fairlead's motion, x_c the line's coordinates `coordinates` (global indices) on which F
+// depends and whose rows depend on r_f: the last free node's position for a truss line, also the rotation
+// vectors of the last two nodes for a beam line.
+struct FairleadCoupling {
+  std::vector<Index> coordinates;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> force_d_position, force_d_velocity, force_d_acceleration;  // dF/dx_c ...
+  Eigen::Matrix<double, Eigen::Dynamic, 3> rows_d_fairlead_position, rows_d_fairlead_velocity,
+      rows_d_fairlead_acceleration;  // dR_c/dr_f, dR_c/dr_f', dR_c/dr_f''
+};
+
 // A truss line, or a beam line (beam_line.hpp): then `line` is its truss (beam->truss(), the same sections,
 // anchor and seabed: geometry and names), and the coordinates, residual and Jacobian are the beam's.
 struct NamedLine {
@@ -46,9 +58,14 @@ class LineAssembly {
   }
   // Index of the first of the last free node's three coordinates (the node next to the fairlead).
   int last_node(int k) const { return offset(k) + line(k).coordinates() - 3; }
-  // For a beam line, the fields it fills: residual, jacobian, fairlead_force, anchor_force, tension (the axial
-  // section force), hydrodynamic_force, seabed_force, normal_force (no fairlead partials: see beam_line.hpp).
+  // For a beam line, the fields it fills: residual, jacobian, fairlead_force and its force_d_fairlead_* partials,
+  // anchor_force, tension (the axial section force), hydrodynamic_force, seabed_force, normal_force; its other
+  // fairlead partials are in fairlead_coupling(k).
   const LineEvaluation& evaluation(int k) const { return evaluations_[static_cast<size_t>(k)]; }
+  // Line k's fairlead coupling, from the last evaluation with the Jacobian (truss and beam lines alike).
+  const FairleadCoupling& fairlead_coupling(int k) const { return couplings_[static_cast<size_t>(k)]; }
+  // Whether coordinate i (global) is an angle (rad): a beam line's rotation vectors.
+  bool is_rotation(int i) const;
 
   Eigen::Ref<const Eigen::VectorXd> part(const Eigen::VectorXd& y, int k) const;
   Eigen::Ref<Eigen::VectorXd> part(Eigen::VectorXd& y, int k) const;
@@ -95,6 +112,7 @@ class LineAssembly {
   std::vector<std::vector<Index>> positions_;  // per line, J value position of each pattern entry
   std::vector<LineEvaluation> evaluations_;
   std::vector<BeamLineEvaluation> beam_evaluations_;
+  std::vector<FairleadCoupling> couplings_;
 };
 
 }  // namespace floatdyn

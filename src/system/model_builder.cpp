@@ -195,13 +195,6 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
     // hang between two points above the seabed) is accepted whenever its own statics finds one.
     if (model.mooring.model == "dynamic") {
       dynamic_lines = build_dynamic_lines(model);
-      for (size_t i = 0; i < dynamic_lines.size(); ++i)
-        if (dynamic_lines[i].line.beam) {
-          const std::string path = "mooring.lines[" + std::to_string(i) + "].type";
-          throw InputError(model.source_of(path), path,
-                           "expected a line type without EI here: beam lines run only in a prescribed-motion run, "
-                           "not yet coupled to the platform");
-        }
     } else {
       auto mooring = make_mooring(model, model.mooring);
       out.mooring = mooring.get();

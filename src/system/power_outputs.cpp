@@ -1,5 +1,8 @@
 #include "src/system/power_outputs.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace floatdyn {
 
 PlatformPower platform_power(const BuiltModel& built, const ModelDescription& damping_model, double t,
@@ -17,8 +20,11 @@ std::vector<LinePower> dynamic_line_powers(BuiltModel& built, const Eigen::Vecto
                                            const Eigen::VectorXd& a) {
   std::vector<LinePower> out;
   const LineAssembly& lines = built.system->lines();
-  for (int k = 0; k < lines.count(); ++k)
+  for (int k = 0; k < lines.count(); ++k) {
+    if (lines.beam(k))  // its evaluation has none of the truss line's per-node states that power() reads
+      throw std::runtime_error("the power budget of beam line " + lines.name(k) + " is not written yet");
     out.push_back(lines.line(k).power(lines.evaluation(k), lines.part(v, k), built.system->fairlead_motion(k, q, v, a)));
+  }
   return out;
 }
 

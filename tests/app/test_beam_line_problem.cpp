@@ -1,6 +1,6 @@
 // A beam line (beam_line.hpp) in the prescribed-motion LineProblem: with EI -> 0 it agrees with the truss line
-// of the same chain in statics and along a short forced-surge run (Newmark), and the CoupledSystem refuses it
-// (no body coupling yet).
+// of the same chain in statics and along a short forced-surge run (Newmark); the model file's EI key and its
+// errors (coupled runs: tests/app/test_beam_line_coupled.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,7 +13,6 @@
 #include "src/io/input_error.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/system/simulation.hpp"
-#include "src/system/coupled_system.hpp"
 #include "src/system/line_problem.hpp"
 #include "src/system/static_equilibrium.hpp"
 
@@ -119,14 +118,6 @@ TEST(BeamLineProblem, TinyBendingStiffnessAgreesWithTheTrussLineInStaticsAndForc
   EXPECT_LT(worst / largest, 1e-4);
 }
 
-TEST(BeamLineProblem, CoupledSystemRefusesBeamLinesForNow) {
-  BeamLine beam({LineSection{chain(), 835.5, 20}}, oc4_anchor, oc4_fairlead, seabed());
-  std::vector<AttachedLine> lines;
-  lines.push_back({NamedLine{"cable", beam.truss(), std::move(beam)}, Vector3(20.434, 35.393, -14.0)});
-  EXPECT_THROW(CoupledSystem(nullptr, std::make_shared<SeaState>(still_water()), std::move(lines)),
-               std::invalid_argument);
-}
-
 const std::string surge_case = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-line-surge.yaml";
 
 ModelDescription surge_model(const std::vector<std::string>& sets) {
@@ -171,9 +162,12 @@ TEST(BeamLineProblem, BadBendingStiffnessIsAnInputErrorNamingTheKey) {
                                             "diameter: 0.0766, mass_per_length: 113.35, EA: 7.536e8, EI: 1e4}"});
   EXPECT_NE(quasi_static.find("mooring.line_types[0].EI"), std::string::npos) << quasi_static;
   EXPECT_NE(quasi_static.find("quasi-static"), std::string::npos) << quasi_static;
-  const std::string coupled = message({"mooring.model=dynamic", "mooring.line_types[0].EI=1e4"},
-                                      std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi.yaml");
-  EXPECT_NE(coupled.find("mooring.line_types[0].EI"), std::string::npos) << coupled;
+  const std::string oc4 = std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-semi.yaml";
+  EXPECT_EQ(message({"mooring.model=dynamic", "mooring.line_types[0].EI=1e4"}, oc4), "no error");  // coupled
+  const std::string power =
+      message({"mooring.model=dynamic", "mooring.line_types[0].EI=1e4", "simulation.output.power=true"}, oc4);
+  EXPECT_NE(power.find("simulation.output.power"), std::string::npos) << power;
+  EXPECT_NE(power.find("beam line"), std::string::npos) << power;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -113,7 +114,13 @@ TEST(BeamLine, CountsCoordinatesAndRejectsBadInput) {
 
 // Every term active: waves and current, seabed penalty with friction on pushed-in nodes, a joint with a
 // point mass and volume, damping, moving and accelerating nodes and fairlead, rotations off the profile.
-TEST(BeamLine, JacobianMatchesCentralDifferences) {
+struct LoadedLine {
+  BeamLine line;
+  Eigen::VectorXd x, v, a;
+  PointMotion<double> fairlead;
+};
+
+LoadedLine loaded_line(MassModel mass) {
   LineType heavy = chain(2e5);
   heavy.axial_damping = 1e6;
   heavy.added_mass_tangential = 0.4;
@@ -125,23 +132,31 @@ TEST(BeamLine, JacobianMatchesCentralDifferences) {
   light.mass_per_length = 60.0;
   light.diameter = 0.06;
   light.bending_stiffness = 5e4;
+  DynamicLineSettings settings;
+  settings.mass = mass;
+  BeamLine line({LineSection{heavy, 500.0, 5}, LineSection{light, 335.5, 4}}, oc4_anchor, oc4_fairlead,
+                penalty_seabed(heavy), settings, {LineJoint{2000.0, 0.8}});
+  Eigen::VectorXd x = line.initial_positions(oc4_fairlead, rho, g);
+  const int n = line.coordinates();
+  Eigen::VectorXd v(n), a(n);
+  for (int i = 0; i < n; ++i) {
+    v[i] = 0.3 * std::sin(1.7 * i + 0.4);
+    a[i] = 0.2 * std::cos(2.3 * i + 0.1);
+    if (i >= line.translations()) x[i] += 0.05 * std::sin(0.9 * i);
+  }
+  for (int node = 1; node < line.elements(); ++node)
+    if (x[3 * (node - 1) + 2] < -199.999) x[3 * (node - 1) + 2] = -200.0 - 0.001 * (0.5 + 0.4 * (node % 6));
+  const PointMotion<double> fairlead{oc4_fairlead + Vector3(0.7, -0.4, 0.3), Vector3(0.8, -0.3, 0.25),
+                                     Vector3(0.15, 0.05, -0.1)};
+  return {std::move(line), x, v, a, fairlead};
+}
+
+TEST(BeamLine, JacobianMatchesCentralDifferences) {
   for (MassModel mass : {MassModel::lumped, MassModel::consistent}) {
-    DynamicLineSettings settings;
-    settings.mass = mass;
-    const BeamLine line({LineSection{heavy, 500.0, 5}, LineSection{light, 335.5, 4}}, oc4_anchor, oc4_fairlead,
-                        penalty_seabed(heavy), settings, {LineJoint{2000.0, 0.8}});
-    Eigen::VectorXd x = line.initial_positions(oc4_fairlead, rho, g);
-    const int n = line.coordinates();
-    Eigen::VectorXd v(n), a(n);
-    for (int i = 0; i < n; ++i) {
-      v[i] = 0.3 * std::sin(1.7 * i + 0.4);
-      a[i] = 0.2 * std::cos(2.3 * i + 0.1);
-      if (i >= line.translations()) x[i] += 0.05 * std::sin(0.9 * i);
-    }
-    for (int node = 1; node < line.elements(); ++node)
-      if (x[3 * (node - 1) + 2] < -199.999) x[3 * (node - 1) + 2] = -200.0 - 0.001 * (0.5 + 0.4 * (node % 6));
-    const PointMotion<double> fairlead{oc4_fairlead + Vector3(0.7, -0.4, 0.3), Vector3(0.8, -0.3, 0.25),
-                                       Vector3(0.15, 0.05, -0.1)};
+    const LoadedLine loaded = loaded_line(mass);
+    const BeamLine& line = loaded.line;
+    const Eigen::VectorXd &x = loaded.x, &v = loaded.v, &a = loaded.a;
+    const PointMotion<double>& fairlead = loaded.fairlead;
     const SeaState s = sea(true);
     const double t = 3.7;
     const auto residual = [&](const Eigen::VectorXd& xx, const Eigen::VectorXd& vv, const Eigen::VectorXd& aa) {
@@ -168,6 +183,63 @@ TEST(BeamLine, JacobianMatchesCentralDifferences) {
         << "dR/dx''";
     line.evaluate(t, s, x, v, a, fairlead, 1.0, 40.0, 1600.0, ev);
     EXPECT_LT(relative_difference(dense(line, ev.jacobian), jx + 40.0 * jv + 1600.0 * ja), 1e-12);
+  }
+}
+
+// The fairlead coupling a body needs: the fairlead force's partials in the fairlead's motion and in every line
+// coordinate (zero outside fairlead_neighbours()), and every row's partials in the fairlead's motion (zero outside
+// the neighbours' rows), against central differences.
+TEST(BeamLine, FairleadPartialsMatchCentralDifferences) {
+  for (MassModel mass : {MassModel::lumped, MassModel::consistent}) {
+    const LoadedLine loaded = loaded_line(mass);
+    const BeamLine& line = loaded.line;
+    const SeaState s = sea(true);
+    const double t = 3.7;
+    BeamLineEvaluation ev;
+    line.evaluate(t, s, loaded.x, loaded.v, loaded.a, loaded.fairlead, 1.0, 0.0, 0.0, ev);
+    const std::array<int, 9> neighbours = line.fairlead_neighbours();
+    const int n = line.coordinates();
+    for (int kind = 0; kind < 3; ++kind) {
+      // In the fairlead's motion: [F; R] against the perturbed position, velocity or acceleration.
+      const auto with_fairlead = [&](const Eigen::VectorXd& p) {
+        PointMotion<double> f = loaded.fairlead;
+        (kind == 0 ? f.position : kind == 1 ? f.velocity : f.acceleration) = p;
+        BeamLineEvaluation e;
+        line.evaluate(t, s, loaded.x, loaded.v, loaded.a, f, e);
+        Eigen::VectorXd out(3 + n);
+        out << e.fairlead_force, e.residual;
+        return out;
+      };
+      const Vector3 p0 = kind == 0 ? loaded.fairlead.position : kind == 1 ? loaded.fairlead.velocity
+                                                                          : loaded.fairlead.acceleration;
+      const Eigen::MatrixXd fd = central_difference(with_fairlead, p0, kind == 2 ? 1e-2 : 1e-6);
+      const Matrix3& force = kind == 0   ? ev.force_d_fairlead_position
+                             : kind == 1 ? ev.force_d_fairlead_velocity
+                                         : ev.force_d_fairlead_acceleration;
+      const Eigen::Matrix<double, 9, 3>& rows = kind == 0   ? ev.neighbour_rows_d_fairlead_position
+                                                : kind == 1 ? ev.neighbour_rows_d_fairlead_velocity
+                                                            : ev.neighbour_rows_d_fairlead_acceleration;
+      Eigen::MatrixXd all_rows = Eigen::MatrixXd::Zero(n, 3);
+      for (size_t c = 0; c < neighbours.size(); ++c) all_rows.row(neighbours[c]) = rows.row(static_cast<Eigen::Index>(c));
+      EXPECT_LT(relative_difference(force, fd.topRows<3>()), 1e-6) << "dF/d fairlead, kind " << kind;
+      EXPECT_LT(relative_difference(all_rows, fd.bottomRows(n)), 1e-6) << "dR/d fairlead, kind " << kind;
+      // In the line's coordinates: F against perturbed x, x' or x''.
+      const auto force_of = [&](const Eigen::VectorXd& y) {
+        BeamLineEvaluation e;
+        line.evaluate(t, s, kind == 0 ? y : loaded.x, kind == 1 ? y : loaded.v, kind == 2 ? y : loaded.a,
+                      loaded.fairlead, e);
+        return Eigen::VectorXd(e.fairlead_force);
+      };
+      const Eigen::VectorXd& y0 = kind == 0 ? loaded.x : kind == 1 ? loaded.v : loaded.a;
+      const Eigen::MatrixXd fd_force = central_difference(force_of, y0, kind == 2 ? 1e-2 : 1e-7);
+      const Eigen::Matrix<double, 3, 9>& partial = kind == 0   ? ev.force_d_neighbour_position
+                                                   : kind == 1 ? ev.force_d_neighbour_velocity
+                                                               : ev.force_d_neighbour_acceleration;
+      Eigen::MatrixXd all_columns = Eigen::MatrixXd::Zero(3, n);
+      for (size_t c = 0; c < neighbours.size(); ++c)
+        all_columns.col(neighbours[c]) = partial.col(static_cast<Eigen::Index>(c));
+      EXPECT_LT(relative_difference(all_columns, fd_force), 1e-6) << "dF/dx, kind " << kind;
+    }
   }
 }
 

@@ -1,0 +1,199 @@
+// Beam lines (a line type with EI, models/mooring/beam_line.hpp) coupled to the platform (issue 13): the exact
+// coupled Jacobian against central differences, and the OC4 deck with EI -> 0 (10 N m^2, bending length
+// sqrt(EI / T) ~ 4 mm against 42 m elements) against the same deck's truss lines in statics, in `check` and in a
+// regular-wave run with Newmark; HHT, IDA and CVODE run the beam-line deck too and agree with Newmark.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "src/system/line_outputs.hpp"
+#include "src/system/model_builder.hpp"
+#include "src/system/model_check.hpp"
+#include "src/system/simulation.hpp"
+#include "tests/support/finite_difference.hpp"
+#include "tests/support/validation_deck.hpp"
+
+namespace floatdyn {
+namespace {
+
+// The OC4 deck with dynamic lines of `elements` elements; EI > 0 makes them beam lines.
+std::vector<std::string> dynamic_lines(int elements, double bending_stiffness) {
+  std::vector<std::string> sets = {"mooring.model=dynamic"};
+  for (int i = 0; i < 3; ++i) sets.push_back("mooring.lines[" + std::to_string(i) + "].elements=" + std::to_string(elements));
+  if (bending_stiffness > 0.0) sets.push_back("mooring.line_types[0].EI=" + std::to_string(bending_stiffness));
+  return sets;
+}
+
+ModelDescription oc4(const std::vector<std::string>& sets, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> all = sets;
+  all.insert(all.end(), more.begin(), more.end());
+  return validation_deck("oc4-semi-regular.yaml", all);
+}
+
+// J = c_q dR/dq + c_v dR/dv + c_a dR/da with beam lines in waves (bending, torsion, damping, Morison, seabed):
+// the body block, the line blocks and both couplings, which for a beam line include the rotations of the last
+// two nodes.
+TEST(BeamLineCoupled, CoupledJacobianMatchesFiniteDifferences) {
+  BuiltModel m = build_model(oc4(dynamic_lines(6, 2e5), {"mooring.line_types[0].axial_damping=1e6",
+                                                         "mooring.line_types[0].GJ=1e5"}));
+  CoupledSystem& p = *m.system;
+  ASSERT_NE(p.lines().beam(0), nullptr);
+  Vector6 body;
+  body << 1.5, -0.4, 0.3, 0.02, 0.03, -0.01;
+  Eigen::VectorXd q = p.initial_state(body);
+  const Eigen::Index n = q.size();
+  Eigen::VectorXd v = 0.05 * Eigen::VectorXd::Random(n), a = 0.02 * Eigen::VectorXd::Random(n);
+  for (Eigen::Index i = 6; i < n; ++i)
+    if (p.lines().is_rotation(static_cast<int>(i))) q[i] += 0.03 * std::sin(0.7 * static_cast<double>(i));
+  v.head<6>() << 0.4, 0.1, -0.2, 0.01, -0.02, 0.005;
+  const double t = 41.0;
+  const double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int which = 0; which < 3; ++which) {
+    SparseMatrix J = p.pattern().make_matrix();
+    ASSERT_EQ(p.jacobian(t, q, v, a, c[which][0], c[which][1], c[which][2], J), Status::ok) << p.last_error();
+    const auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      Eigen::VectorXd qq = q, vv = v, aa = a, r(n);
+      (which == 0 ? qq : which == 1 ? vv : aa) = x;
+      EXPECT_EQ(p.residual(t, qq, vv, aa, r), Status::ok);
+      return r;
+    };
+    const Eigen::VectorXd x = which == 0 ? q : which == 1 ? v : a;
+    // Steps: 1e-7 relative for positions, 1e-5 for the velocities (drag is nonlinear in them); R is affine in the
+    // accelerations, so their step only has to keep rounding small next to the rows' moments (~1e9 N m with the
+    // rotations off their chords): 1e-2, as in the line's own test (tests/models/test_beam_line.cpp).
+    const Eigen::MatrixXd fd = testing::central_difference(f, x, which == 0 ? 1e-7 : which == 1 ? 1e-5 : 1e-2);
+    const Eigen::MatrixXd exact(J);
+    const Eigen::Index l = n - 6;
+    EXPECT_LT(testing::relative_difference(exact.topLeftCorner(6, 6), fd.topLeftCorner(6, 6)), 1e-6) << which;
+    EXPECT_LT(testing::relative_difference(exact.topRightCorner(6, l), fd.topRightCorner(6, l)), 1e-6) << which;
+    EXPECT_LT(testing::relative_difference(exact.bottomLeftCorner(l, 6), fd.bottomLeftCorner(l, 6)), 1e-6) << which;
+    EXPECT_LT(testing::relative_difference(exact.bottomRightCorner(l, l), fd.bottomRightCorner(l, l)), 1e-6) << which;
+  }
+}
+
+
+// Statics (CoupledSystem::solve_equilibrium) and `check` of the OC4 deck with EI = 10 N m^2 beam lines against the
+// truss lines: platform position, fairlead tensions, uncoupled periods.
+TEST(BeamLineCoupled, TinyBendingStiffnessAgreesWithTheTrussLinesInStaticsAndCheck) {
+  BuiltModel truss = build_model(oc4(dynamic_lines(20, 0.0)), SeaCondition::still_water);
+  BuiltModel beam = build_model(oc4(dynamic_lines(20, 10.0)), SeaCondition::still_water);
+  const Eigen::VectorXd qt = truss.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd qb = beam.system->solve_equilibrium(Vector6::Zero());
+  const double offset = (qb.head<6>() - qt.head<6>()).cwiseAbs().maxCoeff();
+  const std::vector<LineOutput> lt = line_outputs(truss, 0.0, qt, Eigen::VectorXd::Zero(qt.size()),
+                                                  Eigen::VectorXd::Zero(qt.size()));
+  const std::vector<LineOutput> lb = line_outputs(beam, 0.0, qb, Eigen::VectorXd::Zero(qb.size()),
+                                                  Eigen::VectorXd::Zero(qb.size()));
+  ASSERT_EQ(lt.size(), 3u);
+  ASSERT_EQ(lb.size(), 3u);
+  double tension = 0.0;
+  for (size_t i = 0; i < lt.size(); ++i)
+    tension = std::max(tension, std::abs(lb[i].fairlead_tension / lt[i].fairlead_tension - 1.0));
+  const ModelCheck ct = check_model(oc4(dynamic_lines(20, 0.0)));
+  const ModelCheck cb = check_model(oc4(dynamic_lines(20, 10.0)));
+  double period = 0.0;
+  for (int i = 0; i < 6; ++i) period = std::max(period, std::abs(cb.natural_periods[i] / ct.natural_periods[i] - 1.0));
+  std::printf("[ beam line ] OC4 statics, EI 10 N m^2 vs truss: platform within %.2e (m, rad), fairlead tensions "
+              "%.2e, check's periods %.2e (surge %.2f s)\n",
+              offset, tension, period, cb.natural_periods[0]);
+  EXPECT_GT(qt[0], -20.0);  // the statics did move the platform off the origin (a real equilibrium)
+  EXPECT_LT(offset, 1e-6);
+  EXPECT_LT(tension, 1e-6);
+  EXPECT_LT(period, 1e-5);
+}
+
+constexpr double run_duration = 30.0;  // s
+
+// A short regular-wave run (H 3 m, T 14.1 s, ramped over 10 s) from the still-water statics.
+std::vector<std::string> short_run(const std::string& integrator) {
+  return {"simulation.duration=30", "simulation.output_dt=0.5", "environment.waves.ramp_time=10",
+          "simulation.integrator=" + integrator};
+}
+
+// max over the rows of |a - b| in coordinate dof, and half the range of b's.
+struct Deviation {
+  double largest = 0.0;
+  double amplitude = 0.0;
+};
+
+Deviation motion_deviation(const RunSeries& a, const RunSeries& b, int dof) {
+  Deviation d;
+  double low = b.position[0][dof], high = low;
+  for (size_t k = 0; k < b.position.size(); ++k) {
+    low = std::min(low, b.position[k][dof]);
+    high = std::max(high, b.position[k][dof]);
+    d.largest = std::max(d.largest, std::abs(a.position[k][dof] - b.position[k][dof]));
+  }
+  d.amplitude = (high - low) / 2.0;
+  return d;
+}
+
+// max over lines and rows of |T_a - T_b|, over max T_b.
+double tension_deviation(const RunSeries& a, const RunSeries& b) {
+  double worst = 0.0, largest = 0.0;
+  for (size_t i = 0; i < b.fairlead_tension.size(); ++i)
+    for (size_t k = 0; k < b.fairlead_tension[i].size(); ++k) {
+      worst = std::max(worst, std::abs(a.fairlead_tension[i][k] - b.fairlead_tension[i][k]));
+      largest = std::max(largest, b.fairlead_tension[i][k]);
+    }
+  return worst / largest;
+}
+
+RunSummary run(const ModelDescription& model) {
+  RunOptions options;
+  options.keep_series = true;
+  return run_simulation(model, options);
+}
+
+// Newmark (dt 0.05 s): the beam lines with EI -> 0 move the platform and load the fairleads as the truss lines do.
+TEST(BeamLineCoupled, TinyBendingStiffnessAgreesWithTheTrussLinesInARegularWaveRun) {
+  const RunSummary truss = run(oc4(dynamic_lines(20, 0.0), short_run("newmark")));
+  const RunSummary beam = run(oc4(dynamic_lines(20, 10.0), short_run("newmark")));
+  ASSERT_EQ(beam.series.time.size(), truss.series.time.size());
+  ASSERT_EQ(beam.series.fairlead_tension.size(), 3u);
+  double motion = 0.0;
+  for (int dof : {0, 2, 4}) {
+    const Deviation d = motion_deviation(beam.series, truss.series, dof);
+    std::printf("[ beam line ] OC4 %g s regular wave, Newmark: %s within %.2e of its amplitude %.3g\n", run_duration,
+                CoupledSystem::coordinate_label(dof), d.largest / d.amplitude, d.amplitude);
+    EXPECT_GT(d.amplitude, dof == 4 ? 1e-3 : 0.05) << "the wave moves the platform (m, rad)";
+    motion = std::max(motion, d.largest / d.amplitude);
+  }
+  const double tension = tension_deviation(beam.series, truss.series);
+  std::printf("[ beam line ] fairlead tensions within %.2e of the largest; steps %ld / %ld, Jacobians %ld / %ld, "
+              "residuals %ld / %ld (beam / truss)\n",
+              tension, beam.statistics.steps, truss.statistics.steps, beam.statistics.jacobian_evaluations,
+              truss.statistics.jacobian_evaluations, beam.statistics.residual_evaluations,
+              truss.statistics.residual_evaluations);
+  EXPECT_LT(motion, 1e-5);
+  EXPECT_LT(tension, 1e-5);
+}
+
+// HHT, IDA and CVODE run the beam-line deck from its statics, and agree with Newmark at dt 0.0125 s.
+TEST(BeamLineCoupled, AllFourIntegratorsRunTheBeamLineDeck) {
+  std::vector<std::string> fine = short_run("newmark");
+  fine.push_back("simulation.dt=0.0125");
+  const RunSummary reference = run(oc4(dynamic_lines(20, 10.0), fine));
+  for (const std::string integrator : {"newmark", "hht", "ida", "cvode"}) {
+    const RunSummary r = run(oc4(dynamic_lines(20, 10.0), short_run(integrator)));
+    double motion = 0.0;
+    for (int dof : {0, 2, 4}) {
+      const Deviation d = motion_deviation(r.series, reference.series, dof);
+      motion = std::max(motion, d.largest / d.amplitude);
+    }
+    const double tension = tension_deviation(r.series, reference.series);
+    std::printf("[ beam line ] %-7s: motions within %.2e of their amplitudes, tensions %.2e of the largest; steps "
+                "%ld, Jacobians %ld, residuals %ld\n",
+                integrator.c_str(), motion, tension, r.statistics.steps, r.statistics.jacobian_evaluations,
+                r.statistics.residual_evaluations);
+    EXPECT_LT(motion, 1e-2) << integrator;
+    EXPECT_LT(tension, 1e-2) << integrator;
+  }
+}
+
+}  // namespace
+}  // namespace floatdyn
