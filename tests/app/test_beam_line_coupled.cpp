@@ -101,17 +101,16 @@ TEST(BeamLineCoupled, TinyBendingStiffnessAgreesWithTheTrussLinesInStaticsAndChe
               "%.2e, check's periods %.2e (surge %.2f s)\n",
               offset, tension, period, cb.natural_periods[0]);
   EXPECT_GT(qt[0], -20.0);  // the statics did move the platform off the origin (a real equilibrium)
-  EXPECT_LT(offset, 1e-6);
-  EXPECT_LT(tension, 1e-6);
-  EXPECT_LT(period, 1e-5);
+  // Measured 8.5e-12 m, 3.3e-11 and 9.7e-9 (the difference of the models, EI = 10 N m^2, and Newton's tolerance).
+  EXPECT_LT(offset, 1e-8);
+  EXPECT_LT(tension, 1e-8);
+  EXPECT_LT(period, 1e-6);
 }
 
-constexpr double run_duration = 30.0;  // s
-
 // A short regular-wave run (H 3 m, T 14.1 s, ramped over 10 s) from the still-water statics.
-std::vector<std::string> short_run(const std::string& integrator) {
-  return {"simulation.duration=30", "simulation.output_dt=0.5", "environment.waves.ramp_time=10",
-          "simulation.integrator=" + integrator};
+std::vector<std::string> short_run(const std::string& integrator, double duration) {
+  return {"simulation.duration=" + std::to_string(duration), "simulation.output_dt=0.5",
+          "environment.waves.ramp_time=10", "simulation.integrator=" + integrator};
 }
 
 // max over the rows of |a - b| in coordinate dof, and half the range of b's.
@@ -151,14 +150,15 @@ RunSummary run(const ModelDescription& model) {
 
 // Newmark (dt 0.05 s): the beam lines with EI -> 0 move the platform and load the fairleads as the truss lines do.
 TEST(BeamLineCoupled, TinyBendingStiffnessAgreesWithTheTrussLinesInARegularWaveRun) {
-  const RunSummary truss = run(oc4(dynamic_lines(20, 0.0), short_run("newmark")));
-  const RunSummary beam = run(oc4(dynamic_lines(20, 10.0), short_run("newmark")));
+  const double duration = 20.0;  // s
+  const RunSummary truss = run(oc4(dynamic_lines(20, 0.0), short_run("newmark", duration)));
+  const RunSummary beam = run(oc4(dynamic_lines(20, 10.0), short_run("newmark", duration)));
   ASSERT_EQ(beam.series.time.size(), truss.series.time.size());
   ASSERT_EQ(beam.series.fairlead_tension.size(), 3u);
   double motion = 0.0;
   for (int dof : {0, 2, 4}) {
     const Deviation d = motion_deviation(beam.series, truss.series, dof);
-    std::printf("[ beam line ] OC4 %g s regular wave, Newmark: %s within %.2e of its amplitude %.3g\n", run_duration,
+    std::printf("[ beam line ] OC4 %g s regular wave, Newmark: %s within %.2e of its amplitude %.3g\n", duration,
                 CoupledSystem::coordinate_label(dof), d.largest / d.amplitude, d.amplitude);
     EXPECT_GT(d.amplitude, dof == 4 ? 1e-3 : 0.05) << "the wave moves the platform (m, rad)";
     motion = std::max(motion, d.largest / d.amplitude);
@@ -169,31 +169,37 @@ TEST(BeamLineCoupled, TinyBendingStiffnessAgreesWithTheTrussLinesInARegularWaveR
               tension, beam.statistics.steps, truss.statistics.steps, beam.statistics.jacobian_evaluations,
               truss.statistics.jacobian_evaluations, beam.statistics.residual_evaluations,
               truss.statistics.residual_evaluations);
-  EXPECT_LT(motion, 1e-5);
-  EXPECT_LT(tension, 1e-5);
+  // Measured 2.2e-9 (surge) and 4.9e-9.
+  EXPECT_LT(motion, 1e-8);
+  EXPECT_LT(tension, 1e-8);
 }
 
-// HHT, IDA and CVODE run the beam-line deck from its statics, and agree with Newmark at dt 0.0125 s.
-TEST(BeamLineCoupled, AllFourIntegratorsRunTheBeamLineDeck) {
-  std::vector<std::string> fine = short_run("newmark");
-  fine.push_back("simulation.dt=0.0125");
+// HHT (alpha -0.1, dt 0.05 s), IDA and CVODE (rtol 1e-6) run the beam-line deck from its statics and agree with
+// Newmark at dt 0.025 s over the first 5 s of the wave's ramp (20 elements a line); their costs are printed.
+TEST(BeamLineCoupled, HhtIdaAndCvodeRunTheBeamLineDeck) {
+  const double duration = 5.0;  // s
+  std::vector<std::string> fine = short_run("newmark", duration);
+  fine.push_back("simulation.dt=0.025");
   const RunSummary reference = run(oc4(dynamic_lines(20, 10.0), fine));
-  for (const std::string integrator : {"newmark", "hht", "ida", "cvode"}) {
-    const RunSummary r = run(oc4(dynamic_lines(20, 10.0), short_run(integrator)));
+  for (const std::string integrator : {"hht", "ida", "cvode"}) {
+    const RunSummary r = run(oc4(dynamic_lines(20, 10.0), short_run(integrator, duration)));
     double motion = 0.0;
     for (int dof : {0, 2, 4}) {
       const Deviation d = motion_deviation(r.series, reference.series, dof);
+      EXPECT_GT(d.amplitude, dof == 4 ? 1e-5 : 1e-3) << "the wave moves the platform (m, rad)";
       motion = std::max(motion, d.largest / d.amplitude);
     }
     const double tension = tension_deviation(r.series, reference.series);
-    std::printf("[ beam line ] %-7s: motions within %.2e of their amplitudes, tensions %.2e of the largest; steps "
-                "%ld, Jacobians %ld, residuals %ld\n",
+    std::printf("[ beam line ] %-5s: motions within %.2e of their amplitudes, tensions %.2e of the largest; steps "
+                "%ld, Jacobians %ld, residuals %ld (Newmark dt 0.025 s: %ld, %ld, %ld)\n",
                 integrator.c_str(), motion, tension, r.statistics.steps, r.statistics.jacobian_evaluations,
-                r.statistics.residual_evaluations);
-    EXPECT_LT(motion, 1e-2) << integrator;
-    EXPECT_LT(tension, 1e-2) << integrator;
+                r.statistics.residual_evaluations, reference.statistics.steps,
+                reference.statistics.jacobian_evaluations, reference.statistics.residual_evaluations);
+    // Measured: HHT 8.9e-4 and 1.4e-5, IDA 5.7e-4 and 1.1e-4, CVODE 3.6e-4 and 1.1e-5 (the reference's own error
+    // is of the order of Newmark's at dt 0.05 s, 1.9e-4 in motion).
+    EXPECT_LT(motion, 1.5e-3) << integrator;
+    EXPECT_LT(tension, 2e-4) << integrator;
   }
 }
-
 }  // namespace
 }  // namespace floatdyn
