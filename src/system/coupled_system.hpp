@@ -9,7 +9,9 @@
 // Jacobian, exact: the body block by one dual-number pass seeded with (c_q, c_v, c_a); a line's force on
 // the body F_k(r_f, r_f', r_f'', x_N-1, ...) enters that pass through its partial derivatives composed with
 // the fairlead's dual motion; line rows x body columns = R_r r_f.d + R_rdot r_f'.d + R_rddot r_f''.d; body
-// rows x the last free node's columns from the force's partials; the line blocks from DynamicLine.
+// rows x the coupled line coordinates' columns from the force's partials (LineAssembly::fairlead_coupling: the
+// last free node's position, and for a beam line also the rotations of its last two nodes); the line blocks
+// from DynamicLine or BeamLine.
 #pragma once
 
 #include <exception>
