@@ -50,6 +50,20 @@ else()
   message(STATUS "floatdyn: not building the Python module (needs python3-dev and python3-pybind11)")
 endif()
 
+# The optional MPI path of `floatdyn sweep` (src/system/mpi_sweep.cpp): on by default when an MPI C library is
+# found (Debian's libopenmpi-dev); without it a sweep uses this machine's cores only.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  option(FLOATDYN_MPI "Build the MPI path of floatdyn sweep" ON)
+else()
+  set(FLOATDYN_MPI OFF)
+endif()
+if(FLOATDYN_MPI)
+  message(STATUS "floatdyn: sweeps under MPI (${MPI_C_LIBRARIES}; mpirun: ${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "floatdyn: sweeps without MPI (needs libopenmpi-dev and openmpi-bin)")
+endif()
+
 # The version string stored in every result file (project version plus the git commit) is written at build
 # time by src/write_version.cmake.
 

@@ -16,6 +16,11 @@ target_include_directories(floatdyn_app SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(floatdyn_app PUBLIC floatdyn_models floatdyn_integrators ${HDF5_C_LIBRARIES} yaml-cpp)
 target_compile_definitions(floatdyn_app PUBLIC ${HDF5_C_DEFINITIONS})
 
+if(FLOATDYN_MPI)
+  target_link_libraries(floatdyn_app PRIVATE MPI::MPI_C)
+  set_source_files_properties(system/mpi_sweep.cpp PROPERTIES COMPILE_DEFINITIONS FLOATDYN_HAVE_MPI)
+endif()
+
 add_executable(floatdyn cli/main.cpp)
 target_link_libraries(floatdyn PRIVATE floatdyn_app)
 set_target_properties(floatdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -40,6 +40,9 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 // floatdyn decay (decay_command.cpp).
 int command_decay(Arguments& args);
 
+// floatdyn sweep SWEEP.yaml -o DIR (sweep_command.cpp).
+int command_sweep(Arguments& args);
+
 // floatdyn import moordyn FILE (import_command.cpp).
 int command_import(Arguments& args);
 

@@ -75,6 +75,12 @@ const char* usage_text =
     "  import moordyn FILE [--model dynamic|quasi-static]\n"
     "      prints the floatdyn mooring section (YAML) equivalent to a MoorDyn input file (v2, or v1's sections);\n"
     "      a model file may also name the file directly: mooring: {moordyn_file: FILE}\n"
+    "  sweep SWEEP.yaml -o DIR [--jobs N] [--resume] [--case K] [--slurm]\n"
+    "      every case of a sweep file (a base model and a grid or list of --set values) as a run: DIR/case-NNNN.h5\n"
+    "      per case and DIR/summary.h5 (settings, status, wall and CPU time, channel statistics, expected 1-hour\n"
+    "      maximum and damage-equivalent load of tensions); N case processes at once (default: every core), or\n"
+    "      under `mpirun -n N floatdyn sweep ...` the cases shared over the ranks; --resume keeps complete case\n"
+    "      files; --case K runs case K only; --slurm writes DIR/sweep.slurm, a job array of --case runs\n"
     "  version\n"
     "\n"
     "\n"
@@ -670,6 +676,7 @@ int run_command(const std::string& command, Arguments& args) {
   if (command == "check") return command_check(args);
   if (command == "decay") return command_decay(args);
   if (command == "import") return command_import(args);
+  if (command == "sweep") return command_sweep(args);
   if (command == "rao") return command_rao(args);
   if (command == "study") return command_study(args);
   if (command == "spectrum") return command_spectrum(args);
