@@ -87,7 +87,12 @@ SweepDescription read_sweep_file(const std::string& path) {
   const std::filesystem::path model(root.text("model"));
   sweep.model = model.is_absolute() ? model.string() : (std::filesystem::path(path).parent_path() / model).string();
   if (const std::optional<InputNode> set = root.optional_child("set")) sweep.common = settings_of(*set);
+  if (!std::filesystem::is_regular_file(sweep.model)) root.fail("model", "expected a model file, got \"" + sweep.model + "\" (no such file)");
   const bool grid = root.has("grid"), listed = root.has("cases");
+  if (!grid && !listed) {
+    statistics_of(root);
+    reader.reject_unknown_keys();  // a misspelt "grid" is named as such
+  }
   if (grid == listed) root.fail(grid ? "cases" : "grid", grid ? "expected either grid or cases, not both" : "expected a grid or a list of cases");
   sweep.cases = grid ? grid_cases(root.child("grid"), sweep.keys) : listed_cases(root, sweep.keys);
   sweep.statistics = statistics_of(root);

@@ -88,7 +88,7 @@ std::vector<std::string> text_column(const std::string& file, const std::string&
 
 class Sweep : public ::testing::Test {
  protected:
-  // The base model, the sweep file and the 8 individual runs, once for the suite.
+  // The base model and the sweep file, once for the suite.
   static void SetUpTestSuite() {
     std::string pattern = (fs::temp_directory_path() / "floatdyn-sweep-XXXXXX").string();
     ASSERT_NE(mkdtemp(pattern.data()), nullptr);
@@ -103,6 +103,11 @@ class Sweep : public ::testing::Test {
     sweep << "grid:\n  environment.waves.hs: [2, 4]\n  environment.waves.tp: [8, 10]\n  environment.waves.seed: [1, 2]\n"
           << "statistics: {from: 5, sn_slope: 3}\n";
     sweep.close();
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  // The 8 individual runs (ctest runs each test in its own process: only the tests that compare make them).
+  static void run_individually() {
     for (int i = 0; i < 8; ++i) {
       std::string command = binary + " run " + (dir_ / "base.yaml").string() + " --quiet -o " + run_file(i);
       for (const char* s : common_sets) command += std::string(" --set ") + s;
@@ -111,7 +116,6 @@ class Sweep : public ::testing::Test {
       ASSERT_EQ(shell(command), 0) << command;
     }
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
 
   static std::string run_file(int i) { return (dir_ / ("run-" + std::to_string(i) + ".h5")).string(); }
   static std::string case_path(const fs::path& out, int i) {
@@ -124,6 +128,7 @@ class Sweep : public ::testing::Test {
            (out.string() + ".out") + " 2>" + (out.string() + ".err");
   }
   static void expect_cases_equal_runs(const fs::path& out) {
+    run_individually();
     for (int i = 0; i < 8; ++i) expect_same_results(case_path(out, i), run_file(i));
     const std::string summary = (out / "summary.h5").string();
     EXPECT_EQ(read_string_attribute(summary, "/", "status"), "complete");
@@ -227,7 +232,7 @@ TEST_F(Sweep, BadInputNamesTheFileAndKeyAndWritesNothing) {
   };
   expect_refused("misspelt.yaml", "model: base.yaml\ngird: {environment.waves.hs: [1, 2]}\n", "gird: unknown key");
   expect_refused("no-such-key.yaml", "model: base.yaml\ngrid: {environment.waves.hss: [1, 2]}\n",
-                 "grid.environment.waves.hss: case 0: --set environment.waves.hss=1");
+                 "grid.environment.waves.hss[0]: case 0: --set environment.waves.hss=1");
   expect_refused("empty-grid.yaml", "model: base.yaml\ngrid: {environment.waves.hs: []}\n",
                  "grid.environment.waves.hs: expected a non-empty list");
   expect_refused("bad-value.yaml", "model: base.yaml\ncases: [{environment.waves.hs: 2}, {environment.waves.hs: -1}]\n",

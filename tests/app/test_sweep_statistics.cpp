@@ -3,6 +3,7 @@
 // largest value of many independent records of it (Monte Carlo) with Rice's up-crossing rate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -53,45 +54,45 @@ TEST(Rainflow, SineDamageEquivalentLoadIsTwiceTheAmplitude) {
   EXPECT_NEAR(damage_equivalent_load(cycles, 3.0, 1.0), 2 * amplitude * std::cbrt(periods), 1e-10);
 }
 
-// A Gaussian sea-like process: 60 equal-energy components in 0.08-0.12 Hz with random phases (the central
-// limit makes it nearly Gaussian). Rice's up-crossing rate nu0 = sqrt(m2 / m0) and Davenport's expected
-// maximum over each record, against the mean of 120 records' own largest values.
+// A Gaussian sea-like process: 120 components in 0.05-0.15 Hz of equal variance, each at a random frequency in
+// its bin and a random phase (the central limit makes it nearly Gaussian; the random frequencies keep a record
+// from repeating itself, which equal spacing would after 1 / df). Rice's up-crossing rate nu0 = sqrt(m2 / m0),
+// and Davenport's expected maximum over each 1200 s record against the mean of 100 records' own largest values,
+// within 3.5 standard errors of that Monte Carlo mean. (For a narrow band, 0.08-0.12 Hz, the same comparison
+// shows Davenport's formula 4 % high: the clumping of peaks that a Poisson stream of up-crossings ignores.)
 TEST(ExpectedMaximum, DavenportMatchesMonteCarloOfAGaussianProcess) {
-  const int components = 60, records = 120;
-  const double f_lo = 0.08, f_hi = 0.12, duration = 3600.0, dt = 0.25, sigma = 2.0;
-  std::vector<double> f(components);
-  double m0 = 0.0, m2 = 0.0;
+  const int components = 120, records = 100;
+  const double f_lo = 0.05, f_hi = 0.15, duration = 1200.0, dt = 0.25, sigma = 2.0, mean = 1.0;
   const double a = sigma * std::sqrt(2.0 / components);  // each component's amplitude: variance a^2 / 2
-  for (int k = 0; k < components; ++k) {
-    f[size_t(k)] = f_lo + (f_hi - f_lo) * (k + 0.5) / components;
-    m0 += 0.5 * a * a;
-    m2 += 0.5 * a * a * f[size_t(k)] * f[size_t(k)];
-  }
-  const double rice = std::sqrt(m2 / m0);  // 1/s
   std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> phase(0.0, 2 * pi);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const size_t samples = size_t(duration / dt) + 1;
-  double sum_max = 0.0, sum_estimate = 0.0, sum_rate = 0.0;
+  double sum_max = 0.0, sum_max2 = 0.0, sum_estimate = 0.0, sum_rate_ratio = 0.0;
   for (int r = 0; r < records; ++r) {
-    std::vector<double> x(samples, 1.0);  // mean 1
+    std::vector<double> x(samples, mean);
+    double m0 = 0.0, m2 = 0.0;
     for (int k = 0; k < components; ++k) {
-      const double w = 2 * pi * f[size_t(k)], p = phase(random);
-      for (size_t i = 0; i < samples; ++i) x[i] += a * std::cos(w * double(i) * dt + p);
+      const double f = f_lo + (f_hi - f_lo) * (k + unit(random)) / components, p = 2 * pi * unit(random);
+      m0 += 0.5 * a * a;
+      m2 += 0.5 * a * a * f * f;
+      for (size_t i = 0; i < samples; ++i) x[i] += a * std::cos(2 * pi * f * double(i) * dt + p);
     }
-    double largest = x[0];
-    for (double v : x) largest = std::max(largest, v);
+    const double largest = *std::max_element(x.begin(), x.end());
     const ExpectedMaximum e = expected_maximum(x, dt, duration);
     sum_max += largest;
+    sum_max2 += largest * largest;
     sum_estimate += e.expected_maximum;
-    sum_rate += e.upcrossing_rate;
+    sum_rate_ratio += e.upcrossing_rate / std::sqrt(m2 / m0);
   }
-  EXPECT_NEAR(sum_rate / records / rice, 1.0, 0.01);
-  // Standard error of the Monte Carlo mean: about 0.4 sigma / sqrt(120) = 0.07, of a mean maximum of 8.
-  EXPECT_NEAR(sum_estimate / records, sum_max / records, 0.03 * (sum_max / records - 1.0));
-  // Scaled to a longer duration the estimate grows like sqrt(2 ln(nu0 T)).
+  EXPECT_NEAR(sum_rate_ratio / records, 1.0, 0.01);
+  const double mc = sum_max / records;
+  const double standard_error = std::sqrt((sum_max2 / records - mc * mc) / (records - 1));
+  EXPECT_NEAR(sum_estimate / records, mc, 3.5 * standard_error);
+  EXPECT_LT(standard_error, 0.02 * (mc - mean));  // the comparison resolves 2 % of the extreme's excess
+  // A sine's mean up-crossing rate is its frequency; no extreme statistics for nu0 T < 1.
   std::vector<double> sine;
   for (size_t i = 0; i < samples; ++i) sine.push_back(std::sin(2 * pi * 0.1 * double(i) * dt + 0.3));
-  EXPECT_NEAR(mean_upcrossing_rate(sine, dt), 0.1, 0.1 / 360.0 + 1e-12);
+  EXPECT_NEAR(mean_upcrossing_rate(sine, dt), 0.1, 1.0 / duration);
   EXPECT_TRUE(std::isnan(expected_maximum(sine, dt, 5.0).expected_maximum));  // nu0 T = 0.5 < 1
 }
 
