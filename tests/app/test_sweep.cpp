@@ -217,6 +217,24 @@ TEST_F(Sweep, KilledSweepResumesToTheSameResults) {
   EXPECT_EQ(kept, before);
 }
 
+// A case whose run fails (Newton cannot meet a tolerance of 1e-30 in one iteration) is marked failed with the
+// run's error line, the others complete, and the sweep exits 1.
+TEST_F(Sweep, FailingCaseIsMarkedFailedAndTheSweepGoesOn) {
+  std::ofstream(dir_ / "failing.yaml")
+      << "model: base.yaml\nset: {simulation.duration: 5, simulation.output_dt: 0.5, simulation.dt: 0.1}\n"
+      << "cases:\n  - {simulation.newmark.newton_tolerance: 1.0e-30, simulation.newmark.max_newton_iterations: 1}\n"
+      << "  - {environment.waves.hs: 2}\n";
+  const fs::path out = dir_ / "failing";
+  EXPECT_EQ(shell(binary + " sweep " + (dir_ / "failing.yaml").string() + " -o " + out.string() + " >/dev/null 2>&1"), 1);
+  const std::string summary = (out / "summary.h5").string();
+  EXPECT_EQ(read_string_attribute(summary, "/", "status"), "1 of 2 cases failed");
+  EXPECT_EQ(text_column(summary, "cases/status"), (std::vector<std::string>{"failed", "ok"}));
+  EXPECT_NE(text_column(summary, "cases/message")[0].find("Newton did not converge"), std::string::npos);
+  EXPECT_TRUE(std::isnan(read_dataset(summary, "channels/surge/mean")[0]));
+  EXPECT_FALSE(fs::exists(case_path(out, 0)));
+  EXPECT_EQ(read_string_attribute(case_path(out, 1), "/", "status"), "complete");
+}
+
 // Bad input: one line naming the sweep file and the key, exit 2, no folder made.
 TEST_F(Sweep, BadInputNamesTheFileAndKeyAndWritesNothing) {
   const auto expect_refused = [&](const std::string& name, const std::string& text, const std::string& key) {
