@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "src/io/hdf5_file.hpp"
+#include "src/system/interrupt.hpp"
 
 namespace floatdyn {
 
@@ -94,8 +95,8 @@ CaseOutcome finish_case(const SweepPlan& plan, int index, const ChildResult& res
     out.status = CaseOutcome::Status::ok;
   } else if (interrupted) {
     out.status = CaseOutcome::Status::interrupted;
-    out.message = result.signal ? "ended by signal " + std::to_string(result.signal)
-                                : "interrupted (exit status " + std::to_string(result.exit_status) + ")";
+    const int signal = result.signal ? result.signal : result.exit_status - 128;
+    out.message = std::string("interrupted by ") + interrupt_name(signal) + " (run again with --resume)";
     fs::remove(partial, ignored);
   } else {
     out.status = CaseOutcome::Status::failed;

@@ -75,7 +75,7 @@ CLAIMS = [
                   "--mooring quasi-static", heavy=True),
     Claim(README, "build/floatdyn statics validation/cases/oc4-semi-moordyn.yaml"),
     Claim(README, "build/floatdyn check validation/cases/oc4-semi-raft.yaml"),
-    Claim(README, "build/floatdyn sweep validation/cases/oc4-semi-sweep.yaml -o out/sweep", heavy=True),
+    Claim(README, "build/floatdyn sweep validation/sweeps/oc4-semi-sweep.yaml -o out/sweep", heavy=True),
     # docs/validation.md, OC4's own mooring against the MoorDyn deck, and the RAFT design's modes.
     Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi.yaml",
           context=["| oc4-semi.yaml (835.5 m), catenary | 1098.6 kN | 245.1 m | +5.6 mm |"], numbers=["1098.6", "245.1"]),

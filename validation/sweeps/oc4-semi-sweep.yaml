@@ -1,8 +1,8 @@
 # A sweep (`floatdyn sweep`, docs/model-file.md "Sweep files") of the OC4 semi in JONSWAP seas: 2 significant
 # heights x 2 peak periods x 2 seeds = 8 runs, each 200 s (shortened so that the example runs in seconds; a
 # design-load table would run 3600 s per sea state and more seeds).
-# Run: floatdyn sweep validation/cases/oc4-semi-sweep.yaml -o out/sweep
-model: oc4-semi-jonswap.yaml
+# Run: floatdyn sweep validation/sweeps/oc4-semi-sweep.yaml -o out/sweep
+model: ../cases/oc4-semi-jonswap.yaml
 set:
   simulation.duration: 200      # s
   simulation.output_dt: 0.5     # s
