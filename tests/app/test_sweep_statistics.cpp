@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <random>
@@ -87,6 +88,8 @@ TEST(ExpectedMaximum, DavenportMatchesMonteCarloOfAGaussianProcess) {
   EXPECT_NEAR(sum_rate_ratio / records, 1.0, 0.01);
   const double mc = sum_max / records;
   const double standard_error = std::sqrt((sum_max2 / records - mc * mc) / (records - 1));
+  std::printf("nu0 / Rice %.4f; Davenport E[max] %.4f, Monte Carlo mean max %.4f +- %.4f (standard error)\n",
+              sum_rate_ratio / records, sum_estimate / records, mc, standard_error);
   EXPECT_NEAR(sum_estimate / records, mc, 3.5 * standard_error);
   EXPECT_LT(standard_error, 0.02 * (mc - mean));  // the comparison resolves 2 % of the extreme's excess
   // A sine's mean up-crossing rate is its frequency; no extreme statistics for nu0 T < 1.
