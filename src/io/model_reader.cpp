@@ -233,6 +233,18 @@ std::string relative_to_model(const InputNode& node, const std::string& path) {
   return (std::filesystem::path(node.file()).parent_path() / p).string();
 }
 
+// The file named by node.key, relative to the model file; a path that is not a readable regular file is an
+// error of the model file at that key (the reader of the file itself then names the file and its line).
+std::string existing_file(const InputNode& node, const std::string& key) {
+  const std::string written = node.text(key);
+  const std::string path = relative_to_model(node, written);
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    node.fail(key, "expected the path of a file, got \"" + written + "\" (" +
+                       (std::filesystem::exists(path, error) ? "not a regular file: " : "no such file: ") + path + ")");
+  return path;
+}
+
 // A spectrum table: rows 'f S', f finite, >= 0 and strictly increasing, S finite and >= 0, some S > 0.
 void read_spectrum_table(const InputNode& node, const std::string& file, WaveDescription& w) {
   for (const NumericRow& row : read_numeric_rows(file, "two numbers 'f S' (Hz, m^2/Hz)")) {
@@ -254,7 +266,7 @@ void read_spectrum_table(const InputNode& node, const std::string& file, WaveDes
 void read_irregular(const InputNode& node, WaveDescription& w) {
   w.spectrum = node.choice("spectrum", {"jonswap", "pierson_moskowitz", "table"}, "jonswap");
   if (w.spectrum == "table") {
-    const std::string file = relative_to_model(node, node.text("file"));
+    const std::string file = existing_file(node, "file");
     read_spectrum_table(node, file, w);
   } else {
     w.hs = node.positive("hs", "significant wave height Hs, m");
@@ -278,7 +290,7 @@ void read_irregular(const InputNode& node, WaveDescription& w) {
 }
 
 void read_record(const InputNode& node, WaveDescription& w) {
-  const ElevationRecord record = read_elevation_file(relative_to_model(node, node.text("file")));
+  const ElevationRecord record = read_elevation_file(existing_file(node, "file"));
   w.record_time = record.time;
   w.record_elevation = record.elevation;
   w.record_f_max = node.non_negative("f_max", 0.0, "highest frequency kept from the record, Hz");
@@ -301,12 +313,12 @@ double radiation_damping_of(const InputNode& node, int dof, double rho, const Ra
   std::vector<double> f, B;
   std::string file;
   if (spec.has("table")) {
-    file = relative_to_model(spec, spec.text("table"));
+    file = existing_file(spec, "table");
     const DampingTable t = read_damping_table(file);
     f = t.frequency;
     B = t.damping;
   } else {
-    file = relative_to_model(spec, spec.text("wamit"));
+    file = existing_file(spec, "wamit");
     const double ulen = spec.positive("ulen", 1.0, "WAMIT length scale ULEN, m");
     const auto series = read_wamit_1(file, rho, ulen);
     const auto it = series.find({dof + 1, dof + 1});
@@ -418,7 +430,7 @@ void read_moordyn_mooring(const InputNode& node, ModelDescription& model, Moorin
     if (node.has(key) && !(node.is_sequence(key) && node.sequence(key).empty()))
       node.fail_with(key, "moordyn_file", "expected either moordyn_file or mooring." + key + ", not both (an empty list "
                                           "[] is allowed, to replace a base model's)");
-  const std::string file = relative_to_model(node, node.text("moordyn_file"));
+  const std::string file = existing_file(node, "moordyn_file");
   const MoorDynFile f = read_moordyn_file(file);
   m.line_types = f.line_types;
   m.points = f.points;
@@ -565,7 +577,7 @@ void read_raft_platform(const InputNode& platform, ModelDescription& model) {
   if (platform.has("members") && !(platform.is_sequence("members") && platform.sequence("members").empty()))
     platform.fail_with("members", "raft_file", "expected either raft_file or platform.members, not both (an empty "
                                                "list [] is allowed, to replace a base model's)");
-  const RaftPlatform raft = read_raft_file(relative_to_model(platform, platform.text("raft_file")));
+  const RaftPlatform raft = read_raft_file(existing_file(platform, "raft_file"));
   for (Member m : raft.members) {
     m.axial_froude_krylov = default_axial_froude_krylov(m, model.hydro.axial_froude_krylov);
     model.members.push_back(std::move(m));
@@ -619,7 +631,7 @@ PrescribedMotionDescription read_prescribed(const InputNode& node) {
     p.phase = node.number("phase", 0.0) * degree;
     p.ramp_time = node.non_negative("ramp_time", 0.0, "ramp-in time, s");
   } else {
-    const std::string file = relative_to_model(node, node.text("file"));
+    const std::string file = existing_file(node, "file");
     for (const NumericRow& row : read_numeric_rows(file, "four numbers 't x y z' (s, m, m, m)")) {
       if (row.values.size() != 4)
         throw InputError(file + ":" + std::to_string(row.line), "", "expected four numbers 't x y z' (s, m, m, m)");

@@ -209,6 +209,15 @@ TEST_F(HostileInput, MissingExtendsTargetNamesTheReferringFileAndKey) {
   expect_refused(m, m.string() + ": extends:", {"\"nowhere.yaml\"", "no such file"});
 }
 
+// A file named by a key that does not exist is an error of the model file at that key, not only of the file.
+TEST_F(HostileInput, MissingReferencedFilesNameTheModelFileAndKey) {
+  const fs::path a = write("a.yaml", "extends: " + base_deck + "\nmooring: {moordyn_file: nowhere.dat, line_types: [], points: [], lines: []}\n");
+  expect_refused(a, a.string() + ": mooring.moordyn_file: expected the path of a file, got \"nowhere.dat\"",
+                 {"no such file: ", "nowhere.dat)"});
+  const fs::path b = write("b.yaml", "extends: " + base_deck + "\nplatform: {raft_file: " + dir_.string() + ", members: []}\n");
+  expect_refused(b, b.string() + ": platform.raft_file: expected the path of a file", {"not a regular file: "});
+}
+
 TEST_F(HostileInput, ErrorInABaseFileNamesTheBaseFile) {
   const fs::path base = write("base.yaml", replaced(deck(), "  depth: ", "  depth: -5 #"));
   const fs::path m = write("m.yaml", "extends: base.yaml\nname: derived\n");
