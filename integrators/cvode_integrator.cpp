@@ -158,6 +158,7 @@ void CvodeIntegrator::initialise(double t0, const Eigen::VectorXd& q0, const Eig
   }
   initialised_ = true;
   refresh_statistics();
+  problem_.accept_state(t_, q_, v_, a_);
 }
 
 // (Re)starts CVODE at t from q, v, with a from R(t, q, v, a) = 0 (which also checks that it can be solved).
@@ -219,6 +220,7 @@ void CvodeIntegrator::advance_to(double t_out) {
     throw;
   }
   refresh_statistics();
+  problem_.accept_state(t_, q_, v_, a_);
 }
 
 // The problem's handler at located roots; true if it stopped the run.

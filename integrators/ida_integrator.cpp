@@ -192,6 +192,7 @@ void IdaIntegrator::initialise(double t0, const Eigen::VectorXd& q0, const Eigen
   }
   initialised_ = true;
   refresh_statistics();
+  problem_.accept_state(t_, q_, v_, a_);
 }
 
 // (Re)starts IDA at t from q, v with consistent v' = a: by Newton on R(t, q, v, a) = 0, or by IDACalcIC
@@ -260,6 +261,7 @@ void IdaIntegrator::advance_to(double t_out) {
     throw;
   }
   refresh_statistics();
+  problem_.accept_state(t_, q_, v_, a_);
 }
 
 // The problem's handler at located roots; true if it stopped the run.

@@ -239,6 +239,7 @@ void NewmarkIntegrator::initialise(double t0, const Eigen::VectorXd& q0, const E
                                describe_failure(report, system, "at t = " + seconds(t0)),
                            t0);
   initialised_ = true;
+  problem_.accept_state(t_, q_, v_, a_);
 }
 
 void NewmarkIntegrator::advance_to(double t_out) {
@@ -271,6 +272,7 @@ void NewmarkIntegrator::take_step(double t_start, double h, int depth) {
   if (report.converged()) {
     accept_step(h);
     t_ = t_start + h;
+    problem_.accept_state(t_, q_, v_, a_);
     return;
   }
   if (report.outcome == NewtonOutcome::recoverable && depth < settings_.max_step_halvings) {

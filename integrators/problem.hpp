@@ -100,6 +100,13 @@ class SecondOrderProblem {
     return EventAction::continue_integration;
   }
 
+  // A state the integrator has accepted and will not go back on (it may still restart from it): Newmark and
+  // HHT after initialise and after every step; IDA and CVODE after initialise and at every instant advance_to
+  // reaches (their internal steps are not surfaced). A problem whose residual reads a stored history (a
+  // convolution over past velocities) records it here; every other evaluation is a trial that leaves no trace.
+  virtual void accept_state(double /*t*/, const Eigen::VectorXd& /*q*/, const Eigen::VectorXd& /*v*/,
+                            const Eigen::VectorXd& /*a*/) {}
+
   // A name for coordinate i, used in error messages ("platform.heave", "line1.node3.z").
   virtual std::string coordinate_name(int i) const { return "q[" + std::to_string(i) + "]"; }
 

@@ -45,6 +45,18 @@ struct Member {
   // Dynamic pressure along the axis (the axial Froude-Krylov load, "DynPre" of the paper) on this member.
   bool axial_froude_krylov = true;
   std::optional<HeavePlate> heave_plate;
+  // Hybrid member (HydroDyn's PropPot): a potential-flow model of the body carries this member's inertia,
+  // Froude-Krylov and diffraction load and its radiation; its strips add only the viscous drag (transverse
+  // Cd and the faces' CdEnd), and its buoyancy only where the hydrostatics come from the wetted geometry
+  // (MemberLoadTerms below).
+  bool potential_flow = false;
+};
+
+// Which terms a strip contributes (MemberLoads, member_loads.hpp).
+enum class StripTerms {
+  all,                // buoyancy, Froude-Krylov, added mass, drag (strip theory)
+  drag,               // drag only (a potential_flow member in the sea)
+  hydrostatics,       // buoyancy and waterplane moment only (a potential_flow member in still water)
 };
 
 // One strip: a short cylinder (or frustum) between body points a and b.
@@ -59,6 +71,7 @@ struct Strip {
   double drag;            // Cd
   bool axial_froude_krylov;
   int member;             // index of the member it belongs to
+  StripTerms terms = StripTerms::all;
 };
 
 // A face where the cross-section changes (member end or step): an annulus normal to the axis.

@@ -4,8 +4,8 @@
 
 namespace floatdyn {
 
-MemberLoads::MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member> members)
-    : sea_(std::move(sea)), members_(std::move(members)) {
+MemberLoads::MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member> members, MemberLoadTerms terms)
+    : sea_(std::move(sea)), terms_(terms), members_(std::move(members)) {
   for (const WaveComponent& c : sea_->waves.components()) {
     slope_bound_ += c.wave_number * c.amplitude;
     elevation_bound_ += c.amplitude;
@@ -14,6 +14,17 @@ MemberLoads::MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member
     if (const std::string problem = validate(members_[i]); !problem.empty())
       throw std::invalid_argument("member " + members_[i].name + ": " + problem);
     MemberDiscretisation d = discretise(members_[i], static_cast<int>(i));
+    if (members_[i].potential_flow) {
+      const bool hydrostatics = terms_ == MemberLoadTerms::potential_flow_hydrostatics;
+      for (Strip& s : d.strips) s.terms = hydrostatics ? StripTerms::hydrostatics : StripTerms::drag;
+      for (Face& f : d.faces) {  // the potential flow has the faces' inertia; CdEnd stays (heave-plate drag)
+        f.added_mass_volume = 0.0;
+        f.added_inertia_volume = 0.0;
+      }
+      if (hydrostatics) d.faces.clear();
+    } else if (terms_ == MemberLoadTerms::potential_flow_hydrostatics) {
+      continue;
+    }
     strips_.insert(strips_.end(), d.strips.begin(), d.strips.end());
     faces_.insert(faces_.end(), d.faces.begin(), d.faces.end());
   }

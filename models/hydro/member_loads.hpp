@@ -45,10 +45,23 @@ struct StripLoad {
   Vec3<T> force() const { return buoyancy + froude_krylov + added_mass + drag; }
 };
 
+// What a MemberLoads takes of its members (hybrid potential-flow members, Member::potential_flow):
+//   strip_theory                     every member's full Morison load; potential_flow members' strips drag only
+//                                    (transverse Cd, and CdEnd on their faces: no added mass, Froude-Krylov,
+//                                    buoyancy or tilting inertia), as HydroDyn's PropPot
+//   potential_flow_hydrostatics      only the potential_flow members, buoyancy and waterplane moments only, no
+//                                    faces: their hydrostatics from the wetted geometry (build it with a still-
+//                                    water sea, so the incident wave, which the excitation carries, is not
+//                                    counted twice)
+enum class MemberLoadTerms { strip_theory, potential_flow_hydrostatics };
+
 class MemberLoads : public BodyLoadFor<MemberLoads> {
  public:
-  MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member> members);
-  std::string name() const override { return "hydrodynamics"; }
+  MemberLoads(std::shared_ptr<const SeaState> sea, std::vector<Member> members,
+              MemberLoadTerms terms = MemberLoadTerms::strip_theory);
+  std::string name() const override {
+    return terms_ == MemberLoadTerms::strip_theory ? "hydrodynamics" : "potential_flow_member_hydrostatics";
+  }
 
   const std::vector<Member>& members() const { return members_; }
   const std::vector<Strip>& strips() const { return strips_; }
@@ -95,25 +108,34 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     const T rho = T(sea_->rho());
     const T V = out.wetted_volume;
 
+    out.buoyancy = Vec3<T>::Zero();
+    out.froude_krylov = Vec3<T>::Zero();
+    out.added_mass = Vec3<T>::Zero();
+    out.drag = Vec3<T>::Zero();
+    out.waterplane_moment = Vec3<T>::Zero();
+    if (s.terms != StripTerms::drag) {
+      out.buoyancy = Vec3<T>(T(0.0), T(0.0), rho * sea_->g() * V);
+      if (crosses) {
+        const Vec3<T> e_up = value_of(e.z()) >= 0.0 ? e : Vec3<T>(-e);
+        const double second_moment = std::numbers::pi * std::pow(s.diameter, 4) / 64.0;
+        out.waterplane_moment = rho * (sea_->g() * second_moment) * e_up.cross(Vec3<T>(T(0.0), T(0.0), T(1.0)));
+      }
+    }
+    if (s.terms == StripTerms::hydrostatics) return out;
+
     const Vec3<T> rho_vec = out.point - m.position;
     const Vec3<T> velocity = m.velocity + m.omega.cross(rho_vec);
     const Vec3<T> acceleration = m.acceleration + m.alpha.cross(rho_vec) + m.omega.cross(m.omega.cross(rho_vec));
     const FlowAt<T> flow = sea_->flow(out.point, t);
     const auto normal = [&e](const Vec3<T>& w) -> Vec3<T> { return w - e * e.dot(w); };
 
+    out.drag = 0.5 * rho * s.drag * s.diameter * s.length * fraction *
+               signed_square(normal(flow.velocity - velocity));
+    if (s.terms == StripTerms::drag) return out;
     const Vec3<T> du_n = normal(flow.acceleration);
-    out.buoyancy = Vec3<T>(T(0.0), T(0.0), rho * sea_->g() * V);
     out.froude_krylov = rho * V * du_n;
     if (s.axial_froude_krylov) out.froude_krylov += rho * V * e * e.dot(flow.acceleration);
     out.added_mass = rho * s.added_mass * V * (du_n - normal(acceleration));
-    out.drag = 0.5 * rho * s.drag * s.diameter * s.length * fraction *
-               signed_square(normal(flow.velocity - velocity));
-    out.waterplane_moment = Vec3<T>::Zero();
-    if (crosses) {
-      const Vec3<T> e_up = value_of(e.z()) >= 0.0 ? e : Vec3<T>(-e);
-      const double second_moment = std::numbers::pi * std::pow(s.diameter, 4) / 64.0;
-      out.waterplane_moment = rho * (sea_->g() * second_moment) * e_up.cross(Vec3<T>(T(0.0), T(0.0), T(1.0)));
-    }
     return out;
   }
 
@@ -258,6 +280,7 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
   }
 
   std::shared_ptr<const SeaState> sea_;
+  MemberLoadTerms terms_ = MemberLoadTerms::strip_theory;
   double slope_bound_ = 0.0;      // max |grad eta| <= sum_j k_j a_j
   double elevation_bound_ = 0.0;  // m, max |eta| <= sum_j a_j (the ramp is at most 1)
   std::vector<Member> members_;

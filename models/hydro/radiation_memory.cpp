@@ -58,6 +58,17 @@ Vector6 RadiationStateSpace::force(const Eigen::VectorXd& z) const {
   return f;
 }
 
+RadiationStateSpace with_unit_input(const RadiationStateSpace& states) {
+  std::vector<RadiationMemoryPair> pairs = states.pairs();
+  for (RadiationMemoryPair& p : pairs) {
+    const double s = p.fit.B.cwiseAbs().maxCoeff();
+    if (!(s > 0.0)) continue;
+    p.fit.B /= s;
+    p.fit.C *= s;
+  }
+  return RadiationStateSpace(std::move(pairs));
+}
+
 Eigen::MatrixXd RadiationStateSpace::rate_state_jacobian() const {
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(state_count_, state_count_);
   for (std::size_t p = 0; p < pairs_.size(); ++p) {

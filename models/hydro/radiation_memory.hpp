@@ -41,6 +41,7 @@ class RadiationStateSpace {
 
   int state_count() const { return state_count_; }
   const std::vector<RadiationMemoryPair>& pairs() const { return pairs_; }
+  int offset(std::size_t pair) const { return offsets_[pair]; }  // first state of the pair
 
   // z' = A z + B v (all pairs stacked), 1/s times the state.
   Eigen::VectorXd state_rate(const Eigen::VectorXd& z, const Vector6& v) const;
@@ -56,6 +57,11 @@ class RadiationStateSpace {
   std::vector<int> offsets_;  // first state of each pair
   int state_count_ = 0;
 };
+
+// The same realizations with each pair's states rescaled, z -> z / s with s = max |B| (B -> B / s, C -> C s;
+// C e^{A t} B unchanged), so that max |B| = 1: a state then has the units of its velocity times seconds (m or
+// rad), which is what an integrator's absolute tolerances assume of a coordinate's rate.
+RadiationStateSpace with_unit_input(const RadiationStateSpace& states);
 
 // Each pair of memory_pairs fitted by fit_kernel on K_ij from B_ij.
 RadiationStateSpace fit_radiation_state_space(const RadiationCoefficients& c, const RealizationSettings& settings = {},

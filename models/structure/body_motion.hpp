@@ -87,6 +87,7 @@ struct BodyMotion {
   Vec3<T> alpha;          // world angular acceleration (rad/s^2)
   Vec6<T> coordinates;    // q itself, for loads defined directly on the coordinates
   Vec6<T> rates;          // v
+  Vec6<T> accelerations;  // a
 
   // From generalised coordinates q, velocities v and accelerations a (6 each).
   static BodyMotion from_coordinates(const Vec6<T>& q, const Vec6<T>& v, const Vec6<T>& a) {
@@ -95,6 +96,7 @@ struct BodyMotion {
     const Vec3<T> rates = v.template tail<3>();
     m.coordinates = q;
     m.rates = v;
+    m.accelerations = a;
     m.position = q.template head<3>();
     m.velocity = v.template head<3>();
     m.acceleration = a.template head<3>();

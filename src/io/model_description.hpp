@@ -7,7 +7,10 @@
 #include <vector>
 
 #include "models/common/vec.hpp"
+#include "models/hydro/excitation_table.hpp"
+#include "models/hydro/kernel_realization.hpp"
 #include "models/hydro/member.hpp"
+#include "models/hydro/radiation_coefficients.hpp"
 #include "models/structure/mass_properties.hpp"
 #include "src/io/input_origins.hpp"
 
@@ -190,6 +193,25 @@ struct RayleighDescription {
   double period2 = 0.0, ratio2 = 0.0;
 };
 
+// Potential-flow hydrodynamics of the platform from WAMIT outputs (issue 14; `platform.potential_flow`), made
+// dimensional when read: A_inf in the mass matrix, the radiation memory (`memory`), first-order excitation from
+// the .3 and hydrostatics from the .hst or from the potential_flow members' wetted geometry.
+struct PotentialFlowDescription {
+  bool enabled = false;
+  std::string radiation_file, excitation_file, hydrostatics_file;  // as resolved, for messages
+  RadiationCoefficients radiation;                                 // .1
+  std::optional<ExcitationTable> excitation;                       // .3 (none: no wave excitation)
+  Matrix6 hydrostatic_stiffness = Matrix6::Zero();                 // .hst
+  std::string memory = "state_space";   // state_space | convolution | none
+  std::string hydrostatics = "wamit";   // wamit | members
+  std::optional<double> displaced_volume;                          // m^3 (default: the members' at rest)
+  std::optional<std::vector<double>> centre_of_buoyancy;           // m, (x, y) (default: the members')
+  bool all_members = false;             // every member a potential_flow member (HydroDyn's PropPot)
+  double pair_threshold = 1e-2;         // radiation_memory.hpp
+  RealizationSettings fit;              // state_space
+  double convolution_dt = 0.025, convolution_duration = 100.0;  // s
+};
+
 struct HydroDescription {
   bool axial_froude_krylov = true;  // the paper's "DynPre" on slender members (with / without)
   RadiationDampingDescription radiation;
@@ -204,6 +226,7 @@ struct ModelDescription {
   HydroDescription hydro;
   std::vector<RigidMass> masses;    // platform, ballast, tower, RNA, ...
   std::vector<Member> members;      // already repeated over their headings
+  PotentialFlowDescription potential_flow;
   Matrix6 linear_damping = Matrix6::Zero();
   Matrix6 linear_stiffness = Matrix6::Zero();
   MooringDescription mooring;

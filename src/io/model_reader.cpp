@@ -11,6 +11,8 @@
 
 #include "models/hydro/radiation_damping.hpp"
 #include "src/io/damping_table.hpp"
+#include "src/io/wamit_excitation_file.hpp"
+#include "src/io/wamit_hydrostatics_file.hpp"
 #include "src/io/wamit_radiation_file.hpp"
 #include "src/io/elevation_file.hpp"
 #include "src/io/input_error.hpp"
@@ -183,6 +185,7 @@ std::vector<Member> read_member(const InputNode& node, bool global_axial_froude_
   m.max_strip_length = node.positive("dlsMax", 1.0, "maximum strip length, m");
   m.heave_plate = read_heave_plate(node);
   m.axial_froude_krylov = axial_froude_krylov(node, m, global_axial_froude_krylov);
+  m.potential_flow = node.boolean("potential_flow", false);
   const std::vector<double> heading_list = headings(node, "heading");
   node.reject_unknown_keys();
   if (const std::string problem = validate(m); !problem.empty()) {
@@ -322,6 +325,63 @@ double radiation_damping_of(const InputNode& node, int dof, double rho, const Ra
   } catch (const std::invalid_argument& e) {
     node.fail(key, std::string("cannot average the table over the band: ") + e.what());
   }
+}
+
+// A WAMIT file named by `key`, relative to the model file; the key is named if the file does not exist.
+std::string wamit_file(const InputNode& node, const std::string& key, const std::string& what) {
+  const std::string file = relative_to_model(node, node.text(key));
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) node.fail(key, "expected a WAMIT " + what + " file, not found: " + file);
+  return file;
+}
+
+// platform.potential_flow (docs/model-file.md).
+PotentialFlowDescription read_potential_flow(const InputNode& node, double rho, double g) {
+  PotentialFlowDescription p;
+  p.enabled = true;
+  const double ulen = node.positive("length_scale", 1.0, "WAMIT length scale ULEN, m");
+  p.radiation_file = wamit_file(node, "wamit_1", ".1 (added mass and damping)");
+  p.radiation = read_radiation_coefficients(p.radiation_file, rho, ulen);
+  if (!p.radiation.added_mass_infinite_frequency)
+    node.fail("wamit_1", "expected the infinite-frequency rows (PER = 0) for every pair in " + p.radiation_file +
+                             ": A_inf goes into the mass matrix");
+  if (node.has("wamit_3")) {
+    p.excitation_file = wamit_file(node, "wamit_3", ".3 (first-order excitation)");
+    p.excitation = read_wamit_3(p.excitation_file, rho, g, ulen);
+  }
+  p.hydrostatics = node.has("hydrostatics") ? node.choice("hydrostatics", {"wamit", "members"}) : "wamit";
+  if (p.hydrostatics == "wamit" && !node.has("wamit_hst"))
+    node.fail("wamit_hst", "expected a WAMIT .hst file with hydrostatics: wamit");
+  if (node.has("wamit_hst")) {  // read also with hydrostatics: members, for comparisons (check)
+    p.hydrostatics_file = wamit_file(node, "wamit_hst", ".hst (hydrostatic stiffness)");
+    p.hydrostatic_stiffness = read_wamit_hst(p.hydrostatics_file, rho, g, ulen);
+  }
+  if (p.hydrostatics == "wamit") {
+    if (node.has("displaced_volume")) p.displaced_volume = node.positive("displaced_volume", "displaced volume V_0, m^3");
+    if (node.has("centre_of_buoyancy")) p.centre_of_buoyancy = node.numbers("centre_of_buoyancy", 2);
+  }
+  p.memory = node.has("memory") ? node.choice("memory", {"state_space", "convolution", "none"}) : "state_space";
+  p.all_members = node.boolean("all_members", false);
+  p.pair_threshold = node.non_negative("pair_threshold", 1e-2, "share of sqrt(max B_ii max B_jj) that keeps a pair");
+  if (const auto fit = node.optional_child("state_space")) {
+    p.fit.tolerance = fit->positive("tolerance", p.fit.tolerance, "fit error, share of max |K|");
+    p.fit.max_order = fit->integer("max_order", p.fit.max_order);
+    if (p.fit.max_order < 1 || p.fit.max_order > 200) fit->fail("max_order", "expected an order from 1 to 200");
+    p.fit.dt = fit->positive("dt", p.fit.dt, "kernel sample spacing, s");
+    p.fit.duration = fit->positive("duration", p.fit.duration, "fitted kernel support, s");
+    if (p.fit.duration / p.fit.dt < 4.0 * p.fit.max_order || p.fit.duration / p.fit.dt > 1e5)
+      fit->fail("duration", "expected duration / dt between 4 max_order and 1e5 kernel samples");
+    fit->reject_unknown_keys();
+  }
+  if (const auto conv = node.optional_child("convolution")) {
+    p.convolution_dt = conv->positive("dt", p.convolution_dt, "kernel sample spacing, s");
+    p.convolution_duration = conv->positive("duration", p.convolution_duration, "kernel support, s");
+    if (p.convolution_duration / p.convolution_dt < 1.0 || p.convolution_duration / p.convolution_dt > 1e6)
+      conv->fail("duration", "expected duration / dt between 1 and 1e6 kernel samples");
+    conv->reject_unknown_keys();
+  }
+  node.reject_unknown_keys();
+  return p;
 }
 
 RadiationDampingDescription read_radiation(const InputNode& node, double rho) {
@@ -730,12 +790,18 @@ ModelDescription read_model(YamlReader& reader) {
       model.members.insert(model.members.end(), copies.begin(), copies.end());
     }
   }
+  if (const auto potential = platform.optional_child("potential_flow")) {
+    model.potential_flow = read_potential_flow(*potential, model.environment.rho, model.environment.g);
+    if (model.potential_flow.all_members)
+      for (Member& m : model.members) m.potential_flow = true;
+  }
   if (const auto linear = platform.optional_child("linear")) {
     model.linear_damping = matrix6(*linear, "damping");
     model.linear_stiffness = matrix6(*linear, "stiffness");
     linear->reject_unknown_keys();
   }
-  if (model.members.empty() && !(model.linear_stiffness(2, 2) > 0.0))
+  if (model.members.empty() && !(model.linear_stiffness(2, 2) > 0.0) &&
+      !(model.potential_flow.enabled && model.potential_flow.hydrostatics == "wamit"))
     platform.fail("members", "expected at least one member: without members nothing floats the platform (no "
                              "buoyancy and no heave restoring; platform.linear.stiffness could give the latter)");
   platform.reject_unknown_keys();

@@ -43,15 +43,16 @@ Vec3<BodyDual> composed(const Vector3& value, const Matrix3& d_position, const M
 }  // namespace
 
 CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_ptr<const SeaState> sea,
-                             std::vector<AttachedLine> lines)
-    : body_(std::move(body)), sea_(std::move(sea)) {
+                             std::vector<AttachedLine> lines, PlatformRadiation radiation)
+    : body_(std::move(body)), sea_(std::move(sea)), radiation_(std::move(radiation)) {
   if (!lines.empty() && !sea_) throw std::invalid_argument("CoupledSystem: dynamic lines need a sea state");
   for (const AttachedLine& l : lines)
     if (l.line.beam)
       throw std::invalid_argument("CoupledSystem: beam line " + l.line.name +
                                   ": beam lines run with prescribed fairlead motion only (LineProblem) for now");
   lines_ = assemble(lines, fairleads_);
-  size_ = body_dofs + lines_.size();
+  radiation_offset_ = body_dofs + lines_.size();
+  size_ = radiation_offset_ + radiation_.state_count();
   std::vector<std::pair<Index, Index>> entries;
   for (Index r = 0; r < body_dofs; ++r)
     for (Index c = 0; c < body_dofs; ++c) entries.emplace_back(r, c);
@@ -62,6 +63,7 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_
         entries.emplace_back(n, b);
         entries.emplace_back(b, n);
       }
+  add_radiation_pattern(entries);
   pattern_ = SparsePattern(size_, std::move(entries));
   lines_.locate(pattern_);
 }
@@ -69,13 +71,75 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_
 std::vector<bool> CoupledSystem::angle_coordinates() const {
   std::vector<bool> angle(static_cast<size_t>(size()), false);
   for (int i = 3; i < body_dofs; ++i) angle[static_cast<size_t>(i)] = true;
+  if (radiation_.states)  // a state of pair (i, j) is v_j times seconds (with_unit_input): an angle for j >= 3
+    for (std::size_t p = 0; p < radiation_.states->pairs().size(); ++p) {
+      const RadiationMemoryPair& pair = radiation_.states->pairs()[p];
+      for (int k = 0; k < pair.fit.order(); ++k)
+        angle[static_cast<size_t>(radiation_offset_ + radiation_.states->offset(p) + k)] = pair.j >= 3;
+    }
   return angle;
+}
+
+void CoupledSystem::add_radiation_pattern(std::vector<std::pair<Index, Index>>& entries) const {
+  if (!radiation_.states) return;
+  const RadiationStateSpace& ss = *radiation_.states;
+  for (std::size_t p = 0; p < ss.pairs().size(); ++p) {
+    const RadiationMemoryPair& pair = ss.pairs()[p];
+    const Index o = radiation_offset_ + ss.offset(p), n = pair.fit.order();
+    for (Index r = o; r < o + n; ++r) {
+      for (Index c = o; c < o + n; ++c) entries.emplace_back(r, c);
+      entries.emplace_back(r, pair.j);  // z' = A z + B v_j
+      entries.emplace_back(pair.i, r);  // F_i = -C z
+    }
+  }
+}
+
+Vector6 CoupledSystem::radiation_force(double t, const Eigen::VectorXd& v) const {
+  Vector6 f = Vector6::Zero();
+  if (radiation_.states) f += radiation_.states->force(v.segment(radiation_offset_, radiation_.state_count()));
+  if (radiation_.convolution) f += radiation_.convolution->force(t, v.head<6>());
+  return f;
+}
+
+// The radiation memory's entries of J: rows p: c_a I - c_v A (p columns), -c_v B (v_j column); body row i: +c_v C
+// (p columns); the convolution's -c_v dF/dv in the body block.
+void CoupledSystem::add_radiation_jacobian(double t, double c_v, double c_a, SparseMatrix& J) const {
+  if (radiation_.states) {
+    const RadiationStateSpace& ss = *radiation_.states;
+    for (std::size_t p = 0; p < ss.pairs().size(); ++p) {
+      const RadiationMemoryPair& pair = ss.pairs()[p];
+      const Index o = radiation_offset_ + ss.offset(p), n = pair.fit.order();
+      for (Index r = 0; r < n; ++r) {
+        for (Index c = 0; c < n; ++c) add_to_pattern(J, o + r, o + c, (r == c ? c_a : 0.0) - c_v * pair.fit.A(r, c));
+        add_to_pattern(J, o + r, pair.j, -c_v * pair.fit.B[r]);
+        add_to_pattern(J, pair.i, o + r, c_v * pair.fit.C[r]);
+      }
+    }
+  }
+  if (radiation_.convolution) {
+    const Matrix6 dF = radiation_.convolution->velocity_jacobian(t);
+    for (int i = 0; i < body_dofs; ++i)
+      for (int j = 0; j < body_dofs; ++j)
+        if (dF(i, j) != 0.0) add_to_pattern(J, i, j, -c_v * dF(i, j));
+  }
+}
+
+void CoupledSystem::accept_state(double t, const Eigen::VectorXd& /*q*/, const Eigen::VectorXd& v,
+                                 const Eigen::VectorXd& /*a*/) {
+  if (radiation_.convolution) radiation_.convolution->commit(t, v.head<6>());
 }
 
 const char* CoupledSystem::coordinate_label(int i) { return labels.at(static_cast<size_t>(i)); }
 
 std::string CoupledSystem::coordinate_name(int i) const {
   if (i >= 0 && i < body_dofs) return std::string("platform.") + labels[static_cast<size_t>(i)];
+  if (radiation_.states && i >= radiation_offset_ && i < size_) {  // platform.radiation.<i>_<j>.<k>
+    const RadiationStateSpace& ss = *radiation_.states;
+    for (std::size_t p = ss.pairs().size(); p-- > 0;)
+      if (i - radiation_offset_ >= ss.offset(p))
+        return std::string("platform.radiation.") + labels[static_cast<size_t>(ss.pairs()[p].i)] + "_" +
+               labels[static_cast<size_t>(ss.pairs()[p].j)] + "." + std::to_string(i - radiation_offset_ - ss.offset(p));
+  }
   const std::string line = lines_.coordinate_name(i);
   return line.empty() ? SecondOrderProblem::coordinate_name(i) : line;
 }
@@ -122,6 +186,13 @@ Status CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::
     for (int k = 0; k < lines_.count(); ++k) {
       rb -= m.generalized_force(m.point_position(fairleads_[static_cast<size_t>(k)]), lines_.evaluation(k).fairlead_force);
       if (const Status s = lines_.write_residual(k, r, last_error_); s != Status::ok) return s;
+    }
+  }
+  if (radiation_.states || radiation_.convolution) {
+    rb -= radiation_force(t, v);
+    if (radiation_.states) {
+      const int n = radiation_.state_count(), o = radiation_offset_;
+      r.segment(o, n) = a.segment(o, n) - radiation_.states->state_rate(v.segment(o, n), v.head<6>());
     }
   }
   r.head<6>() = rb;
@@ -186,6 +257,7 @@ Status CoupledSystem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::
       }
       add_to_pattern(J, i, j, value);
     }
+  add_radiation_jacobian(t, c_v, c_a, J);
   return Status::ok;
 }
 
@@ -228,10 +300,11 @@ Eigen::VectorXd CoupledSystem::solve_lines_equilibrium(const Vector6& q_body) {
 
 Eigen::VectorXd CoupledSystem::equilibrium_from(const Vector6& q_body, int held_leading) {
   Eigen::VectorXd q = initial_state(q_body);
-  if (held_leading >= size_) return q;  // everything held (the body, and no dynamic lines): nothing to solve
+  if (held_leading + radiation_.state_count() >= size_) return q;  // everything held (the body, and no dynamic lines): nothing to solve
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(size_);
   StaticSettings settings;
   settings.held_leading = held_leading;
+  settings.held_trailing = radiation_.state_count();  // their rows vanish at rest: p stays where it starts
   settings.free_candidates = held_leading == 0 ? body_dofs : 0;
   for (int update = 0; update < max_contact_updates; ++update) {
     const StaticResult result = solve_static_equilibrium(*this, q, settings);

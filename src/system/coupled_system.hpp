@@ -6,6 +6,9 @@
 //   body rows:  R_b = G^T [F_in; M_in] - sum_loads Q - sum_lines G^T [F_k; rho_k x F_k]
 //   line rows:  R_k(t, x_k, x_k', x_k'', fairlead motion from the body)
 //
+// With potential-flow radiation states (platform_radiation.hpp) their auxiliary coordinates come last:
+//   radiation rows:  R_p = p'' - A p' - B v_body,   body rows + C p'.
+//
 // Jacobian, exact: the body block by one dual-number pass seeded with (c_q, c_v, c_a); a line's force on
 // the body F_k(r_f, r_f', r_f'', x_N-1, ...) enters that pass through its partial derivatives composed with
 // the fairlead's dual motion; line rows x body columns = R_r r_f.d + R_rdot r_f'.d + R_rddot r_f''.d; body
@@ -21,6 +24,7 @@
 #include "models/structure/rigid_body.hpp"
 #include "models/waves/sea_state.hpp"
 #include "src/system/line_assembly.hpp"
+#include "src/system/platform_radiation.hpp"
 
 namespace floatdyn {
 
@@ -32,7 +36,7 @@ struct AttachedLine {
 class CoupledSystem : public SecondOrderProblem {
  public:
   explicit CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_ptr<const SeaState> sea = nullptr,
-                         std::vector<AttachedLine> lines = {});
+                         std::vector<AttachedLine> lines = {}, PlatformRadiation radiation = {});
 
   int size() const override { return size_; }
   const SparsePattern& pattern() const override { return pattern_; }
@@ -48,6 +52,13 @@ class CoupledSystem : public SecondOrderProblem {
                             Eigen::VectorXd& q, Eigen::VectorXd& v) override;
   std::string coordinate_name(int i) const override;
   std::string last_error() const override { return last_error_; }
+  void accept_state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a) override;
+
+  // The platform's radiation memory (potential flow), and where its state coordinates start.
+  const PlatformRadiation& radiation() const { return radiation_; }
+  int radiation_offset() const { return radiation_offset_; }
+  // The radiation memory's load on the platform's coordinates at (t, q, v) (zero without potential flow).
+  Vector6 radiation_force(double t, const Eigen::VectorXd& v) const;
 
   const RigidBody& body() const { return *body_; }
   // Which coordinates are angles (rad); the others are lengths (m). For tolerances with units.
@@ -80,11 +91,15 @@ class CoupledSystem : public SecondOrderProblem {
   Eigen::VectorXd equilibrium_from(const Vector6& q_body, int held_leading);
   Status evaluate_all_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                             bool jacobian, double c_q, double c_v, double c_a);
+  void add_radiation_pattern(std::vector<std::pair<Index, Index>>& entries) const;
+  void add_radiation_jacobian(double t, double c_v, double c_a, SparseMatrix& J) const;
 
   std::shared_ptr<const RigidBody> body_;
   std::shared_ptr<const SeaState> sea_;
   std::vector<Vector3> fairleads_;  // body frame, per line
   LineAssembly lines_;
+  PlatformRadiation radiation_;
+  int radiation_offset_ = body_dofs;
   int size_ = body_dofs;
   SparsePattern pattern_;
   std::string last_error_;

@@ -1,6 +1,7 @@
 #include "src/system/linearisation.hpp"
 
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -23,7 +24,15 @@ Matrix6 platform_mass(SecondOrderProblem& problem, const Eigen::VectorXd& state)
 }
 
 Matrix6 platform_stiffness(SecondOrderProblem& problem, const Eigen::VectorXd& state) {
-  const Eigen::MatrixXd K = system_matrix(problem, state, 1.0, 0.0);
+  const Eigen::MatrixXd full = system_matrix(problem, state, 1.0, 0.0);
+  // Coordinates that K does not couple (zero row and column: a potential-flow platform's radiation states,
+  // which enter through their rates only) carry no stiffness and are left out of the condensation.
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < full.rows(); ++i)
+    if (i < 6 || full.row(i).cwiseAbs().maxCoeff() > 0.0 || full.col(i).cwiseAbs().maxCoeff() > 0.0) kept.push_back(i);
+  Eigen::MatrixXd K(kept.size(), kept.size());
+  for (std::size_t r = 0; r < kept.size(); ++r)
+    for (std::size_t c = 0; c < kept.size(); ++c) K(r, c) = full(kept[r], kept[c]);
   const Eigen::Index n = K.rows() - 6;
   if (n == 0) return K;
   const Eigen::MatrixXd K_ll = K.bottomRightCorner(n, n);

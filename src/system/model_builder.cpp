@@ -2,12 +2,16 @@
 
 #include <numbers>
 
+#include "models/hydro/linear_hydrostatics.hpp"
+#include "models/hydro/potential_flow_load.hpp"
+#include "models/hydro/radiation_memory.hpp"
 #include "models/structure/gravity_load.hpp"
 #include "models/structure/linear_load.hpp"
 #include "models/waves/dispersion.hpp"
 #include "models/waves/elevation_record.hpp"
 #include "models/waves/wave_synthesis.hpp"
 #include "src/io/input_error.hpp"
+#include "src/io/wamit_excitation_file.hpp"
 
 namespace floatdyn {
 
@@ -136,6 +140,75 @@ Seabed seabed_for(const ModelDescription& model, const LineTypeDescription& type
                          s.friction_velocity);
 }
 
+constexpr const char* potential_flow_key = "platform.potential_flow";
+
+// The first-order excitation of the sea's components from the .3 (none without a .3 or without waves); a
+// component outside the table's headings or frequencies is an InputError naming the .3 and the key.
+WaveExcitation excitation_of(const ModelDescription& model, const SeaState& sea) {
+  const PotentialFlowDescription& p = model.potential_flow;
+  if (!p.excitation || sea.waves.components().empty()) return {};
+  const std::string key = std::string(potential_flow_key) + ".wamit_3";
+  for (const WaveComponent& c : sea.waves.components()) require_heading_in_table(*p.excitation, c.heading, p.excitation_file);
+  try {
+    return WaveExcitation(*p.excitation, sea.waves);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(model.source_of(key), key, std::string("the sea's wave components against ") + p.excitation_file +
+                                                    ": " + e.what());
+  }
+}
+
+// F_0 of LinearHydrostatics: the keys' V_0 and (x_b, y_b), else the buoyancy of the potential_flow members at rest.
+Vector6 mean_buoyancy(const ModelDescription& model, const std::shared_ptr<const SeaState>& still) {
+  const PotentialFlowDescription& p = model.potential_flow;
+  const double rho_g = model.environment.rho * model.environment.g;
+  Vector6 F = Vector6::Zero();
+  if (p.displaced_volume) {
+    const std::vector<double> xy = p.centre_of_buoyancy.value_or(std::vector<double>{0.0, 0.0});
+    F[2] = rho_g * *p.displaced_volume;
+    F[3] = F[2] * xy[1];
+    F[4] = -F[2] * xy[0];
+    return F;
+  }
+  const MemberLoads members(still, model.members, MemberLoadTerms::potential_flow_hydrostatics);
+  if (members.strips().empty()) {
+    const std::string key = std::string(potential_flow_key) + ".displaced_volume";
+    throw InputError(model.source_of(potential_flow_key), key,
+                     "expected displaced_volume (m^3): no potential_flow member gives the mean buoyancy");
+  }
+  const Vector6 zero = Vector6::Zero();
+  const Vector6 Q = members.generalized_force(0.0, BodyMotion<double>::from_coordinates(zero, zero, zero));
+  F.segment<3>(2) = Q.segment<3>(2);
+  F[5] = 0.0;
+  if (p.centre_of_buoyancy) {
+    F[3] = F[2] * (*p.centre_of_buoyancy)[1];
+    F[4] = -F[2] * (*p.centre_of_buoyancy)[0];
+  }
+  return F;
+}
+
+// The potential-flow loads on the body (A_inf, excitation, hydrostatics) and the radiation memory for the system.
+PlatformRadiation add_potential_flow(const ModelDescription& model, BuiltModel& out) {
+  const PotentialFlowDescription& p = model.potential_flow;
+  out.body->add_load(std::make_unique<PotentialFlowLoad>(*p.radiation.added_mass_infinite_frequency,
+                                                         excitation_of(model, *out.sea)));
+  const std::shared_ptr<const SeaState> still = build_sea(model, SeaCondition::still_water);
+  if (p.hydrostatics == "wamit")
+    out.body->add_load(std::make_unique<LinearHydrostatics>(p.hydrostatic_stiffness, mean_buoyancy(model, still)));
+  else
+    out.body->add_load(std::make_unique<MemberLoads>(still, model.members, MemberLoadTerms::potential_flow_hydrostatics));
+  PlatformRadiation radiation;
+  try {
+    if (p.memory == "state_space")
+      radiation.states = with_unit_input(fit_radiation_state_space(p.radiation, p.fit, p.pair_threshold));
+    else if (p.memory == "convolution")
+      radiation.convolution = radiation_convolution(p.radiation, p.convolution_dt, p.convolution_duration, p.pair_threshold);
+  } catch (const std::invalid_argument& e) {
+    const std::string key = std::string(potential_flow_key) + ".memory";
+    throw InputError(model.source_of(key), key, std::string("the radiation memory of ") + p.radiation_file + ": " + e.what());
+  }
+  return radiation;
+}
+
 }  // namespace
 
 std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
@@ -214,7 +287,9 @@ BuiltModel build_model(const ModelDescription& model, SeaCondition condition) {
     const Matrix6 C = model.hydro.radiation.damping.asDiagonal();
     out.body->add_load(std::make_unique<LinearLoad>("radiation_damping", C, Matrix6::Zero()));
   }
-  out.system = std::make_unique<CoupledSystem>(out.body, out.sea, std::move(dynamic_lines));
+  PlatformRadiation radiation;
+  if (model.potential_flow.enabled) radiation = add_potential_flow(model, out);
+  out.system = std::make_unique<CoupledSystem>(out.body, out.sea, std::move(dynamic_lines), std::move(radiation));
   return out;
 }
 

@@ -21,6 +21,8 @@ struct StaticSettings {
   double max_step = 10.0;         // largest change of any coordinate in one iteration (m or rad scaled)
   int held_leading = 0;           // the first n coordinates are held where q_guess puts them (their rows are
                                   // replaced by q_i = q_guess_i): e.g. the platform, to settle only the lines
+  int held_trailing = 0;          // the last n coordinates are held likewise: auxiliary coordinates whose rows
+                                  // vanish at rest (the radiation states of a potential-flow platform)
   int free_candidates = 0;        // of the first n coordinates, those with no restoring stiffness (a zero row
                                   // of dR/dq at q_guess: a free-floating body's surge, sway and yaw) are held
                                   // at q_guess too and listed in StaticResult::unrestrained

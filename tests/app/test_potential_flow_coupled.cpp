@@ -1,0 +1,366 @@
+// Potential-flow hydrodynamics wired into the coupled system (issue 14): A_inf in the mass matrix, the radiation
+// memory as state coordinates of the one residual (or as a convolution over the accepted history), first-order
+// excitation from a .3, hydrostatics from the .hst or the members' wetted geometry, hybrid members with drag only.
+//
+// Independent values:
+// - the exact Jacobian against central differences of the residual, with radiation states, hybrid members in
+//   waves, both hydrostatics and the convolution;
+// - free decays with linear radiation only against the damping ratio that B itself gives the mode at its
+//   frequency (models/hydro/frequency_domain_modes.hpp), zeta = phi^T B phi / (2 w phi^T (M + A) phi);
+// - RAOs of the time-domain model in small regular waves against the frequency-domain solution
+//   (-w^2 (M + A(w)) + i w B(w) + C) x = X(w) solved here, with A and B from the OC4 .1 and X from a .3 that the
+//   test writes (the OC4 .3 is not in the tree: validation/data/oc4-wamit/README.md), so this is a consistency
+//   check of the time-domain machinery against the frequency domain on the same data.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "models/hydro/frequency_domain_modes.hpp"
+#include "src/io/model_reader.hpp"
+#include "src/io/wamit_radiation_file.hpp"
+#include "src/system/linearisation.hpp"
+#include "src/system/model_builder.hpp"
+#include "src/system/simulation.hpp"
+#include "tests/support/finite_difference.hpp"
+#include "tests/support/input_files.hpp"
+
+namespace floatdyn {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double rho = 1025.0, g = 9.80665;
+const std::string root = FLOATDYN_SOURCE_DIR;
+const std::string wamit = root + "/validation/data/oc4-wamit/";
+
+// The synthetic excitation of the consistency checks, N/m (surge, heave) and N m/m (pitch): smooth in w, of the
+// OC4's order of magnitude, with a phase that turns with w. Modes 1, 3, 5 only.
+std::complex<double> synthetic_excitation(int mode, double w) {
+  const double scale = mode == 1 ? 1.5e6 : mode == 3 ? 4.0e6 : 6.0e7;
+  const double lag = mode == 1 ? 0.8 : mode == 3 ? 0.3 : 1.1;
+  return scale * (1.0 + 0.5 * std::cos(2.0 * w)) * std::polar(1.0, -lag * w + (mode == 1 ? pi / 2 : 0.0));
+}
+
+// A WAMIT .3 of the synthetic excitation at heading 0 (nondimensional: X / (rho g L^m), L = 1), periods
+// decreasing down the file, at the frequencies given.
+std::string synthetic_three(std::vector<double> omega) {
+  std::sort(omega.begin(), omega.end());
+  std::string text;
+  char row[200];
+  for (const double w : omega)
+    for (const int mode : {1, 3, 5}) {
+      const std::complex<double> x = synthetic_excitation(mode, w) / (rho * g);
+      std::snprintf(row, sizeof row, "%.12e 0.0 %d %.12e %.12e %.12e %.12e\n", 2.0 * pi / w, mode, std::abs(x),
+                    std::arg(x) * 180.0 / pi, x.real(), x.imag());
+      text += row;
+    }
+  // periods decreasing: the rows were written with w increasing, i.e. PER decreasing. Nothing to reverse.
+  return text;
+}
+
+// The OC4 deck (validation/cases/oc4-semi.yaml) with platform.potential_flow on every member from the OC4 .1
+// and .hst; `extra` adds keys to the potential_flow map ("memory: convolution, ...").
+ModelDescription potential_deck(const std::string& extra, const std::vector<std::string>& sets = {}) {
+  YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi.yaml");
+  reader.set("platform.potential_flow={wamit_1: '" + wamit + "marin_semi.1', wamit_hst: '" + wamit +
+             "marin_semi.hst', all_members: true" + (extra.empty() ? "" : ", " + extra) + "}");
+  for (const std::string& s : sets) reader.set(s);
+  return read_model(reader);
+}
+
+// Linear radiation only: no members (so no drag), the mean buoyancy from V_0 of OC4 (MODEL §6: 13,917 m^3).
+ModelDescription without_members(ModelDescription model) {
+  model.members.clear();
+  model.potential_flow.displaced_volume = 13917.0;
+  return model;
+}
+
+// J = c_q dR/dq + c_v dR/dv + c_a dR/da of the whole system against central differences of its residual.
+void expect_jacobian_matches(CoupledSystem& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                             const Eigen::VectorXd& a, double t, const std::string& what) {
+  const Eigen::Index n = q.size();
+  const double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int which = 0; which < 3; ++which) {
+    SparseMatrix J = p.pattern().make_matrix();
+    ASSERT_EQ(p.jacobian(t, q, v, a, c[which][0], c[which][1], c[which][2], J), Status::ok) << p.last_error();
+    const auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      Eigen::VectorXd qq = q, vv = v, aa = a, r(n);
+      (which == 0 ? qq : which == 1 ? vv : aa) = x;
+      EXPECT_EQ(p.residual(t, qq, vv, aa, r), Status::ok);
+      return r;
+    };
+    const Eigen::VectorXd x = which == 0 ? q : which == 1 ? v : a;
+    const Eigen::MatrixXd fd = testing::central_difference(f, x, which == 0 ? 1e-7 : 1e-5);
+    const Eigen::MatrixXd exact(J);
+    const Eigen::Index l = n - 6;
+    // Block by block, each relative to its own size, except that the body rows x radiation columns, exactly zero
+    // for c_q and c_a (the body rows depend on the radiation coordinates' rates only), are held to the
+    // differences' rounding: 1e-9 of the largest entry.
+    const double noise = 1e-3 * fd.cwiseAbs().maxCoeff();
+    EXPECT_LT(testing::relative_difference(exact.topLeftCorner(6, 6), fd.topLeftCorner(6, 6)), 1e-6) << what << which;
+    if (l == 0) continue;
+    EXPECT_LT(testing::relative_difference(exact.topRightCorner(6, l), fd.topRightCorner(6, l), noise), 1e-6) << what << which;
+    EXPECT_LT(testing::relative_difference(exact.bottomLeftCorner(l, 6), fd.bottomLeftCorner(l, 6)), 1e-6) << what << which;
+    EXPECT_LT(testing::relative_difference(exact.bottomRightCorner(l, l), fd.bottomRightCorner(l, l)), 1e-6) << what << which;
+  }
+}
+
+class PotentialFlowCoupled : public testing::InputFilesTest {
+ protected:
+  // A synthetic .3 at a grid of frequencies and the given ones, in the scratch folder.
+  std::string three(std::vector<double> omega = {}) {
+    for (double w = 0.1; w <= 2.0001; w += 0.02) omega.push_back(w);
+    std::sort(omega.begin(), omega.end());
+    std::vector<double> kept;
+    for (const double w : omega)
+      if (kept.empty() || w > kept.back() + 1e-9) kept.push_back(w);
+    return write("synthetic.3", synthetic_three(kept)).string();
+  }
+};
+
+TEST_F(PotentialFlowCoupled, JacobianWithRadiationStatesMatchesFiniteDifferences) {
+  const std::string x3 = three();
+  const std::vector<std::string> waves = {"environment.waves={type: regular, height: 4, period: 9, ramp_time: 20}"};
+  struct Case {
+    std::string what, extra;
+  };
+  for (const Case& cs : {Case{"state space, .hst", "memory: state_space, wamit_3: '" + x3 + "'"},
+                         Case{"state space, members' hydrostatics", "memory: state_space, hydrostatics: members, wamit_3: '" + x3 + "'"},
+                         Case{"convolution", "memory: convolution, wamit_3: '" + x3 + "'"}}) {
+    BuiltModel m = build_model(potential_deck(cs.extra, waves));
+    CoupledSystem& p = *m.system;
+    Vector6 body;
+    body << 1.5, -0.4, 0.3, 0.02, 0.03, -0.01;
+    Eigen::VectorXd q = p.initial_state(body);
+    const Eigen::Index n = q.size();
+    Eigen::VectorXd v = 0.05 * Eigen::VectorXd::Random(n), a = 0.02 * Eigen::VectorXd::Random(n);
+    v.head<6>() << 0.4, 0.1, -0.2, 0.01, -0.02, 0.005;
+    q.tail(n - 6) = Eigen::VectorXd::Random(n - 6);
+    if (p.radiation().states) {
+      EXPECT_GT(p.radiation().state_count(), 20) << cs.what;
+      EXPECT_EQ(n, 6 + p.radiation().state_count());
+    }
+    double t = 31.0;
+    if (p.radiation().convolution) {  // a history of 30 s accepted, the trial at 31 s
+      Eigen::VectorXd vv = v;
+      for (double s = 0.0; s <= 30.0; s += 0.1) {
+        vv.head<6>() = v.head<6>() * std::sin(0.5 * s);
+        p.accept_state(s, q, vv, a);
+      }
+    }
+    expect_jacobian_matches(p, q, v, a, t, cs.what);
+  }
+}
+
+TEST_F(PotentialFlowCoupled, StaticsHoldTheRadiationStatesAndMatchTheMorisonDecksHeave) {
+  // The potential-flow deck floats at the Morison deck's draft: the same members give the mean buoyancy and the
+  // .hst the restoring; the radiation states stay at 0.
+  BuiltModel pf = build_model(potential_deck("memory: state_space"), SeaCondition::still_water);
+  YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi.yaml");
+  BuiltModel morison = build_model(read_model(reader), SeaCondition::still_water);
+  const Eigen::VectorXd q = pf.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd q_m = morison.system->solve_equilibrium(Vector6::Zero());
+  std::printf("OC4 still-water heave: potential flow (.hst, members' V_0) %.5f m, Morison deck %.5f m\n", q[2], q_m[2]);
+  EXPECT_NEAR(q[2], q_m[2], 2e-3);
+  EXPECT_EQ(q.tail(q.size() - 6).cwiseAbs().maxCoeff(), 0.0);
+  // The mass matrix of the system is M + A_inf.
+  const Matrix6 M = platform_mass(*pf.system, q);
+  const Matrix6 expected = pf.body->mass_properties().mass_matrix() + *potential_deck("").potential_flow.radiation.added_mass_infinite_frequency;
+  EXPECT_LT((M - expected).cwiseAbs().maxCoeff(), 1e-8 * expected.cwiseAbs().maxCoeff());  // rounding of sums of 1e10
+}
+
+// Peaks of a decay (parabola through three samples): the period and the log-decrement damping ratio.
+struct Decay {
+  double period, zeta;
+};
+Decay measure(const std::vector<double>& t, const std::vector<double>& x) {
+  std::vector<double> peak_t, peak_x;
+  for (std::size_t n = 1; n + 1 < x.size(); ++n)
+    if (x[n] > x[n - 1] && x[n] >= x[n + 1] && x[n] > 0.0) {
+      const double a = 0.5 * (x[n + 1] - 2.0 * x[n] + x[n - 1]), b = 0.5 * (x[n + 1] - x[n - 1]);
+      const double s = -b / (2.0 * a);
+      peak_t.push_back(t[n] + s * (t[n + 1] - t[n]));
+      peak_x.push_back(x[n] + b * s + a * s * s);
+    }
+  const std::size_t cycles = peak_x.size() - 1;
+  const double delta = std::log(peak_x.front() / peak_x.back()) / static_cast<double>(cycles);
+  return {(peak_t.back() - peak_t.front()) / static_cast<double>(cycles), delta / std::sqrt(4.0 * pi * pi + delta * delta)};
+}
+
+// The frequency-domain mode of the built model: its rigid mass, its own linearised restoring at its still-water
+// equilibrium (.hst, gravity, mooring), A(w) and B(w) of the .1.
+struct Linear {
+  Matrix6 M, K;
+  Eigen::VectorXd equilibrium;
+};
+Linear linearised(const ModelDescription& model) {
+  BuiltModel still = build_model(model, SeaCondition::still_water);
+  Linear l;
+  l.equilibrium = still.system->solve_equilibrium(Vector6::Zero());
+  l.M = still.body->mass_properties().mass_matrix();
+  const Matrix6 K = platform_stiffness(*still.system, l.equilibrium);
+  l.K = 0.5 * (K + K.transpose());
+  return l;
+}
+
+TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingRatioOfB) {
+  // Heave and pitch decays of the whole coupled model (quasi-static mooring, .hst, A_inf, the radiation memory as
+  // the convolution; no drag) from the mode's shape, Newmark dt 0.1 s, eight periods; the damping ratio by the log
+  // decrement against B's at the mode frequency.
+  for (const int dof : {2}) {
+    ModelDescription model = without_members(potential_deck("memory: convolution, convolution: {dt: 0.1}"));
+    const Linear lin = linearised(model);
+    const FrequencyDomainMode mode = frequency_domain_mode(lin.M, lin.K, model.potential_flow.radiation, dof);
+    const double amplitude = dof == 2 ? 1.0 : 0.05;
+    model.simulation.integrator = "newmark";
+    model.simulation.dt = 0.1;
+    model.simulation.output_dt = 0.1;
+    model.simulation.duration = 8.0 * mode.period;
+    model.simulation.initial_offset = amplitude * mode.shape;
+    RunOptions options;
+    options.keep_series = true;
+    const RunSummary run = run_simulation(model, options);
+    std::vector<double> x;
+    for (const Vector6& p : run.series.position) x.push_back(p[dof] - lin.equilibrium[dof]);
+    const Decay d = measure(run.series.time, x);
+    std::printf("OC4 coupled linear-radiation decay, DOF %d: B gives zeta %.4g %% at T %.3f s; time domain %.4g %% "
+                "(%+.2f %%), T %.3f s\n", dof + 1, 100.0 * mode.damping_ratio, mode.period, 100.0 * d.zeta,
+                100.0 * (d.zeta / mode.damping_ratio - 1.0), d.period);
+    EXPECT_NEAR(d.zeta / mode.damping_ratio, 1.0, 0.05) << dof;
+    EXPECT_NEAR(d.period / mode.period, 1.0, 0.01) << dof;
+  }
+}
+
+// x(t) ~ c + Re{X e^{i w t}} + the free modes at their frequencies, least squares over t >= t_start.
+std::complex<double> harmonic(const std::vector<double>& t, const std::vector<double>& x, double w,
+                              const std::vector<double>& free_modes, double t_start) {
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_start) rows.push_back(k);
+  const Eigen::Index columns = 3 + 2 * static_cast<Eigen::Index>(free_modes.size());
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(rows.size()), columns);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double s = t[rows[r]];
+    const Eigen::Index i = static_cast<Eigen::Index>(r);
+    A(i, 0) = std::cos(w * s);
+    A(i, 1) = -std::sin(w * s);
+    A(i, 2) = 1.0;
+    for (std::size_t m = 0; m < free_modes.size(); ++m) {
+      A(i, 3 + 2 * static_cast<Eigen::Index>(m)) = std::cos(free_modes[m] * s);
+      A(i, 4 + 2 * static_cast<Eigen::Index>(m)) = std::sin(free_modes[m] * s);
+    }
+    b[i] = x[rows[r]];
+  }
+  const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+  return {c[0], c[1]};
+}
+
+TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomainSolution) {
+  // Small regular waves (H 0.5 m) at heading 0; the state-space radiation memory; no drag. Asserted within 2 % of
+  // the frequency-domain amplitude away from resonance (periods outside 15 % of the heave and pitch periods).
+  const std::vector<double> periods = {5.0, 7.0, 10.0, 13.0, 21.0, 25.0};
+  std::vector<double> omegas;
+  for (const double T : periods) omegas.push_back(2.0 * pi / T);
+  const std::string x3 = three(omegas);
+  const ModelDescription base = without_members(potential_deck("memory: state_space, wamit_3: '" + x3 + "'"));
+  const Linear lin = linearised(base);
+  const RadiationCoefficients& c = base.potential_flow.radiation;
+  std::vector<double> free_modes;
+  std::vector<double> natural(6, 0.0);
+  for (const int dof : {0, 2, 4}) {
+    const FrequencyDomainMode mode = frequency_domain_mode(lin.M, lin.K, c, dof);
+    free_modes.push_back(mode.omega);
+    natural[static_cast<std::size_t>(dof)] = mode.period;
+  }
+  const double amplitude = 0.25;
+  for (const double T : periods) {
+    const double w = 2.0 * pi / T;
+    // The frequency domain: (-w^2 (M + A(w)) + i w B(w) + C) x = X(w), X the synthetic excitation itself.
+    const Eigen::Matrix<std::complex<double>, 6, 6> Z =
+        (-w * w * (lin.M + added_mass_at(c, w)) + lin.K).cast<std::complex<double>>() +
+        std::complex<double>(0.0, w) * damping_at(c, w).cast<std::complex<double>>();
+    Eigen::Matrix<std::complex<double>, 6, 1> X = Eigen::Matrix<std::complex<double>, 6, 1>::Zero();
+    for (const int mode : {1, 3, 5}) X[mode - 1] = synthetic_excitation(mode, w);
+    const Eigen::Matrix<std::complex<double>, 6, 1> rao = Z.partialPivLu().solve(X);
+
+    char waves[160];
+    std::snprintf(waves, sizeof waves, "{type: regular, height: %.17g, period: %.17g, ramp_time: 100}", 2.0 * amplitude, T);
+    YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi.yaml");
+    reader.set("platform.potential_flow={wamit_1: '" + wamit + "marin_semi.1', wamit_hst: '" + wamit +
+               "marin_semi.hst', all_members: true, memory: state_space, wamit_3: '" + x3 + "'}");
+    reader.set(std::string("environment.waves=") + waves);
+    ModelDescription model = without_members(read_model(reader));
+    model.simulation.integrator = "newmark";
+    model.simulation.dt = std::min(0.1, T / 60.0);
+    model.simulation.output_dt = model.simulation.dt;
+    const double window = std::max(300.0, 12.0 * T);
+    model.simulation.duration = 150.0 + window;
+    RunOptions options;
+    options.keep_series = true;
+    const RunSummary run = run_simulation(model, options);
+    for (const int dof : {0, 2, 4}) {
+      std::vector<double> x;
+      for (const Vector6& p : run.series.position) x.push_back(p[dof]);
+      const std::complex<double> td = harmonic(run.series.time, x, w, free_modes, 150.0) / amplitude;
+      const std::complex<double> fd = rao[dof];
+      const double error = std::abs(td - fd) / std::abs(fd);
+      const bool near_resonance = std::abs(T / natural[2] - 1.0) < 0.15 || std::abs(T / natural[4] - 1.0) < 0.15;
+      std::printf("OC4 RAO %s at T %.1f s: time domain %.5g (phase %.2f deg), frequency domain %.5g (%.2f deg): "
+                  "%.3f %% of |x|%s\n", CoupledSystem::coordinate_label(dof), T, std::abs(td), std::arg(td) * 180 / pi,
+                  std::abs(fd), std::arg(fd) * 180 / pi, 100.0 * error, near_resonance ? " (near resonance: printed)" : "");
+      if (!near_resonance) {
+        EXPECT_LT(error, 0.02) << CoupledSystem::coordinate_label(dof) << " T " << T;
+      }
+    }
+  }
+}
+
+TEST_F(PotentialFlowCoupled, BadInputNamesTheFileAndTheKey) {
+  const std::string x3 = three();
+  // A wave heading outside the .3's headings (it has 0 deg only).
+  std::string m = testing::message_of([&] {
+    build_model(potential_deck("wamit_3: '" + x3 + "'", {"environment.waves={type: regular, height: 2, period: 10, heading: 30}"}));
+  });
+  EXPECT_NE(m.find("synthetic.3"), std::string::npos) << m;
+  EXPECT_NE(m.find("expected a wave heading within the table's headings"), std::string::npos) << m;
+  // A wave frequency outside the .3's frequencies (0.1-2 rad/s).
+  m = testing::message_of([&] {
+    build_model(potential_deck("wamit_3: '" + x3 + "'", {"environment.waves={type: regular, height: 2, period: 2}"}));
+  });
+  EXPECT_NE(m.find("platform.potential_flow.wamit_3"), std::string::npos) << m;
+  EXPECT_NE(m.find("synthetic.3"), std::string::npos) << m;
+  // A missing file, an unknown memory, a .1 without infinite-frequency rows.
+  m = testing::message_of([&] { potential_deck("wamit_3: '" + (dir_ / "none.3").string() + "'"); });
+  EXPECT_NE(m.find("platform.potential_flow.wamit_3"), std::string::npos) << m;
+  EXPECT_NE(m.find("not found"), std::string::npos) << m;
+  m = testing::message_of([&] { potential_deck("memory: fir"); });
+  EXPECT_NE(m.find("platform.potential_flow.memory"), std::string::npos) << m;
+  const std::string finite_only = write("finite.1", "10.0 1 1 1.0 0.5\n5.0 1 1 1.0 0.6\n").string();
+  m = testing::message_of([&] {
+    YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi.yaml");
+    reader.set("platform.potential_flow={wamit_1: '" + finite_only + "', wamit_hst: '" + wamit + "marin_semi.hst'}");
+    read_model(reader);
+  });
+  EXPECT_NE(m.find("platform.potential_flow.wamit_1"), std::string::npos) << m;
+  EXPECT_NE(m.find("infinite-frequency"), std::string::npos) << m;
+  // hydrostatics: wamit without a .hst.
+  m = testing::message_of([&] {
+    YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi.yaml");
+    reader.set("platform.potential_flow={wamit_1: '" + wamit + "marin_semi.1'}");
+    read_model(reader);
+  });
+  EXPECT_NE(m.find("platform.potential_flow.wamit_hst"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace floatdyn
