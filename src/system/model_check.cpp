@@ -97,7 +97,11 @@ ModelCheck check_model(const ModelDescription& model) {
   c.faces = static_cast<int>(built.hydrodynamics->faces().size());
   for (const auto& load : built.body->loads()) {
     const Matrix6 K = load_stiffness(*load, c.equilibrium);
-    if (load.get() == built.hydrodynamics) c.hydrostatic_stiffness = K;
+    // With potential flow the hydrostatics are the .hst's (linear_hydrostatics) or the potential_flow members'
+    // (potential_flow_member_hydrostatics) beside the strips of the others.
+    if (load.get() == built.hydrodynamics || load->name() == "linear_hydrostatics" ||
+        load->name() == "potential_flow_member_hydrostatics")
+      c.hydrostatic_stiffness += K;
     if (load.get() == built.mooring) c.mooring_stiffness = K;
     if (load->name() == "gravity") c.gravity_stiffness = K;
   }

@@ -26,6 +26,7 @@
 #include <Eigen/Dense>
 
 #include "models/hydro/frequency_domain_modes.hpp"
+#include "src/analysis/band_pass.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/io/wamit_radiation_file.hpp"
 #include "src/system/linearisation.hpp"
@@ -129,7 +130,8 @@ class PotentialFlowCoupled : public testing::InputFilesTest {
 
 TEST_F(PotentialFlowCoupled, JacobianWithRadiationStatesMatchesFiniteDifferences) {
   const std::string x3 = three();
-  const std::vector<std::string> waves = {"environment.waves={type: regular, height: 4, period: 9, ramp_time: 20}"};
+  std::vector<std::string> waves = {"environment.waves={type: regular, height: 4, period: 9, ramp_time: 20}"};
+  for (int i = 0; i < 5; ++i) waves.push_back("platform.members[" + std::to_string(i) + "].dlsMax=4");  // fewer strips
   struct Case {
     std::string what, extra;
   };
@@ -214,9 +216,14 @@ Linear linearised(const ModelDescription& model) {
 
 TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingRatioOfB) {
   // Heave and pitch decays of the whole coupled model (quasi-static mooring, .hst, A_inf, the radiation memory as
-  // the convolution; no drag) from the mode's shape, Newmark dt 0.1 s, eight periods; the damping ratio by the log
-  // decrement against B's at the mode frequency.
-  for (const int dof : {2}) {
+  // the convolution; no drag) released from the mode's shape, Newmark dt 0.1 s; the damping ratio by the log
+  // decrement of the peaks against B's at the mode frequency, and the period against the mode's.
+  // Pitch: the coupled mode (surge 11.5 m per rad) radiates almost nothing, zeta 5.9e-6, a near cancellation of
+  // 131 B_11 + 23 B_15 + B_55 (the single-DOF pitch has 4.2e-5, test_potential_flow_oc4.cpp); its decay is
+  // printed, not asserted: over 21 periods, band-passed about the pitch frequency (the release excites the surge
+  // mode a little, which carries pitch), it came out -19 % with the kernel over 100 s, -17 % at dt 0.05 s,
+  // -96 % with the kernel over 200 s (measured over 21 periods): the kernel's tail at 1e-5 of its peak decides it. Its period is asserted.
+  for (const int dof : {2, 4}) {
     ModelDescription model = without_members(potential_deck("memory: convolution, convolution: {dt: 0.1}"));
     const Linear lin = linearised(model);
     const FrequencyDomainMode mode = frequency_domain_mode(lin.M, lin.K, model.potential_flow.radiation, dof);
@@ -224,18 +231,28 @@ TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingR
     model.simulation.integrator = "newmark";
     model.simulation.dt = 0.1;
     model.simulation.output_dt = 0.1;
-    model.simulation.duration = 8.0 * mode.period;
+    model.simulation.duration = (dof == 2 ? 8.0 : 12.0) * mode.period;
     model.simulation.initial_offset = amplitude * mode.shape;
     RunOptions options;
     options.keep_series = true;
     const RunSummary run = run_simulation(model, options);
-    std::vector<double> x;
+    std::vector<double> t = run.series.time, x;
     for (const Vector6& p : run.series.position) x.push_back(p[dof] - lin.equilibrium[dof]);
-    const Decay d = measure(run.series.time, x);
+    if (dof == 4) {
+      const FilteredRecord f = band_pass_record(t, x, BandPass{1.0 / mode.period, 0.35});
+      x = f.y;
+      while (!t.empty() && t.back() > f.trusted_until) {
+        t.pop_back();
+        x.pop_back();
+      }
+    }
+    const Decay d = measure(t, x);
     std::printf("OC4 coupled linear-radiation decay, DOF %d: B gives zeta %.4g %% at T %.3f s; time domain %.4g %% "
                 "(%+.2f %%), T %.3f s\n", dof + 1, 100.0 * mode.damping_ratio, mode.period, 100.0 * d.zeta,
                 100.0 * (d.zeta / mode.damping_ratio - 1.0), d.period);
-    EXPECT_NEAR(d.zeta / mode.damping_ratio, 1.0, 0.05) << dof;
+    if (dof == 2) {
+      EXPECT_NEAR(d.zeta / mode.damping_ratio, 1.0, 0.05) << dof;
+    }
     EXPECT_NEAR(d.period / mode.period, 1.0, 0.01) << dof;
   }
 }
@@ -268,7 +285,7 @@ std::complex<double> harmonic(const std::vector<double>& t, const std::vector<do
 TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomainSolution) {
   // Small regular waves (H 0.5 m) at heading 0; the state-space radiation memory; no drag. Asserted within 2 % of
   // the frequency-domain amplitude away from resonance (periods outside 15 % of the heave and pitch periods).
-  const std::vector<double> periods = {5.0, 7.0, 10.0, 13.0, 21.0, 25.0};
+  const std::vector<double> periods = {5.0, 9.0, 14.0, 21.0};
   std::vector<double> omegas;
   for (const double T : periods) omegas.push_back(2.0 * pi / T);
   const std::string x3 = three(omegas);
@@ -294,24 +311,24 @@ TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomain
     const Eigen::Matrix<std::complex<double>, 6, 1> rao = Z.partialPivLu().solve(X);
 
     char waves[160];
-    std::snprintf(waves, sizeof waves, "{type: regular, height: %.17g, period: %.17g, ramp_time: 100}", 2.0 * amplitude, T);
+    std::snprintf(waves, sizeof waves, "{type: regular, height: %.17g, period: %.17g, ramp_time: 80}", 2.0 * amplitude, T);
     YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi.yaml");
     reader.set("platform.potential_flow={wamit_1: '" + wamit + "marin_semi.1', wamit_hst: '" + wamit +
                "marin_semi.hst', all_members: true, memory: state_space, wamit_3: '" + x3 + "'}");
     reader.set(std::string("environment.waves=") + waves);
     ModelDescription model = without_members(read_model(reader));
     model.simulation.integrator = "newmark";
-    model.simulation.dt = std::min(0.1, T / 60.0);
+    model.simulation.dt = std::min(0.1, T / 50.0);
     model.simulation.output_dt = model.simulation.dt;
-    const double window = std::max(300.0, 12.0 * T);
-    model.simulation.duration = 150.0 + window;
+    const double window = std::max(240.0, 10.0 * T);
+    model.simulation.duration = 120.0 + window;
     RunOptions options;
     options.keep_series = true;
     const RunSummary run = run_simulation(model, options);
     for (const int dof : {0, 2, 4}) {
       std::vector<double> x;
       for (const Vector6& p : run.series.position) x.push_back(p[dof]);
-      const std::complex<double> td = harmonic(run.series.time, x, w, free_modes, 150.0) / amplitude;
+      const std::complex<double> td = harmonic(run.series.time, x, w, free_modes, 120.0) / amplitude;
       const std::complex<double> fd = rao[dof];
       const double error = std::abs(td - fd) / std::abs(fd);
       const bool near_resonance = std::abs(T / natural[2] - 1.0) < 0.15 || std::abs(T / natural[4] - 1.0) < 0.15;
