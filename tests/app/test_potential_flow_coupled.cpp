@@ -17,14 +17,19 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+
 #include <Eigen/Dense>
 
+#include "models/hydro/excitation_table.hpp"
 #include "models/hydro/frequency_domain_modes.hpp"
 #include "src/analysis/band_pass.hpp"
 #include "src/io/model_reader.hpp"
@@ -223,15 +228,18 @@ TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingR
   // printed, not asserted: over 21 periods, band-passed about the pitch frequency (the release excites the surge
   // mode a little, which carries pitch), it came out -19 % with the kernel over 100 s, -17 % at dt 0.05 s,
   // -96 % with the kernel over 200 s (measured over 21 periods): the kernel's tail at 1e-5 of its peak decides it. Its period is asserted.
-  for (const int dof : {2, 4}) {
-    ModelDescription model = without_members(potential_deck("memory: convolution, convolution: {dt: 0.1}"));
+  // Surge: its period only, with the state-space memory at dt 0.5 s over five periods (measured -0.75 %); B gives it
+  // zeta 1.2e-5, which the fit does not resolve at 0.055 rad/s (the decay shows 6.7e-4: kernel_realization.hpp).
+  for (const int dof : {0, 2, 4}) {
+    ModelDescription model = without_members(
+        potential_deck(dof == 0 ? "memory: state_space" : "memory: convolution, convolution: {dt: 0.1}"));
     const Linear lin = linearised(model);
     const FrequencyDomainMode mode = frequency_domain_mode(lin.M, lin.K, model.potential_flow.radiation, dof);
-    const double amplitude = dof == 2 ? 1.0 : 0.05;
+    const double amplitude = dof == 0 ? 5.0 : dof == 2 ? 1.0 : 0.05;
     model.simulation.integrator = "newmark";
-    model.simulation.dt = 0.1;
-    model.simulation.output_dt = 0.1;
-    model.simulation.duration = (dof == 2 ? 8.0 : 12.0) * mode.period;
+    model.simulation.dt = dof == 0 ? 0.5 : 0.1;
+    model.simulation.output_dt = model.simulation.dt;
+    model.simulation.duration = (dof == 0 ? 5.0 : dof == 2 ? 8.0 : 12.0) * mode.period;
     model.simulation.initial_offset = amplitude * mode.shape;
     RunOptions options;
     options.keep_series = true;
@@ -282,14 +290,15 @@ std::complex<double> harmonic(const std::vector<double>& t, const std::vector<do
   return {c[0], c[1]};
 }
 
-TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomainSolution) {
-  // Small regular waves (H 0.5 m) at heading 0; the state-space radiation memory; no drag. Asserted within 2 % of
-  // the frequency-domain amplitude away from resonance (periods outside 15 % of the heave and pitch periods).
-  const std::vector<double> periods = {5.0, 9.0, 14.0, 21.0};
-  std::vector<double> omegas;
-  for (const double T : periods) omegas.push_back(2.0 * pi / T);
-  const std::string x3 = three(omegas);
-  const ModelDescription base = without_members(potential_deck("memory: state_space, wamit_3: '" + x3 + "'"));
+// RAOs (surge, heave, pitch) of the time-domain model in small regular waves (H 0.5 m, heading 0) against the
+// frequency-domain solution (-w^2 (M + A(w)) + i w B(w) + C) x = X(w), M the rigid mass, C the model's own
+// linearised restoring, A and B of the .1, X given. `deck(waves)` is the model for a waves map; no drag.
+// Asserted within 2 % of the frequency-domain amplitude away from resonance (periods outside 15 % of the heave and
+// pitch periods); the time-domain amplitude by least squares with the three free modes' frequencies beside the
+// wave's (their transients from the ramp hardly decay: radiation damps them by 1e-5 ... 6e-4).
+void expect_raos_match(const std::function<ModelDescription(const std::string&)>& deck,
+                       const std::function<ComplexVector6(double)>& excitation, const std::vector<double>& periods) {
+  const ModelDescription base = deck("{type: still}");
   const Linear lin = linearised(base);
   const RadiationCoefficients& c = base.potential_flow.radiation;
   std::vector<double> free_modes;
@@ -302,21 +311,14 @@ TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomain
   const double amplitude = 0.25;
   for (const double T : periods) {
     const double w = 2.0 * pi / T;
-    // The frequency domain: (-w^2 (M + A(w)) + i w B(w) + C) x = X(w), X the synthetic excitation itself.
     const Eigen::Matrix<std::complex<double>, 6, 6> Z =
         (-w * w * (lin.M + added_mass_at(c, w)) + lin.K).cast<std::complex<double>>() +
         std::complex<double>(0.0, w) * damping_at(c, w).cast<std::complex<double>>();
-    Eigen::Matrix<std::complex<double>, 6, 1> X = Eigen::Matrix<std::complex<double>, 6, 1>::Zero();
-    for (const int mode : {1, 3, 5}) X[mode - 1] = synthetic_excitation(mode, w);
-    const Eigen::Matrix<std::complex<double>, 6, 1> rao = Z.partialPivLu().solve(X);
+    const ComplexVector6 rao = Z.partialPivLu().solve(excitation(w));
 
     char waves[160];
     std::snprintf(waves, sizeof waves, "{type: regular, height: %.17g, period: %.17g, ramp_time: 80}", 2.0 * amplitude, T);
-    YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi.yaml");
-    reader.set("platform.potential_flow={wamit_1: '" + wamit + "marin_semi.1', wamit_hst: '" + wamit +
-               "marin_semi.hst', all_members: true, memory: state_space, wamit_3: '" + x3 + "'}");
-    reader.set(std::string("environment.waves=") + waves);
-    ModelDescription model = without_members(read_model(reader));
+    ModelDescription model = deck(waves);
     model.simulation.integrator = "newmark";
     model.simulation.dt = std::min(0.1, T / 50.0);
     model.simulation.output_dt = model.simulation.dt;
@@ -340,6 +342,57 @@ TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomain
       }
     }
   }
+}
+
+TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomainSolution) {
+  // The synthetic .3 (this test's own X), the state-space radiation memory. Measured: within 0.33 %.
+  const std::vector<double> periods = {5.0, 9.0, 14.0, 21.0};
+  std::vector<double> omegas;
+  for (const double T : periods) omegas.push_back(2.0 * pi / T);
+  const std::string x3 = three(omegas);
+  const auto deck = [&](const std::string& waves) {
+    return without_members(potential_deck("memory: state_space, wamit_3: '" + x3 + "'", {"environment.waves=" + waves}));
+  };
+  const auto excitation = [](double w) {
+    ComplexVector6 X = ComplexVector6::Zero();
+    for (const int mode : {1, 3, 5}) X[mode - 1] = synthetic_excitation(mode, w);
+    return X;
+  };
+  expect_raos_match(deck, excitation, periods);
+}
+
+// The OC4 deck in the potential-flow configuration (validation/cases/oc4-semi-potential.yaml) needs the OC4 .3,
+// which is not in the tree (validation/data/oc4-wamit/README.md).
+const std::string oc4_three = wamit + "marin_semi.3";
+const std::string oc4_three_missing =
+    "validation/data/oc4-wamit/marin_semi.3 (OpenFAST r-test glue-codes/openfast/5MW_Baseline/HydroData/, about "
+    "10 MB) is not in the tree: the fetch tool leaves out files of 4 MiB or more; put it there to run this test";
+
+TEST(Oc4PotentialDeck, WithoutTheOc4ExcitationFileItStopsWithExitTwoNamingIt) {
+  if (std::filesystem::exists(oc4_three)) GTEST_SKIP() << "the OC4 .3 is there: the deck runs (the tests below)";
+  const std::string deck = root + "/validation/cases/oc4-semi-potential.yaml";
+  const std::string m = testing::message_of([&] {
+    YamlReader reader = YamlReader::from_file(deck);
+    read_model(reader);
+  });
+  EXPECT_NE(m.find("oc4-semi-potential.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("platform.potential_flow.wamit_3"), std::string::npos) << m;
+  EXPECT_NE(m.find("marin_semi.3"), std::string::npos) << m;
+  const std::string command = std::string(FLOATDYN_BINARY) + " check '" + deck + "' >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status;
+}
+
+TEST(Oc4PotentialDeck, RaosWithTheOc4ExcitationAgreeWithTheFrequencyDomainSolution) {
+  if (!std::filesystem::exists(oc4_three)) GTEST_SKIP() << oc4_three_missing;
+  const auto deck = [](const std::string& waves) {
+    YamlReader reader = YamlReader::from_file(root + "/validation/cases/oc4-semi-potential.yaml");
+    reader.set("environment.waves=" + waves);
+    return without_members(read_model(reader));
+  };
+  const ModelDescription model = deck("{type: still}");
+  const auto excitation = [&](double w) { return excitation_at(*model.potential_flow.excitation, w, 0.0); };
+  expect_raos_match(deck, excitation, {6.0, 10.0, 14.1, 21.0});
 }
 
 TEST_F(PotentialFlowCoupled, BadInputNamesTheFileAndTheKey) {
