@@ -31,6 +31,7 @@
 
 #include "models/hydro/excitation_table.hpp"
 #include "models/hydro/frequency_domain_modes.hpp"
+#include "models/hydro/potential_flow_load.hpp"
 #include "src/analysis/band_pass.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/io/wamit_radiation_file.hpp"
@@ -185,6 +186,33 @@ TEST_F(PotentialFlowCoupled, StaticsHoldTheRadiationStatesAndMatchTheMorisonDeck
   EXPECT_LT((M - expected).cwiseAbs().maxCoeff(), 1e-8 * expected.cwiseAbs().maxCoeff());  // rounding of sums of 1e10
 }
 
+TEST_F(PotentialFlowCoupled, IrregularSeaExcitationIsTheSumOverTheSeasOwnComponents) {
+  // JONSWAP, 50 seeded components in 0.03-0.3 Hz: the load PotentialFlowLoad applies at t against the test's own
+  // sum r(t) sum_j Re{a_j e^{-i phase_j} X(w_j) e^{i w_j t}} over the components the strips also see, with X the
+  // synthetic excitation itself (the .3's grid holds every component frequency).
+  const std::string waves =
+      "environment.waves={type: irregular, hs: 4, tp: 10, components: 50, f_min: 0.03, f_max: 0.3, seed: 7, ramp_time: 20}";
+  BuiltModel probe = build_model(potential_deck("", {waves}));
+  std::vector<double> omega;
+  for (const WaveComponent& c : probe.sea->waves.components()) omega.push_back(c.omega);
+  BuiltModel m = build_model(potential_deck("wamit_3: '" + three(omega) + "'", {waves}));
+  const PotentialFlowLoad* load = nullptr;
+  for (const auto& l : m.body->loads())
+    if (const auto* p = dynamic_cast<const PotentialFlowLoad*>(l.get())) load = p;
+  ASSERT_NE(load, nullptr);
+  ASSERT_EQ(m.sea->waves.components().size(), 50u);
+  for (const double t : {7.0, 35.0, 123.4}) {
+    Vector6 expected = Vector6::Zero();
+    for (const WaveComponent& c : m.sea->waves.components())
+      for (const int mode : {1, 3, 5})
+        expected[mode - 1] += (std::polar(c.amplitude, -c.phase) * synthetic_excitation(mode, c.omega) *
+                               std::polar(1.0, c.omega * t)).real();
+    expected *= m.sea->waves.ramp(t);
+    const Vector6 got = load->excitation(t);
+    EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff()) << t;
+  }
+}
+
 // Peaks of a decay (parabola through three samples): the period and the log-decrement damping ratio.
 struct Decay {
   double period, zeta;
@@ -217,6 +245,18 @@ Linear linearised(const ModelDescription& model) {
   const Matrix6 K = platform_stiffness(*still.system, l.equilibrium);
   l.K = 0.5 * (K + K.transpose());
   return l;
+}
+
+TEST_F(PotentialFlowCoupled, HydrostaticsFromTheHstAndFromTheMembersAgree) {
+  // The system's linearised restoring at its equilibrium with hydrostatics: wamit (.hst) and members (wetted
+  // geometry at the still-water level): heave and pitch within 1 % (the .hst against strips: 0.01 % and 0.10 %).
+  const Linear hst = linearised(potential_deck("memory: none"));
+  const Linear members = linearised(potential_deck("memory: none, hydrostatics: members"));
+  for (const int i : {2, 3, 4}) {
+    std::printf("OC4 potential-flow restoring K_%d%d: .hst %.6g, members %.6g\n", i + 1, i + 1, hst.K(i, i), members.K(i, i));
+    EXPECT_NEAR(members.K(i, i) / hst.K(i, i), 1.0, 0.01) << i;
+  }
+  EXPECT_NEAR(members.equilibrium[2], hst.equilibrium[2], 2e-3);
 }
 
 TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingRatioOfB) {
