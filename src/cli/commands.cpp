@@ -290,6 +290,7 @@ int command_check(Arguments& args) {
   out << "mass " << c.mass << " kg, centre of gravity (" << c.centre_of_gravity.transpose() << ") m\n";
   out << c.strips << " strips, " << c.faces << " faces; displaced volume at equilibrium " << c.displaced_volume
       << " m^3\n";
+  if (!c.radiation_memory.empty()) out << "potential flow: radiation memory " << c.radiation_memory << "\n";
   out << "equilibrium (m, deg): " << c.equilibrium.head<3>().transpose() << "  "
       << (c.equilibrium.tail<3>() * rad_to_deg).transpose() << "\n";
   const char* const* names = dof_names;

@@ -1,8 +1,10 @@
 #include "src/system/model_check.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
@@ -83,6 +85,34 @@ std::vector<CoupledMode> coupled_modes(const Matrix6& M, const Matrix6& K, const
 
 }  // namespace
 
+namespace {
+
+// "state space: 8 DOF pairs, 150 states, fit error at most 0.49 % of max |K| (order 9-29)" or the convolution's.
+std::string radiation_memory_summary(const CoupledSystem& system, const ModelDescription& model) {
+  const PlatformRadiation& r = system.radiation();
+  std::ostringstream out;
+  if (r.states) {
+    double worst = 0.0;
+    int low = 1 << 30, high = 0;
+    for (const RadiationMemoryPair& p : r.states->pairs()) {
+      worst = std::max(worst, p.fit.error);
+      low = std::min(low, p.fit.order());
+      high = std::max(high, p.fit.order());
+    }
+    out << "state space: " << r.states->pairs().size() << " DOF pairs, " << r.states->state_count()
+        << " states, fit error at most " << std::setprecision(3) << 100.0 * worst << " % of max |K| (orders " << low
+        << "-" << high << ")";
+  } else if (r.convolution) {
+    out << "convolution: kernels over " << r.convolution->support() << " s at " << model.potential_flow.convolution_dt
+        << " s";
+  } else if (model.potential_flow.enabled) {
+    out << "none";
+  }
+  return out.str();
+}
+
+}  // namespace
+
 ModelCheck check_model(const ModelDescription& model) {
   ModelCheck c;
   BuiltModel built = build_model(model, SeaCondition::still_water);
@@ -105,6 +135,7 @@ ModelCheck check_model(const ModelDescription& model) {
     if (load.get() == built.mooring) c.mooring_stiffness = K;
     if (load->name() == "gravity") c.gravity_stiffness = K;
   }
+  c.radiation_memory = radiation_memory_summary(*built.system, model);
   c.mass_matrix = platform_mass(*built.system, state);
   c.total_stiffness = platform_stiffness(*built.system, state);
   if (!built.mooring && built.system->lines().count() > 0)

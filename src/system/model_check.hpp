@@ -40,6 +40,9 @@ struct ModelCheck {
   Vector6 equilibrium = Vector6::Zero();      // m, rad
   double displaced_volume = 0.0;              // m^3 at equilibrium
   int strips = 0, faces = 0;
+  // With potential flow: the radiation memory in one line (its kind, pairs, states and the state-space fit's
+  // largest error), empty without.
+  std::string radiation_memory;
   Matrix6 mass_matrix = Matrix6::Zero();      // dR/da at equilibrium: M + Morison added mass
   Matrix6 hydrostatic_stiffness = Matrix6::Zero();  // -dQ_hydro/dq
   Matrix6 gravity_stiffness = Matrix6::Zero();      // -dQ_gravity/dq
