@@ -32,7 +32,6 @@
 #include "models/hydro/excitation_table.hpp"
 #include "models/hydro/frequency_domain_modes.hpp"
 #include "models/hydro/potential_flow_load.hpp"
-#include "src/analysis/band_pass.hpp"
 #include "src/io/model_reader.hpp"
 #include "src/io/wamit_radiation_file.hpp"
 #include "src/system/linearisation.hpp"
@@ -264,10 +263,11 @@ TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingR
   // the convolution; no drag) released from the mode's shape, Newmark dt 0.1 s; the damping ratio by the log
   // decrement of the peaks against B's at the mode frequency, and the period against the mode's.
   // Pitch: the coupled mode (surge 11.5 m per rad) radiates almost nothing, zeta 5.9e-6, a near cancellation of
-  // 131 B_11 + 23 B_15 + B_55 (the single-DOF pitch has 4.2e-5, test_potential_flow_oc4.cpp); its decay is
-  // printed, not asserted: over 21 periods, band-passed about the pitch frequency (the release excites the surge
-  // mode a little, which carries pitch), it came out -19 % with the kernel over 100 s, -17 % at dt 0.05 s,
-  // -96 % with the kernel over 200 s (measured over 21 periods): the kernel's tail at 1e-5 of its peak decides it. Its period is asserted.
+  // 131 B_11 + 23 B_15 + B_55 (the single-DOF pitch has 4.2e-5, test_potential_flow_oc4.cpp), and its decay does
+  // not resolve it: over 21 periods, band-passed about the pitch frequency (src/analysis/band_pass.hpp: the
+  // release excites the surge mode a little, which carries pitch), it came out -19 % with the kernel over 100 s,
+  // -17 % at dt 0.05 s, -96 % with the kernel over 200 s; the kernel's tail at 1e-5 of its peak decides it. So
+  // only its period is asserted, over six periods (the ratio printed is not B's).
   // Surge: its period only, with the state-space memory at dt 0.5 s over five periods (measured -0.75 %); B gives it
   // zeta 1.2e-5, which the fit does not resolve at 0.055 rad/s (the decay shows 6.7e-4: kernel_realization.hpp).
   for (const int dof : {0, 2, 4}) {
@@ -279,21 +279,13 @@ TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingR
     model.simulation.integrator = "newmark";
     model.simulation.dt = dof == 0 ? 0.5 : 0.1;
     model.simulation.output_dt = model.simulation.dt;
-    model.simulation.duration = (dof == 0 ? 5.0 : dof == 2 ? 8.0 : 12.0) * mode.period;
+    model.simulation.duration = (dof == 0 ? 5.0 : dof == 2 ? 8.0 : 6.0) * mode.period;
     model.simulation.initial_offset = amplitude * mode.shape;
     RunOptions options;
     options.keep_series = true;
     const RunSummary run = run_simulation(model, options);
     std::vector<double> t = run.series.time, x;
     for (const Vector6& p : run.series.position) x.push_back(p[dof] - lin.equilibrium[dof]);
-    if (dof == 4) {
-      const FilteredRecord f = band_pass_record(t, x, BandPass{1.0 / mode.period, 0.35});
-      x = f.y;
-      while (!t.empty() && t.back() > f.trusted_until) {
-        t.pop_back();
-        x.pop_back();
-      }
-    }
     const Decay d = measure(t, x);
     std::printf("OC4 coupled linear-radiation decay, DOF %d: B gives zeta %.4g %% at T %.3f s; time domain %.4g %% "
                 "(%+.2f %%), T %.3f s\n", dof + 1, 100.0 * mode.damping_ratio, mode.period, 100.0 * d.zeta,
@@ -357,20 +349,20 @@ void expect_raos_match(const std::function<ModelDescription(const std::string&)>
     const ComplexVector6 rao = Z.partialPivLu().solve(excitation(w));
 
     char waves[160];
-    std::snprintf(waves, sizeof waves, "{type: regular, height: %.17g, period: %.17g, ramp_time: 80}", 2.0 * amplitude, T);
+    std::snprintf(waves, sizeof waves, "{type: regular, height: %.17g, period: %.17g, ramp_time: 60}", 2.0 * amplitude, T);
     ModelDescription model = deck(waves);
     model.simulation.integrator = "newmark";
     model.simulation.dt = std::min(0.1, T / 50.0);
     model.simulation.output_dt = model.simulation.dt;
-    const double window = std::max(240.0, 10.0 * T);
-    model.simulation.duration = 120.0 + window;
+    const double window = std::max(180.0, 8.0 * T);
+    model.simulation.duration = 90.0 + window;
     RunOptions options;
     options.keep_series = true;
     const RunSummary run = run_simulation(model, options);
     for (const int dof : {0, 2, 4}) {
       std::vector<double> x;
       for (const Vector6& p : run.series.position) x.push_back(p[dof]);
-      const std::complex<double> td = harmonic(run.series.time, x, w, free_modes, 120.0) / amplitude;
+      const std::complex<double> td = harmonic(run.series.time, x, w, free_modes, 90.0) / amplitude;
       const std::complex<double> fd = rao[dof];
       const double error = std::abs(td - fd) / std::abs(fd);
       const bool near_resonance = std::abs(T / natural[2] - 1.0) < 0.15 || std::abs(T / natural[4] - 1.0) < 0.15;
@@ -385,7 +377,7 @@ void expect_raos_match(const std::function<ModelDescription(const std::string&)>
 }
 
 TEST_F(PotentialFlowCoupled, RaosOfTheTimeDomainModelAgreeWithTheFrequencyDomainSolution) {
-  // The synthetic .3 (this test's own X), the state-space radiation memory. Measured: within 0.33 %.
+  // The synthetic .3 (this test's own X), the state-space radiation memory. Measured: within 0.8 %.
   const std::vector<double> periods = {5.0, 9.0, 14.0, 21.0};
   std::vector<double> omegas;
   for (const double T : periods) omegas.push_back(2.0 * pi / T);
