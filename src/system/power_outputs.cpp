@@ -9,6 +9,7 @@ PlatformPower platform_power(const BuiltModel& built, const ModelDescription& da
   PlatformPower p;
   p.drag = built.hydrodynamics->components(t, m).drag.dot(qp);
   p.radiation = -qp.dot(damping_model.hydro.radiation.damping.cwiseProduct(qp));
+  p.radiation += built.system->radiation_force(t, v).dot(qp);  // the potential-flow radiation memory
   p.linear_damping = -qp.dot(damping_model.linear_damping * qp);
   return p;
 }

@@ -4,7 +4,9 @@
 // takes energy out of the platform's motion.
 //   platform drag            Morison drag on the members and the heave plates' faces (relative velocity, so in
 //                            waves it can also feed the motion)
-//   platform radiation       -q' . B q', the linear radiation damping (hydro.radiation)
+//   platform radiation       -q' . B q', the linear radiation damping (hydro.radiation), plus F_r . q' of the
+//                            potential-flow radiation memory (platform.potential_flow: its states or convolution;
+//                            not of one sign at every instant, the memory gives back some of what it took)
 //   platform linear damping  -q' . C q', the model's linear damping plus Rayleigh damping
 // and per dynamic line DynamicLine::power: by the body on the line at the fairlead, Morison loads on the nodes,
 // axial damping (always <= 0), and the seabed (penalty and friction).

@@ -297,6 +297,33 @@ TEST_F(PotentialFlowCoupled, LinearRadiationDecayOfTheCoupledModelHasTheDampingR
   }
 }
 
+TEST_F(PotentialFlowCoupled, RadiationWorkOfAHeaveDecayIsTheEnergyItLoses) {
+  // Energy budget (RunOptions::work_budget, src/system/power_outputs.cpp): a heave decay with linear radiation only
+  // (convolution, no drag) from 1 m at rest over eight periods, ending near a peak; the memory's work against
+  // E(0) - E(end), E = K_33 z^2 / 2 + (M + A(w))_33 z'^2 / 2 (heave is uncoupled here).
+  ModelDescription model = without_members(potential_deck("memory: convolution, convolution: {dt: 0.1}"));
+  const Linear lin = linearised(model);
+  const FrequencyDomainMode mode = frequency_domain_mode(lin.M, lin.K, model.potential_flow.radiation, 2);
+  model.simulation.integrator = "newmark";
+  model.simulation.dt = 0.1;
+  model.simulation.output_dt = 0.1;
+  model.simulation.duration = 0.1 * std::round(80.0 * mode.period);  // eight periods, on the output grid
+  model.simulation.initial_offset[2] = 1.0;
+  RunOptions options;
+  options.keep_series = true;
+  options.work_budget = true;
+  const RunSummary run = run_simulation(model, options);
+  ASSERT_TRUE(run.has_work);
+  const double z0 = run.series.position.front()[2] - lin.equilibrium[2];
+  const double z1 = run.series.position.back()[2] - lin.equilibrium[2], v1 = run.series.velocity.back()[2];
+  const double mass = lin.M(2, 2) + added_mass_at(model.potential_flow.radiation, mode.omega)(2, 2);
+  const double lost = 0.5 * lin.K(2, 2) * (z0 * z0 - z1 * z1) - 0.5 * mass * v1 * v1;
+  std::printf("OC4 heave decay energy: lost %.5g J, radiation work %.5g J (%+.2f %%)\n", lost, run.work.radiation,
+              100.0 * (-run.work.radiation / lost - 1.0));
+  EXPECT_LT(run.work.radiation, 0.0);
+  EXPECT_NEAR(-run.work.radiation / lost, 1.0, 0.05);
+}
+
 // x(t) ~ c + Re{X e^{i w t}} + the free modes at their frequencies, least squares over t >= t_start.
 std::complex<double> harmonic(const std::vector<double>& t, const std::vector<double>& x, double w,
                               const std::vector<double>& free_modes, double t_start) {
