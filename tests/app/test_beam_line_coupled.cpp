@@ -14,7 +14,7 @@
 #include "src/system/model_builder.hpp"
 #include "src/system/model_check.hpp"
 #include "src/system/simulation.hpp"
-#include "tests/support/finite_difference.hpp"
+#include "tests/support/coupled_jacobian.hpp"
 #include "tests/support/validation_deck.hpp"
 
 namespace floatdyn {
@@ -51,28 +51,12 @@ TEST(BeamLineCoupled, CoupledJacobianMatchesFiniteDifferences) {
     if (p.lines().is_rotation(static_cast<int>(i))) q[i] += 0.03 * std::sin(0.7 * static_cast<double>(i));
   v.head<6>() << 0.4, 0.1, -0.2, 0.01, -0.02, 0.005;
   const double t = 41.0;
-  const double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  for (int which = 0; which < 3; ++which) {
-    SparseMatrix J = p.pattern().make_matrix();
-    ASSERT_EQ(p.jacobian(t, q, v, a, c[which][0], c[which][1], c[which][2], J), Status::ok) << p.last_error();
-    const auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
-      Eigen::VectorXd qq = q, vv = v, aa = a, r(n);
-      (which == 0 ? qq : which == 1 ? vv : aa) = x;
-      EXPECT_EQ(p.residual(t, qq, vv, aa, r), Status::ok);
-      return r;
-    };
-    const Eigen::VectorXd x = which == 0 ? q : which == 1 ? v : a;
-    // Steps: 1e-7 relative for positions, 1e-5 for the velocities (drag is nonlinear in them); R is affine in the
-    // accelerations, so their step only has to keep rounding small next to the rows' moments (~1e9 N m with the
-    // rotations off their chords): 1e-2, as in the line's own test (tests/models/test_beam_line.cpp).
-    const Eigen::MatrixXd fd = testing::central_difference(f, x, which == 0 ? 1e-7 : which == 1 ? 1e-5 : 1e-2);
-    const Eigen::MatrixXd exact(J);
-    const Eigen::Index l = n - 6;
-    EXPECT_LT(testing::relative_difference(exact.topLeftCorner(6, 6), fd.topLeftCorner(6, 6)), 1e-6) << which;
-    EXPECT_LT(testing::relative_difference(exact.topRightCorner(6, l), fd.topRightCorner(6, l)), 1e-6) << which;
-    EXPECT_LT(testing::relative_difference(exact.bottomLeftCorner(l, 6), fd.bottomLeftCorner(l, 6)), 1e-6) << which;
-    EXPECT_LT(testing::relative_difference(exact.bottomRightCorner(l, l), fd.bottomRightCorner(l, l)), 1e-6) << which;
-  }
+  // Steps: 1e-7 relative for positions, 1e-5 for the velocities (drag is nonlinear in them); R is affine in the
+  // accelerations, so their step only has to keep rounding small next to the rows' moments (~1e9 N m with the
+  // rotations off their chords): 1e-2, as in the line's own test (tests/models/test_beam_line.cpp).
+  testing::JacobianCheck check;
+  check.step_a = 1e-2;
+  testing::expect_coupled_jacobian_matches(p, t, q, v, a, check);
 }
 
 

@@ -37,7 +37,7 @@
 #include "src/system/linearisation.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/simulation.hpp"
-#include "tests/support/finite_difference.hpp"
+#include "tests/support/coupled_jacobian.hpp"
 #include "tests/support/input_files.hpp"
 
 namespace floatdyn {
@@ -90,34 +90,15 @@ ModelDescription without_members(ModelDescription model) {
   return model;
 }
 
-// J = c_q dR/dq + c_v dR/dv + c_a dR/da of the whole system against central differences of its residual.
+// The whole system's Jacobian against central differences (tests/support/coupled_jacobian.hpp), except that the
+// body rows x radiation columns, exactly zero for c_q and c_a (the body rows depend on the radiation coordinates'
+// rates only), are held to the differences' rounding: 1e-3 of the largest entry.
 void expect_jacobian_matches(CoupledSystem& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                              const Eigen::VectorXd& a, double t, const std::string& what) {
-  const Eigen::Index n = q.size();
-  const double c[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  for (int which = 0; which < 3; ++which) {
-    SparseMatrix J = p.pattern().make_matrix();
-    ASSERT_EQ(p.jacobian(t, q, v, a, c[which][0], c[which][1], c[which][2], J), Status::ok) << p.last_error();
-    const auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
-      Eigen::VectorXd qq = q, vv = v, aa = a, r(n);
-      (which == 0 ? qq : which == 1 ? vv : aa) = x;
-      EXPECT_EQ(p.residual(t, qq, vv, aa, r), Status::ok);
-      return r;
-    };
-    const Eigen::VectorXd x = which == 0 ? q : which == 1 ? v : a;
-    const Eigen::MatrixXd fd = testing::central_difference(f, x, which == 0 ? 1e-7 : 1e-5);
-    const Eigen::MatrixXd exact(J);
-    const Eigen::Index l = n - 6;
-    // Block by block, each relative to its own size, except that the body rows x radiation columns, exactly zero
-    // for c_q and c_a (the body rows depend on the radiation coordinates' rates only), are held to the
-    // differences' rounding: 1e-9 of the largest entry.
-    const double noise = 1e-3 * fd.cwiseAbs().maxCoeff();
-    EXPECT_LT(testing::relative_difference(exact.topLeftCorner(6, 6), fd.topLeftCorner(6, 6)), 1e-6) << what << which;
-    if (l == 0) continue;
-    EXPECT_LT(testing::relative_difference(exact.topRightCorner(6, l), fd.topRightCorner(6, l), noise), 1e-6) << what << which;
-    EXPECT_LT(testing::relative_difference(exact.bottomLeftCorner(l, 6), fd.bottomLeftCorner(l, 6)), 1e-6) << what << which;
-    EXPECT_LT(testing::relative_difference(exact.bottomRightCorner(l, l), fd.bottomRightCorner(l, l)), 1e-6) << what << which;
-  }
+  testing::JacobianCheck check;
+  check.body_rest_floor = 1e-3;
+  check.what = what;
+  testing::expect_coupled_jacobian_matches(p, t, q, v, a, check);
 }
 
 class PotentialFlowCoupled : public testing::InputFilesTest {
