@@ -654,8 +654,13 @@ std::string describe_document(const YAML::Node& root) {
 
 YamlReader YamlReader::from_file(const std::string& path) { return from_file(path, 0); }
 
-YamlReader YamlReader::from_file(const std::string& path, int depth) {
-  YamlReader reader = read_file(path);
+YamlReader YamlReader::from_file(const std::string& path, int depth) { return with_base(read_file(path), path, depth); }
+
+YamlReader YamlReader::from_text_with_extends(const std::string& text, const std::string& name) {
+  return with_base(from_string(text, name), name, 0);
+}
+
+YamlReader YamlReader::with_base(YamlReader reader, const std::string& path, int depth) {
   if (!reader.root_.IsMap())
     throw InputError(path, "",
                      "expected a map of sections at the top level (environment, platform, simulation, ...), got " +

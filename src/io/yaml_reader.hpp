@@ -127,6 +127,9 @@ class YamlReader {
   // read, checked and stored (effective_text).
   static YamlReader from_file(const std::string& path);
   static YamlReader from_string(const std::string& text, const std::string& name = "<string>");
+  // A document given as text (a Python dict) that may extend a base file as a model file does: `extends` is
+  // taken relative to the folder of `name` (the working directory for a name without one, e.g. "<dict>").
+  static YamlReader from_text_with_extends(const std::string& text, const std::string& name);
 
   const std::string& file() const;
   const std::string& text() const { return text_; }  // as read, before any set()
@@ -152,6 +155,8 @@ class YamlReader {
  private:
   YamlReader(std::string text, YAML::Node root, std::shared_ptr<ReadLog> log);
   static YamlReader from_file(const std::string& path, int depth);
+  // `reader` (read from `path`, the name errors give) laid over the base its top-level `extends` names.
+  static YamlReader with_base(YamlReader reader, const std::string& path, int depth);
   static YamlReader read_file(const std::string& path);
 
   std::string text_;

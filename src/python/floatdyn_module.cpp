@@ -36,8 +36,8 @@ namespace floatdyn::python {
 
 namespace {
 
-// The name a model given as a dict goes by in error messages; its relative paths are relative to the
-// working directory (the reader takes them relative to this name's folder, which is empty).
+// The name a model given as a dict goes by in error messages; its relative paths, `extends` too, are relative
+// to the working directory (the reader takes them relative to this name's folder, which is empty).
 constexpr const char* dict_source = "<dict>";
 
 // A number as the command line would spell it: the shortest text that reads back as the same double (2.1,
@@ -99,7 +99,7 @@ class Model {
     const std::vector<std::string> sets = joined(sets_, extra);
     py::gil_scoped_release unlocked;
     if (path_) return cli::load_model(*path_, sets);
-    return cli::load_model(YamlReader::from_string(text_, dict_source), sets);
+    return cli::load_model(YamlReader::from_text_with_extends(text_, dict_source), sets);
   }
 
   py::dict statics(const std::vector<std::string>& sets) const {

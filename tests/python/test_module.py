@@ -72,6 +72,22 @@ class TestStatics(unittest.TestCase):
         np.testing.assert_array_equal(from_dict["fairlead_tension"], from_file["fairlead_tension"])
         np.testing.assert_array_equal(from_dict["offset"], from_file["offset"])
 
+    def test_a_dict_extends_a_file_as_a_model_file_does(self):
+        with open(model_path(REGULAR)) as f:
+            document = yaml.load(f, Loader=YamlOneTwoLoader)
+        self.assertEqual(document["extends"], "oc4-semi.yaml")
+        document["extends"] = model_path(DECK)  # a dict's relative paths are from the working directory
+        from_dict = floatdyn.Model(document).run(sets=SHORT)
+        from_file = floatdyn.Model(model_path(REGULAR)).run(sets=SHORT)
+        np.testing.assert_array_equal(from_dict["position"], from_file["position"])
+        np.testing.assert_array_equal(from_dict["wave_elevation"], from_file["wave_elevation"])
+
+    def test_a_dict_extending_a_missing_file_names_it(self):
+        with self.assertRaises(ValueError) as e:
+            floatdyn.Model({"extends": "nowhere.yaml"})
+        self.assertTrue(str(e.exception).startswith('<dict>: extends: expected the path of a base model file, got '
+                                                    '"nowhere.yaml" (no such file: '), str(e.exception))
+
 
 class TestCheck(unittest.TestCase):
     def test_check_is_the_cli_json(self):
