@@ -47,7 +47,9 @@ class AccelerationPredictor {
   void extrapolate(int k, const Eigen::VectorXd& a0, double h, Eigen::VectorXd& out) const;
 
  private:
+  using Weights = std::array<double, max_order + 1>;
   const Eigen::VectorXd& history(int j) const;  // a(t_-j), j = 1 .. count_
+  Weights weights(int k, double h) const;        // w_j of order k's extrapolation to t_0 + h
 
   std::array<Eigen::VectorXd, max_order> past_;  // ring of the accelerations at the last steps' starts
   std::array<double, max_order> past_h_{};        // the lengths of those steps (past_h_[j - 1]: t_-j+1 - t_-j)
@@ -56,7 +58,6 @@ class AccelerationPredictor {
   std::array<double, max_order + 1> score_{};     // recent weighted error of each order
   int order_ = 0;
   int max_order_used_ = max_order;
-  mutable Eigen::VectorXd scratch_;
 };
 
 }  // namespace floatdyn

@@ -234,20 +234,31 @@ Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double r
 void DynamicLine::evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
                            const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
                            const PointMotion<double>& fairlead, LineEvaluation& out) const {
-  evaluate_impl(t, sea, x, xd, xdd, fairlead, false, 0.0, 0.0, 0.0, out);
+  evaluate_impl(t, sea, x, xd, xdd, fairlead, Fill::residual, 0.0, 0.0, 0.0, out);
 }
 
 void DynamicLine::evaluate(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
                            const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
                            const PointMotion<double>& fairlead, double c_q, double c_v, double c_a,
                            LineEvaluation& out) const {
-  evaluate_impl(t, sea, x, xd, xdd, fairlead, true, c_q, c_v, c_a, out);
+  evaluate_impl(t, sea, x, xd, xdd, fairlead, Fill::jacobian, c_q, c_v, c_a, out);
+}
+
+void DynamicLine::evaluate_end_forces(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                      const Eigen::Ref<const Eigen::VectorXd>& xd,
+                                      const Eigen::Ref<const Eigen::VectorXd>& xdd, const PointMotion<double>& fairlead,
+                                      LineEvaluation& out) const {
+  evaluate_impl(t, sea, x, xd, xdd, fairlead, Fill::end_forces, 0.0, 0.0, 0.0, out);
 }
 
 void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
                                 const Eigen::Ref<const Eigen::VectorXd>& xd,
                                 const Eigen::Ref<const Eigen::VectorXd>& xdd, const PointMotion<double>& fairlead,
-                                bool jacobian, double c_q, double c_v, double c_a, LineEvaluation& out) const {
+                                Fill fill, double c_q, double c_v, double c_a, LineEvaluation& out) const {
+  const bool jacobian = fill == Fill::jacobian;
+  // End forces only: nodes 0 and N take loads from their one element each (and none from the seabed), so
+  // their sums, done in the same order, are those of a full evaluation; the interior's are skipped.
+  const bool ends_only = fill == Fill::end_forces;
   const int n = elements();
   const auto nodes_count = static_cast<size_t>(n + 1);
   if (out.x_.size() != nodes_count) {
@@ -325,6 +336,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     const double tension = type.axial_stiffness * s.f + damping;
     out.tension[static_cast<size_t>(e)] = tension;
     out.damping_tension[static_cast<size_t>(e)] = damping;
+    if (ends_only && e != 0 && e != n - 1) continue;
     out.r_[ua] -= tension * u;
     out.r_[ub] += tension * u;
 
@@ -361,10 +373,10 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     block(out.c_, b, a) -= ce;
     block(out.c_, a, a) += ce;
     block(out.c_, a, b) -= ce;
-    block(out.m_, a, a) += (mass * own) * I;
-    block(out.m_, a, b) += (mass * other) * I;
-    block(out.m_, b, a) += (mass * other) * I;
-    block(out.m_, b, b) += (mass * own) * I;
+    block(out.m_, a, a).diagonal().array() += mass * own;
+    block(out.m_, a, b).diagonal().array() += mass * other;
+    block(out.m_, b, a).diagonal().array() += mass * other;
+    block(out.m_, b, b).diagonal().array() += mass * own;
     const int ends[2] = {a, b};
     for (int p = 0; p < 2; ++p)
       for (int q = 0; q < 2; ++q) {
@@ -372,6 +384,12 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
         block(out.c_, ends[p], ends[q]) -= hydro.d_velocity[static_cast<size_t>(p)][static_cast<size_t>(q)];
         block(out.m_, ends[p], ends[q]) -= hydro.d_acceleration[static_cast<size_t>(p)][static_cast<size_t>(q)];
       }
+  }
+
+  if (ends_only) {
+    out.fairlead_force = -out.r_[nodes_count - 1];
+    out.anchor_force = -out.r_[0];
+    return;
   }
 
   // Point masses and volumes at the joints: m_p a + (m_p - rho V_p) g e_z.

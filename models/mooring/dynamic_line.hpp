@@ -188,6 +188,14 @@ class DynamicLine {
                 const PointMotion<double>& fairlead, double c_q, double c_v, double c_a,
                 LineEvaluation& out) const;
 
+  // Only what a line's outputs need, for an output instant: every element's tension (and its damping part) and
+  // the forces on the fairlead and the anchor, equal to those evaluate computes; about the cost of the
+  // truss forces alone (the Morison loads of the two end elements, no seabed). The residual, the per-node
+  // forces and the Jacobian of out are left stale.
+  void evaluate_end_forces(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
+                           const PointMotion<double>& fairlead, LineEvaluation& out) const;
+
   // (row, column) of every Jacobian entry, local indices, blocks of 3 x 3 for node pairs (i, i-1),
   // (i, i), (i, i+1); row-major inside a block. Includes every entry any contact state may fill.
   const std::vector<std::pair<int, int>>& pattern_entries() const { return entries_; }
@@ -235,9 +243,10 @@ class DynamicLine {
                   const PointMotion<double>& fairlead) const;
 
  private:
+  enum class Fill { residual, jacobian, end_forces };
   void evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<const Eigen::VectorXd>& x,
                      const Eigen::Ref<const Eigen::VectorXd>& xd, const Eigen::Ref<const Eigen::VectorXd>& xdd,
-                     const PointMotion<double>& fairlead, bool jacobian, double c_q, double c_v, double c_a,
+                     const PointMotion<double>& fairlead, Fill fill, double c_q, double c_v, double c_a,
                      LineEvaluation& out) const;
   void add_stick_slip_node(const StickSlipFriction& law, const Eigen::Matrix<double, 3, 2>& plane_basis, int i,
                            const Vector3& chord, const Eigen::Ref<const Eigen::VectorXd>& xd,

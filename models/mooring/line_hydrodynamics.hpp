@@ -45,6 +45,7 @@ struct ElementFlow {
   Vector3 acceleration = Vector3::Zero();
   Matrix3 velocity_gradient = Matrix3::Zero();
   Matrix3 acceleration_gradient = Matrix3::Zero();
+  bool has_gradients = false;  // the two gradients were sampled (else they are zero and unused)
 };
 
 // The flow of sea at point p and time t; the gradients (one Dual<3> evaluation) only if asked for.
@@ -59,6 +60,7 @@ inline ElementFlow sample_element_flow(const SeaState& sea, const Vector3& p, do
   Vec3<Dual<3>> pd;
   for (int k = 0; k < 3; ++k) pd[k] = Dual<3>::variable(p[k], k);
   const FlowAt<Dual<3>> u = sea.flow(pd, t);
+  f.has_gradients = true;
   for (int i = 0; i < 3; ++i) {
     f.velocity[i] = u.velocity[i].v;
     f.acceleration[i] = u.acceleration[i].v;
@@ -77,11 +79,6 @@ inline Matrix3 quadratic_drag_derivative(const Vector3& y) {
   return n * Matrix3::Identity() + y * y.transpose() / n;
 }
 
-// d(E y)/de = (e . y) I + e y^T, for E = e e^T.
-inline Matrix3 projection_derivative(const Vector3& e, const Vector3& y) {
-  return e.dot(y) * Matrix3::Identity() + e * y.transpose();
-}
-
 }  // namespace line_hydro_detail
 
 // The loads of the header comment on an element of type `type`, unstretched length L (m), in water of
@@ -91,7 +88,6 @@ inline void morison_element_load(const LineType& type, double L, double rho, con
                                  const Vector3& xa, const Vector3& xb, const Vector3& va, const Vector3& vb,
                                  const Vector3& aa, const Vector3& ab, double mass_own, double mass_other,
                                  bool derivatives, ElementLoad& out) {
-  using line_hydro_detail::projection_derivative;
   using line_hydro_detail::quadratic_drag_derivative;
   const Vector3 d = xb - xa;
   const double l = d.norm();
@@ -124,22 +120,30 @@ inline void morison_element_load(const LineType& type, double L, double rho, con
   const Matrix3 E = e * e.transpose();
   const Matrix3 P = Matrix3::Identity() - E;
   const Matrix3 added = rho_v * (can * Matrix3::Identity() + (cat - can) * E);  // kg
-  // Through the axis: de/dx_B = P / l = -de/dx_A.
-  const Matrix3 de_dxb = P / l;
-  const Matrix3 dn = cn * quadratic_drag_derivative(wn);
-  const Matrix3 dt = ct * quadratic_drag_derivative(wt);
-  const Matrix3 drag_dw = dn * P + dt * E;                                              // dF_D/dw
-  const Matrix3 axis_dxb = (dt - dn) * projection_derivative(e, w) * de_dxb            // drag through e
-                           + rho_v * (cat - can) * projection_derivative(e, du) * de_dxb;  // F_FK through e
-  // Through the midpoint flow: dp_m/dx_A = dp_m/dx_B = I / 2.
-  const Matrix3 flow_dx = 0.5 * (drag_dw * flow.velocity_gradient +
-                                 rho_v * ((1.0 + can) * Matrix3::Identity() + (cat - can) * E) *
-                                     flow.acceleration_gradient);
-  const Matrix3 half_dxa = 0.5 * (flow_dx - axis_dxb);
-  const Matrix3 half_dxb = 0.5 * (flow_dx + axis_dxb);
-  // Added mass through the axis: d(-rho V (Cat - Can) E b)/dx_B = -rho V (Cat - Can) S(b) P / l.
-  const Matrix3 added_a_dxb = -rho_v * (cat - can) * projection_derivative(e, ba) * de_dxb;
-  const Matrix3 added_b_dxb = -rho_v * (cat - can) * projection_derivative(e, bb) * de_dxb;
+  // Through the axis: d(E y)/dx_B = [(e . y) I + e y^T] de/dx_B with de/dx_B = P / l = -de/dx_A, and y^T P = (P y)^T.
+  const auto axis_derivative = [&](const Vector3& y) -> Matrix3 {
+    return (e.dot(y) * P + e * (P * y).transpose()) / l;
+  };
+  // Drag: D(y) = d(|y| y)/dy = |y| I + y y^T / |y|. With w_n = P w, D(w_n) P = |w_n| P + w_n w_n^T / |w_n|; with
+  // w_t = s e (s = e . w), D(w_t) = |s| (I + E) and D(w_t) E = 2 |s| E. dF_D/dw = cn D(w_n) P + ct D(w_t) E, and
+  // through the axis (d w_t = -d w_n = d(E w)) dF_D/dx_B = (ct D(w_t) - cn D(w_n)) d(E w)/dx_B.
+  const double s = e.dot(w), wn_norm = wn.norm();
+  Matrix3 drag_dw = (2.0 * ct * std::abs(s)) * E;
+  if (wn_norm > 0.0) drag_dw += cn * (wn_norm * P + wn * wn.transpose() / wn_norm);
+  const Matrix3 drag_axis = ct * std::abs(s) * (Matrix3::Identity() + E) - cn * quadratic_drag_derivative(wn);
+  const Matrix3 axis_dxb = drag_axis * axis_derivative(w)                     // drag through e
+                           + rho_v * (cat - can) * axis_derivative(du);      // F_FK through e
+  Matrix3 half_dxa = -0.5 * axis_dxb, half_dxb = 0.5 * axis_dxb;
+  if (flow.has_gradients) {  // through the midpoint flow: dp_m/dx_A = dp_m/dx_B = I / 2
+    const Matrix3 flow_dx = 0.5 * (drag_dw * flow.velocity_gradient +
+                                   rho_v * ((1.0 + can) * Matrix3::Identity() + (cat - can) * E) *
+                                       flow.acceleration_gradient);
+    half_dxa += 0.5 * flow_dx;
+    half_dxb += 0.5 * flow_dx;
+  }
+  // Added mass through the axis: d(-rho V (Cat - Can) E b)/dx_B = -rho V (Cat - Can) d(E b)/dx_B.
+  const Matrix3 added_a_dxb = -rho_v * (cat - can) * axis_derivative(ba);
+  const Matrix3 added_b_dxb = -rho_v * (cat - can) * axis_derivative(bb);
   out.d_position[0][0] = half_dxa - added_a_dxb;
   out.d_position[0][1] = half_dxb + added_a_dxb;
   out.d_position[1][0] = half_dxa - added_b_dxb;

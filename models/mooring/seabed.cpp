@@ -9,14 +9,17 @@ namespace floatdyn {
 
 namespace {
 
-// softplus(s) = ln(1 + e^s), without overflow for large |s|.
-double softplus(double s) { return s > 0.0 ? s + std::log1p(std::exp(-s)) : std::log1p(std::exp(s)); }
-// sigmoid(s) = 1 / (1 + e^-s) = d softplus / ds.
-double sigmoid(double s) {
-  if (s >= 0.0) return 1.0 / (1.0 + std::exp(-s));
-  const double e = std::exp(s);
-  return e / (1.0 + e);
+// softplus(s) = ln(1 + e^s) and its derivative sigmoid(s) = 1 / (1 + e^-s), from one exponential e^{-|s|}
+// (without overflow for large |s|).
+struct Softplus {
+  double value, slope;
+};
+Softplus softplus_and_sigmoid(double s) {
+  const double e = std::exp(-std::abs(s));
+  return {std::max(s, 0.0) + std::log1p(e), s >= 0.0 ? 1.0 / (1.0 + e) : e / (1.0 + e)};
 }
+double softplus(double s) { return softplus_and_sigmoid(s).value; }
+double sigmoid(double s) { return softplus_and_sigmoid(s).slope; }
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
@@ -64,12 +67,13 @@ PenaltyNormalForce penalty_normal_force(const SeabedPenalty& p, double tributary
   const double s = -distance / p.smoothing;  // delta / eps
   const double k = p.stiffness * tributary_length;  // N/m
   const double y = kappa * (1.0 - lambda * p.damping * normal_velocity);
-  const double phi = softplus(y) / softplus_kappa;
-  const double dphi_dv = -kappa * lambda * p.damping * sigmoid(y) / softplus_kappa;  // s/m
+  const Softplus sp_y = softplus_and_sigmoid(y), sp_s = softplus_and_sigmoid(s);
+  const double phi = sp_y.value / softplus_kappa;
+  const double dphi_dv = -kappa * lambda * p.damping * sp_y.slope / softplus_kappa;  // s/m
   PenaltyNormalForce f;
-  f.elastic = k * p.smoothing * softplus(s);
+  f.elastic = k * p.smoothing * sp_s.value;
   f.total = f.elastic * phi;
-  f.d_elastic_d_distance = -k * sigmoid(s);
+  f.d_elastic_d_distance = -k * sp_s.slope;
   f.d_total_d_distance = f.d_elastic_d_distance * phi;
   f.d_total_d_normal_velocity = f.elastic * dphi_dv;
   return f;

@@ -184,6 +184,18 @@ Status CoupledSystem::evaluate_lines(double t, const Eigen::VectorXd& q, const E
   return evaluate_all_lines(t, q, v, a, false, 0.0, 0.0, 0.0);
 }
 
+Status CoupledSystem::evaluate_line_end_forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                               const Eigen::VectorXd& a) {
+  try {
+    const BodyMotion<double> m = body_motion(q, v, a);
+    for (int k = 0; k < lines_.count(); ++k)
+      lines_.evaluate_end_forces(k, t, *sea_, q, v, a, m.point(fairleads_[static_cast<size_t>(k)]));
+  } catch (const std::exception& e) {
+    return fail(e);
+  }
+  return Status::ok;
+}
+
 Status CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                const Eigen::VectorXd& a, Eigen::VectorXd& r) {
   Vector6 rb;

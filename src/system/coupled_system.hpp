@@ -83,6 +83,9 @@ class CoupledSystem : public SecondOrderProblem {
                                       const Eigen::VectorXd& a) const;
   // Evaluates every line at (t, q, v, a) (no Jacobian): for outputs after a step.
   Status evaluate_lines(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
+  // The same, cheaper, when only the lines' tensions and end forces are wanted (LineAssembly::evaluate_end_forces).
+  Status evaluate_line_end_forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                  const Eigen::VectorXd& a);
   // A starting point: the platform at q_body, each line on its catenary to its fairlead, and in constraint
   // contact mode the nodes near the seabed held.
   Eigen::VectorXd initial_state(const Vector6& q_body);

@@ -116,6 +116,14 @@ void LineAssembly::evaluate(int k, double t, const SeaState& sea, const Eigen::V
   c.rows_d_fairlead_acceleration = ev.rows_d_fairlead_acceleration;
 }
 
+void LineAssembly::evaluate_end_forces(int k, double t, const SeaState& sea, const Eigen::VectorXd& q,
+                                       const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                                       const PointMotion<double>& fairlead) {
+  if (beam(k)) return evaluate(k, t, sea, q, v, a, fairlead, false, 0.0, 0.0, 0.0);
+  line(k).evaluate_end_forces(t, sea, part(q, k), part(v, k), part(a, k), fairlead,
+                              evaluations_[static_cast<size_t>(k)]);
+}
+
 Status LineAssembly::write_residual(int k, Eigen::VectorXd& r, std::string& error) const {
   const Eigen::VectorXd& rk = evaluation(k).residual;
   if (!rk.allFinite()) {

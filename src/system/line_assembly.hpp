@@ -78,6 +78,10 @@ class LineAssembly {
   void evaluate(int k, double t, const SeaState& sea, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                 const Eigen::VectorXd& a, const PointMotion<double>& fairlead, bool jacobian, double c_q,
                 double c_v, double c_a);
+  // For an output instant: line k's tensions and end forces only (DynamicLine::evaluate_end_forces; a beam line
+  // is evaluated whole), which is all LineOutput needs; its residual and per-node forces are then stale.
+  void evaluate_end_forces(int k, double t, const SeaState& sea, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                           const Eigen::VectorXd& a, const PointMotion<double>& fairlead);
   // Copies line k's residual rows (last evaluation) into r; recoverable if one is not finite.
   Status write_residual(int k, Eigen::VectorXd& r, std::string& error) const;
   // Adds line k's Jacobian values (last evaluation) to J; recoverable if one is not finite.

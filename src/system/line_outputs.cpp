@@ -14,7 +14,7 @@ std::vector<std::string> line_names(const BuiltModel& model) {
 }
 
 std::vector<LineOutput> line_outputs(BuiltModel& model, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                                     const Eigen::VectorXd& a, bool details) {
+                                     const Eigen::VectorXd& a, bool details, LineRefresh refresh) {
   std::vector<LineOutput> out;
   if (model.mooring) {
     const BodyMotion<double> rest = BodyMotion<double>::from_coordinates(q.head<6>(), Vector6::Zero(), Vector6::Zero());
@@ -40,7 +40,9 @@ std::vector<LineOutput> line_outputs(BuiltModel& model, double t, const Eigen::V
   CoupledSystem& system = *model.system;
   LineAssembly& lines = system.lines();
   if (lines.count() == 0) return out;
-  if (system.evaluate_lines(t, q, v, a) != Status::ok)
+  const Status status = refresh == LineRefresh::whole ? system.evaluate_lines(t, q, v, a)
+                                                      : system.evaluate_line_end_forces(t, q, v, a);
+  if (status != Status::ok)
     throw std::runtime_error("mooring outputs: the lines cannot be evaluated at t = " + std::to_string(t) + " s: " +
                              system.last_error());
   std::vector<Vector3> fairleads;

@@ -30,8 +30,13 @@ struct LineOutput {
 
 std::vector<std::string> line_names(const BuiltModel& model);
 
+// How line_outputs refreshes the dynamic lines' evaluations: whole (the per-node forces, which the powers read
+// afterwards, included) or only what LineOutput needs (CoupledSystem::evaluate_line_end_forces).
+enum class LineRefresh { whole, end_forces };
+
 std::vector<LineOutput> line_outputs(BuiltModel& model, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                                     const Eigen::VectorXd& a, bool details = false);
+                                     const Eigen::VectorXd& a, bool details = false,
+                                     LineRefresh refresh = LineRefresh::whole);
 
 // The outputs of dynamic lines from their last evaluation (LineAssembly::evaluate), with each fairlead's world
 // position.

@@ -70,6 +70,11 @@ Status LineProblem::evaluate_all(const BlendedInstant& instant, const Eigen::Vec
   return Status::ok;
 }
 
+void LineProblem::evaluate_outputs(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                   const Eigen::VectorXd& a) {
+  for (int k = 0; k < lines(); ++k) lines_.evaluate_end_forces(k, t, sea_, q, v, a, fairlead(k).at(t));
+}
+
 Status LineProblem::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                              Eigen::VectorXd& r) {
   return blended_residual(exact(t), q, v, a, r);

@@ -77,6 +77,9 @@ class LineProblem final : public SecondOrderProblem {
   // Every line on its catenary profile with the fairlead at time t.
   Eigen::VectorXd catenary_positions(double t = 0.0) const;
   // Static equilibrium from the catenary profile at settings.time (see the header comment). Throws
+  // For an output instant: every line's tensions and end forces at (t, q, v, a) (LineAssembly::evaluate_end_forces),
+  // read through assembly().evaluation(k). Throws std::runtime_error if a fairlead's motion cannot be evaluated.
+  void evaluate_outputs(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
   // std::runtime_error when Newton fails or the contact set does not settle.
   StaticResult solve_static(const StaticSettings& settings = {});
 

@@ -268,10 +268,9 @@ RunSummary run_prescribed(const ModelDescription& model, const RunOptions& optio
   for (int k = 0; k < problem.lines(); ++k) recorded.push_back({problem.line_name(k), &problem.line(k)});
   RunRecorder recorder(options.output_path, options, model, recorded);
   const PrescribedMotion platform = platform_motion(sim.prescribed, Vector3::Zero());
-  Eigen::VectorXd scratch(problem.size());
   const auto frame = [&](double t) {
     Frame f = prescribed_frame(platform, *sea, t);
-    problem.residual(t, integrator->q(), integrator->v(), integrator->a(), scratch);  // refreshes the evaluations
+    problem.evaluate_outputs(t, integrator->q(), integrator->v(), integrator->a());
     std::vector<Vector3> fairleads;
     for (int k = 0; k < problem.lines(); ++k) fairleads.push_back(problem.fairlead(k).at(t).position);
     f.lines = dynamic_line_outputs(problem.assembly(), integrator->q(), fairleads, recorder.wants_line_details());
@@ -351,9 +350,11 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
     f.v = v.head<6>();
     f.a = a.head<6>();
     f.elevation = built.sea->elevation(0.0, 0.0, t);
-    f.lines = line_outputs(built, t, q, v, a, recorder.wants_line_details());
+    const bool power = recorder.wants_power() || options.work_budget;
+    f.lines = line_outputs(built, t, q, v, a, recorder.wants_line_details(),
+                           power ? LineRefresh::whole : LineRefresh::end_forces);
     if (recorder.wants_forces()) f.forces = platform_forces(built, t, q, v, a);
-    if (recorder.wants_power() || options.work_budget) {  // after line_outputs, which refreshed the lines at t
+    if (power) {  // after line_outputs, which refreshed the lines whole at t
       f.has_power = true;
       f.platform_power = platform_power(built, damped, t, q, v, a);
       f.line_power = dynamic_line_powers(built, q, v, a);
