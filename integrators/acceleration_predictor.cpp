@@ -48,18 +48,7 @@ void AccelerationPredictor::extrapolate(int k, const Eigen::VectorXd& a0, double
   if (k < 0 || k > count_)
     throw std::invalid_argument("AccelerationPredictor: order " + std::to_string(k) + " needs " +
                                 std::to_string(k) + " past accelerations, " + std::to_string(count_) + " are held");
-  const Weights w = weights(k, h);
-  std::array<const double*, max_order + 1> source{};
-  source[0] = a0.data();
-  for (int j = 1; j <= k; ++j) source[j] = history(j).data();
-  out.resize(a0.size());
-  // One pass over the coordinates (the sum over the history inside): the predictor runs every step on every
-  // coordinate, so it is written as one loop rather than k + 1 vector operations.
-  for (Eigen::Index i = 0; i < a0.size(); ++i) {
-    double sum = 0.0;
-    for (int j = 0; j <= k; ++j) sum += w[j] * source[j][i];
-    out[i] = sum;
-  }
+  out = extrapolation(k, weights(k, h), a0);
 }
 
 void AccelerationPredictor::predict(const Eigen::VectorXd& a0, double h, Eigen::VectorXd& a1) const {
@@ -69,24 +58,12 @@ void AccelerationPredictor::predict(const Eigen::VectorXd& a0, double h, Eigen::
 void AccelerationPredictor::accept(const Eigen::VectorXd& a0, const Eigen::VectorXd& a1,
                                    const Eigen::VectorXd& q1, double h, double beta) {
   // Score every order the history allows on this step: the weighted max-norm of the position error
-  // beta h^2 (a1 - a1_k) its prediction would have left to Newton. All orders in one pass over the
-  // coordinates; the extrapolation of order k is that of extrapolate().
-  std::array<Weights, max_order + 1> w{};
-  for (int k = 0; k <= count_; ++k) w[k] = weights(k, h);  // count_ <= max_order_used_
-  std::array<const double*, max_order + 1> source{};
-  source[0] = a0.data();
-  for (int j = 1; j <= count_; ++j) source[j] = history(j).data();
-  std::array<double, max_order + 1> worst{};
-  for (Eigen::Index i = 0; i < a0.size(); ++i) {
-    const double scale = 1.0 + std::abs(q1[i]);
-    for (int k = 0; k <= count_; ++k) {
-      double predicted = 0.0;
-      for (int j = 0; j <= k; ++j) predicted += w[k][j] * source[j][i];
-      worst[k] = std::max(worst[k], std::abs(a1[i] - predicted) / scale);
-    }
-  }
-  for (int k = 0; k <= count_; ++k) {
-    const double error = worst[k] * beta * h * h;
+  // beta h^2 (a1 - a1_k) its prediction would have left to Newton.
+  weight_.resize(q1.size());
+  weight_ = 1.0 / (1.0 + q1.array().abs());
+  for (int k = 0; k <= count_; ++k) {  // count_ <= max_order_used_
+    const double error =
+        ((a1.array() - extrapolation(k, weights(k, h), a0).array()).abs() * weight_.array()).maxCoeff() * beta * h * h;
     score_[k] = std::isnan(score_[k]) ? error : score_memory * score_[k] + (1.0 - score_memory) * error;
   }
   // Then a0 joins the history, h its distance to the next step's start.

@@ -50,6 +50,15 @@ class AccelerationPredictor {
   using Weights = std::array<double, max_order + 1>;
   const Eigen::VectorXd& history(int j) const;  // a(t_-j), j = 1 .. count_
   Weights weights(int k, double h) const;        // w_j of order k's extrapolation to t_0 + h
+  // sum_j w_j a(t_-j) as one expression (a single vectorised pass wherever it is assigned or reduced).
+  auto extrapolation(int k, const Weights& w, const Eigen::VectorXd& a0) const {
+    // Four terms whatever k: the orders above k weigh a0 by zero (k <= count_ is checked by the callers).
+    const double w1 = k >= 1 ? w[1] : 0.0, w2 = k >= 2 ? w[2] : 0.0, w3 = k >= 3 ? w[3] : 0.0;
+    const Eigen::VectorXd& h1 = k >= 1 ? history(1) : a0;
+    const Eigen::VectorXd& h2 = k >= 2 ? history(2) : a0;
+    const Eigen::VectorXd& h3 = k >= 3 ? history(3) : a0;
+    return (w[0] * a0.array() + w1 * h1.array() + w2 * h2.array() + w3 * h3.array()).matrix();
+  }
 
   std::array<Eigen::VectorXd, max_order> past_;  // ring of the accelerations at the last steps' starts
   std::array<double, max_order> past_h_{};        // the lengths of those steps (past_h_[j - 1]: t_-j+1 - t_-j)
@@ -58,6 +67,7 @@ class AccelerationPredictor {
   std::array<double, max_order + 1> score_{};     // recent weighted error of each order
   int order_ = 0;
   int max_order_used_ = max_order;
+  Eigen::ArrayXd weight_;  // 1 / (1 + |q1_i|), the scores' weighting
 };
 
 }  // namespace floatdyn

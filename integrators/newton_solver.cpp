@@ -128,10 +128,8 @@ bool NewtonSolver::refresh_jacobian(NonlinearSystem& system, SolverStatistics& s
 }
 
 double NewtonSolver::weighted_norm(const Eigen::VectorXd& x) const {
-  double norm = 0.0;
-  for (Index i = 0; i < dx_.size(); ++i)
-    norm = std::max(norm, std::abs(dx_[i]) / (settings_.tolerance * (1.0 + std::abs(x[i]))));
-  return norm;
+  if (dx_.size() == 0) return 0.0;
+  return (dx_.array().abs() / (1.0 + x.array().abs())).maxCoeff() / settings_.tolerance;
 }
 
 NewtonSolver::Verdict NewtonSolver::plain_test(double norm) {

@@ -112,6 +112,7 @@ DynamicLine::DynamicLine(std::vector<LineSection> sections, const Vector3& ancho
     for (int e = 0; e < s.elements; ++e) {
       element_section_.push_back(static_cast<int>(k));
       element_length_.push_back(s.length / s.elements);
+      inverse_element_length_.push_back(s.elements / s.length);
       arclength_.push_back(arclength_.back() + s.length / s.elements);
       point_mass_.push_back(0.0);
       point_volume_.push_back(0.0);
@@ -325,12 +326,13 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     const double L = element_length_[static_cast<size_t>(e)];
 
     // Truss: T = EA f(e) + BA e' g(e), force T u on A and -T u on B, u = (x_B - x_A) / l.
+    const double inverse_L = inverse_element_length_[static_cast<size_t>(e)];
     const Vector3 d = X[ub] - X[ua];
     const double l = d.norm();
-    const Vector3 u = d / l;
+    const Vector3 u = d * (1.0 / l);
     const Vector3 dv = V[ub] - V[ua];
-    const double strain = (l - L) / L;
-    const double strain_rate = u.dot(dv) / L;
+    const double strain = (l - L) * inverse_L;
+    const double strain_rate = u.dot(dv) * inverse_L;
     const Slack s = slack(strain, settings_.slack_strain);
     const double damping = type.axial_damping * strain_rate * s.g;
     const double tension = type.axial_stiffness * s.f + damping;
@@ -351,7 +353,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     // Morison.
     const ElementFlow flow =
         moving_water ? sample_element_flow(sea, 0.5 * (X[ua] + X[ub]), t, jacobian) : ElementFlow{};
-    morison_element_load(type, L, rho, flow, X[ua], X[ub], V[ua], V[ub], A[ua], A[ub], own, other, jacobian, hydro);
+    morison_element_load_on_axis(type, L, rho, flow, u, l, V[ua], V[ub], A[ua], A[ub], own, other, jacobian, hydro);
     out.r_[ua] -= hydro.force[0];
     out.r_[ub] -= hydro.force[1];
     out.hydrodynamic_force[ua] += hydro.force[0];
@@ -418,6 +420,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
       continue;
     }
     if (seabed_.contact() == SeabedContact::penalty) {
+      if (beyond_penalty_reach(plane, seabed_.penalty_settings(), X[k])) continue;  // no load (seabed_force is 0)
       const PenaltyNodeLoad load = seabed_penalty_node_load(plane, seabed_.penalty_settings(), v_c, tributary_[k], mu_a,
                                                             mu_t, X[k], V[k], chord, jacobian);
       out.r_[k] -= load.force;

@@ -261,6 +261,7 @@ class DynamicLine {
   DynamicLineSettings settings_;
   std::vector<int> element_section_;    // section of each element
   std::vector<double> element_length_;  // m, L
+  std::vector<double> inverse_element_length_;  // 1/m, 1 / L
   std::vector<double> arclength_;       // m, s of nodes 0..N
   std::vector<double> point_mass_;      // kg, per node
   std::vector<double> point_volume_;    // m^3, per node

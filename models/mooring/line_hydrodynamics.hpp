@@ -83,15 +83,13 @@ inline Matrix3 quadratic_drag_derivative(const Vector3& y) {
 
 // The loads of the header comment on an element of type `type`, unstretched length L (m), in water of
 // density rho (kg/m^3) with the flow sampled at its midpoint; mass_own, mass_other the added-mass
-// distribution. Derivatives are filled only when `derivatives` is set. The element must have l > 0.
-inline void morison_element_load(const LineType& type, double L, double rho, const ElementFlow& flow,
-                                 const Vector3& xa, const Vector3& xb, const Vector3& va, const Vector3& vb,
-                                 const Vector3& aa, const Vector3& ab, double mass_own, double mass_other,
-                                 bool derivatives, ElementLoad& out) {
+// distribution. The element's axis is given: e the unit vector from A to B and l = |x_B - x_A| > 0 (m), which
+// the caller has already formed. Derivatives are filled only when `derivatives` is set.
+inline void morison_element_load_on_axis(const LineType& type, double L, double rho, const ElementFlow& flow,
+                                         const Vector3& e, double l, const Vector3& va, const Vector3& vb,
+                                         const Vector3& aa, const Vector3& ab, double mass_own, double mass_other,
+                                         bool derivatives, ElementLoad& out) {
   using line_hydro_detail::quadratic_drag_derivative;
-  const Vector3 d = xb - xa;
-  const double l = d.norm();
-  const Vector3 e = d / l;
   const double rho_v = rho * type.area() * L;
   const double can = type.added_mass_normal, cat = type.added_mass_tangential;
   const double cn = 0.5 * rho * type.drag_normal * type.diameter * L;                          // kg/m
@@ -100,9 +98,11 @@ inline void morison_element_load(const LineType& type, double L, double rho, con
   // The forces with the projections applied to vectors (E w = e (e . w), P w = w - E w); the matrices
   // E = e e^T, P = I - E and the added mass are formed for the derivatives only.
   const Vector3 w = flow.velocity - 0.5 * (va + vb);
-  const Vector3 wt = e * e.dot(w);
+  const double s = e.dot(w);  // w_t = s e, |w_t| = |s|
+  const Vector3 wt = s * e;
   const Vector3 wn = w - wt;
-  const Vector3 drag = cn * wn.norm() * wn + ct * wt.norm() * wt;
+  const double wn_norm = wn.norm();
+  const Vector3 drag = cn * wn_norm * wn + ct * std::abs(s) * wt;
   const Vector3& du = flow.acceleration;
   const Vector3 froude_krylov = rho_v * ((1.0 + can) * du + (cat - can) * e.dot(du) * e);
   const Vector3 half = 0.5 * (drag + froude_krylov);
@@ -127,7 +127,6 @@ inline void morison_element_load(const LineType& type, double L, double rho, con
   // Drag: D(y) = d(|y| y)/dy = |y| I + y y^T / |y|. With w_n = P w, D(w_n) P = |w_n| P + w_n w_n^T / |w_n|; with
   // w_t = s e (s = e . w), D(w_t) = |s| (I + E) and D(w_t) E = 2 |s| E. dF_D/dw = cn D(w_n) P + ct D(w_t) E, and
   // through the axis (d w_t = -d w_n = d(E w)) dF_D/dx_B = (ct D(w_t) - cn D(w_n)) d(E w)/dx_B.
-  const double s = e.dot(w), wn_norm = wn.norm();
   Matrix3 drag_dw = (2.0 * ct * std::abs(s)) * E;
   if (wn_norm > 0.0) drag_dw += cn * (wn_norm * P + wn * wn.transpose() / wn_norm);
   const Matrix3 drag_axis = ct * std::abs(s) * (Matrix3::Identity() + E) - cn * quadratic_drag_derivative(wn);
@@ -152,6 +151,16 @@ inline void morison_element_load(const LineType& type, double L, double rho, con
   for (auto& row : out.d_velocity) row = {half_dv, half_dv};
   out.d_acceleration[0] = {-mass_own * added, -mass_other * added};
   out.d_acceleration[1] = {-mass_other * added, -mass_own * added};
+}
+
+// The same with the element given by its end positions x_A, x_B (l > 0).
+inline void morison_element_load(const LineType& type, double L, double rho, const ElementFlow& flow,
+                                 const Vector3& xa, const Vector3& xb, const Vector3& va, const Vector3& vb,
+                                 const Vector3& aa, const Vector3& ab, double mass_own, double mass_other,
+                                 bool derivatives, ElementLoad& out) {
+  const Vector3 d = xb - xa;
+  const double l = d.norm();
+  morison_element_load_on_axis(type, L, rho, flow, d / l, l, va, vb, aa, ab, mass_own, mass_other, derivatives, out);
 }
 
 }  // namespace floatdyn

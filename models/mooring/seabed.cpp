@@ -154,10 +154,7 @@ PenaltyNodeLoad seabed_penalty_node_load(const SeabedPlane& plane, const SeabedP
                                          double tributary_length, double mu_a, double mu_t, const Vector3& x,
                                          const Vector3& v, const Vector3& chord, bool derivatives) {
   const Vector3& n = plane.normal;
-  // A node more than 745 smoothing lengths above the plane: e^{-d / eps} underflows to 0, so the softplus,
-  // the sigmoid and with them the normal force, the friction and every derivative are exactly 0; skip them.
-  constexpr double underflow = 746.0;
-  if (plane.distance(x) > underflow * penalty.smoothing) return PenaltyNodeLoad{};
+  if (beyond_penalty_reach(plane, penalty, x)) return PenaltyNodeLoad{};
   const PenaltyNormalForce pf = penalty_normal_force(penalty, tributary_length, plane.distance(x), n.dot(v));
   const bool friction = mu_a > 0.0 || mu_t > 0.0;
   PenaltyNodeLoad load;

@@ -116,6 +116,13 @@ struct PenaltyNodeLoad {
   Matrix3 d_chord = Matrix3::Zero();     // dF/dc, N/m, c = x_{i+1} - x_{i-1}
 };
 
+// A node more than 745 smoothing lengths above the plane: e^{-d / eps} underflows to 0, so the softplus, the
+// sigmoid and with them the normal force, the friction and every derivative are exactly 0 (the node load is zero).
+inline bool beyond_penalty_reach(const SeabedPlane& plane, const SeabedPenalty& penalty, const Vector3& x) {
+  constexpr double underflow = 746.0;
+  return plane.distance(x) > underflow * penalty.smoothing;
+}
+
 // For a node at x moving at v with tributary length l (m), friction coefficients mu_a, mu_t and the chord c
 // along the line at the node; derivatives only if asked for.
 PenaltyNodeLoad seabed_penalty_node_load(const SeabedPlane& plane, const SeabedPenalty& penalty, double friction_velocity,

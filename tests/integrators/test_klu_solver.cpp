@@ -61,6 +61,35 @@ TEST(KluSolver, SolvesAKnownSparseSystem) {
   expect_solves(klu, A, x, 1e-13);
 }
 
+// A reducible matrix: its block triangular form has irreducible blocks of sizes 1, 2 and 3 with off-diagonal
+// blocks between them, coordinates shuffled, so the solve goes through every part of the factors (the row scaling,
+// both permutations, singleton and larger blocks, the off-diagonal blocks), before and after a refactorisation.
+TEST(KluSolver, SolvesAReducibleSystemThroughItsBlockTriangularForm) {
+  // Block structure on the permuted order [0 | 1 2 | 3 4 5], upper block triangular; order maps a permuted index to
+  // the matrix's own.
+  const std::vector<Index> order{4, 0, 5, 2, 1, 3};
+  std::vector<std::pair<Index, Index>> permuted{{0, 0}, {0, 2}, {0, 4}, {1, 1}, {1, 2}, {2, 1}, {2, 2}, {1, 5},
+                                                 {3, 3}, {3, 4}, {4, 4}, {4, 5}, {5, 5}, {5, 3}, {2, 3}};
+  std::vector<std::pair<Index, Index>> entries;
+  for (const auto& [i, j] : permuted) entries.emplace_back(order[static_cast<size_t>(i)], order[static_cast<size_t>(j)]);
+  const SparsePattern pattern(6, entries);
+  KluSolver klu(pattern);
+  for (double scale : {1.0, 3.0}) {
+    SparseMatrix A = pattern.make_matrix();
+    for (size_t k = 0; k < entries.size(); ++k) {
+      const auto [i, j] = entries[k];
+      const double value = i == j ? scale * (5.0 + static_cast<double>(i)) * (i % 2 ? 1e3 : 1.0)
+                                  : (0.5 + 0.25 * static_cast<double>(k)) * (k % 3 ? 1.0 : -1.0);
+      add_to_pattern(A, i, j, value);
+    }
+    klu.factor(A);
+    Eigen::VectorXd x(6);
+    x << 1.0, -2.0, 3.5, 0.25, -7.0, 0.125;
+    expect_solves(klu, A, x, 1e-12);
+  }
+  EXPECT_EQ(klu.fresh_factorizations() + klu.refactorizations(), 2);
+}
+
 TEST(KluSolver, RefactorsWithNewValues) {
   const SparsePattern pattern = five_by_five_pattern();
   KluSolver klu(pattern);
