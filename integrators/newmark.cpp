@@ -141,10 +141,11 @@ class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
   // dR/dq1 = (1 + alpha) dR/dq + (1 + alpha) gamma / (beta h) dR/dv + 1 / (beta h^2) dR/da.
   Status jacobian(SparseMatrix& J) override {
     update_alpha_state();
-    const double c_q = 1.0 + alpha_;
-    const double c_v = (1.0 + alpha_) * gamma_ / (beta_ * h_);
-    const double c_a = 1.0 / (beta_ * h_ * h_);
-    return problem_.blended_jacobian(instant(), q_alpha_, v_alpha_, a1_, c_q, c_v, c_a, J);
+    return problem_.blended_jacobian(instant(), q_alpha_, v_alpha_, a1_, c_q(), c_v(), c_a(), J);
+  }
+  Status residual_and_jacobian(Eigen::VectorXd& r, SparseMatrix& J) override {
+    update_alpha_state();
+    return problem_.blended_residual_and_jacobian(instant(), q_alpha_, v_alpha_, a1_, c_q(), c_v(), c_a(), r, J);
   }
 
   void correct(const Eigen::VectorXd& dq) override {
@@ -159,6 +160,9 @@ class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
 
  private:
   BlendedInstant instant() const { return {t_start_, h_, 1.0 + alpha_}; }
+  double c_q() const { return 1.0 + alpha_; }
+  double c_v() const { return (1.0 + alpha_) * gamma_ / (beta_ * h_); }
+  double c_a() const { return 1.0 / (beta_ * h_ * h_); }
   void update_alpha_state() {
     q_alpha_ = (1.0 + alpha_) * q1_ - alpha_ * q0_;
     v_alpha_ = (1.0 + alpha_) * v1_ - alpha_ * v0_;

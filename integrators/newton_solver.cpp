@@ -63,8 +63,12 @@ bool NewtonSolver::jacobian_due() const {
 }
 
 bool NewtonSolver::evaluate_residual(NonlinearSystem& system, SolverStatistics& statistics,
-                                     NewtonReport& report) {
-  const Status status = system.residual(r_);
+                                     NewtonReport& report, bool with_jacobian) {
+  if (with_jacobian) {
+    std::fill(J_.valuePtr(), J_.valuePtr() + J_.nonZeros(), 0.0);
+    ++statistics.jacobian_evaluations;
+  }
+  const Status status = with_jacobian ? system.residual_and_jacobian(r_, J_) : system.residual(r_);
   ++statistics.residual_evaluations;
   if (status != Status::ok) {
     report.outcome = status == Status::recoverable ? NewtonOutcome::recoverable : NewtonOutcome::fatal;
@@ -89,16 +93,7 @@ bool NewtonSolver::evaluate_residual(NonlinearSystem& system, SolverStatistics& 
   return true;
 }
 
-bool NewtonSolver::refresh_jacobian(NonlinearSystem& system, SolverStatistics& statistics,
-                                    NewtonReport& report) {
-  std::fill(J_.valuePtr(), J_.valuePtr() + J_.nonZeros(), 0.0);
-  const Status status = system.jacobian(J_);
-  ++statistics.jacobian_evaluations;
-  if (status != Status::ok) {
-    report.outcome = status == Status::recoverable ? NewtonOutcome::recoverable : NewtonOutcome::fatal;
-    report.detail = system.last_error();
-    return false;
-  }
+bool NewtonSolver::factorise_jacobian(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report) {
   for (Index column = 0; column < J_.outerSize(); ++column)
     for (SparseMatrix::InnerIterator it(J_, column); it; ++it)
       if (!std::isfinite(it.value())) {
@@ -160,8 +155,9 @@ NewtonSolver::Verdict NewtonSolver::rate_test(int k, double norm, double previou
 
 bool NewtonSolver::iterate(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report) {
   ++statistics.newton_iterations;
-  if (!evaluate_residual(system, statistics, report)) return false;
-  if (jacobian_due() && !refresh_jacobian(system, statistics, report)) return false;
+  const bool fresh = jacobian_due();
+  if (!evaluate_residual(system, statistics, report, fresh)) return false;
+  if (fresh && !factorise_jacobian(system, statistics, report)) return false;
   dx_ = -r_;
   klu_.solve(dx_);
   ++statistics.linear_solves;

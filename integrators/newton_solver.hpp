@@ -44,6 +44,12 @@ class NonlinearSystem {
   virtual Status residual(Eigen::VectorXd& r) = 0;
   // J = dF/dx at the current iterate; J arrives with the pattern's structure and zero values.
   virtual Status jacobian(SparseMatrix& J) = 0;
+  // r = F(x) and J = dF/dx at the current iterate together (J as for jacobian()); a system that computes F on
+  // the way to J overrides this to evaluate once. The default calls the two.
+  virtual Status residual_and_jacobian(Eigen::VectorXd& r, SparseMatrix& J) {
+    if (const Status s = residual(r); s != Status::ok) return s;
+    return jacobian(J);
+  }
   // x <- x + dx.
   virtual void correct(const Eigen::VectorXd& dx) = 0;
   // The current iterate x, which scales the convergence test.
@@ -108,8 +114,11 @@ class NewtonSolver {
 
  private:
   bool jacobian_due() const;
-  bool evaluate_residual(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
-  bool refresh_jacobian(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
+  // r = F(x), with J as well when with_jacobian (one evaluation: NonlinearSystem::residual_and_jacobian), then
+  // F's finiteness; such a J is then checked for finiteness and factorised by factorise_jacobian.
+  bool evaluate_residual(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report,
+                         bool with_jacobian);
+  bool factorise_jacobian(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
   // One correction x <- x - J^-1 F(x); false (with report.outcome set) if it could not be made.
   bool iterate(NonlinearSystem& system, SolverStatistics& statistics, NewtonReport& report);
   // |dx|_w, the correction in units of the tolerance.

@@ -82,6 +82,14 @@ class SecondOrderProblem {
                                   const Eigen::VectorXd& a, double c_q, double c_v, double c_a, SparseMatrix& J) {
     return jacobian(instant.time(), q, v, a, c_q, c_v, c_a, J);
   }
+  // Both at once, for a Newton iteration that needs a fresh J at the point of its residual: a problem whose
+  // Jacobian evaluation computes the residual anyway overrides this to evaluate once. The default calls the two.
+  virtual Status blended_residual_and_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q,
+                                               const Eigen::VectorXd& v, const Eigen::VectorXd& a, double c_q,
+                                               double c_v, double c_a, Eigen::VectorXd& r, SparseMatrix& J) {
+    if (const Status s = blended_residual(instant, q, v, a, r); s != Status::ok) return s;
+    return blended_jacobian(instant, q, v, a, c_q, c_v, c_a, J);
+  }
 
   // Rows that are algebraic constraints (no a-dependence). Empty means none.
   virtual std::vector<bool> algebraic_rows() const { return {}; }

@@ -23,7 +23,7 @@ struct Slack {
   double energy;  // phi(e) = integral of f
 };
 
-Slack slack(double e, double e0) {
+inline Slack slack(double e, double e0) {
   Slack s{};
   if (e >= e0) {
     s.f = e;
@@ -318,6 +318,8 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
   const bool moving_water = !(sea.waves.still() && sea.current.none());
   const Matrix3 I = Matrix3::Identity();
   ElementLoad hydro;
+  const ElementFlow still_water{};  // zero flow and gradients, built once
+  ElementFlow sampled;
 
   for (int e = 0; e < n; ++e) {
     const int a = e, b = e + 1;
@@ -351,8 +353,8 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     out.r_[ub].z() += half_weight;
 
     // Morison.
-    const ElementFlow flow =
-        moving_water ? sample_element_flow(sea, 0.5 * (X[ua] + X[ub]), t, jacobian) : ElementFlow{};
+    const ElementFlow& flow =
+        moving_water ? (sampled = sample_element_flow(sea, 0.5 * (X[ua] + X[ub]), t, jacobian)) : still_water;
     morison_element_load_on_axis(type, L, rho, flow, u, l, V[ua], V[ub], A[ua], A[ub], own, other, jacobian, hydro);
     out.r_[ua] -= hydro.force[0];
     out.r_[ub] -= hydro.force[1];

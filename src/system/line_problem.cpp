@@ -103,6 +103,18 @@ Status LineProblem::blended_jacobian(const BlendedInstant& instant, const Eigen:
   return Status::ok;
 }
 
+Status LineProblem::blended_residual_and_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q,
+                                                  const Eigen::VectorXd& v, const Eigen::VectorXd& a, double c_q,
+                                                  double c_v, double c_a, Eigen::VectorXd& r, SparseMatrix& J) {
+  const Status status = evaluate_all(instant, q, v, a, true, c_q, c_v, c_a);
+  if (status != Status::ok) return status;
+  for (int k = 0; k < lines(); ++k) {
+    if (const Status s = lines_.write_residual(k, r, last_error_); s != Status::ok) return s;
+    if (const Status s = lines_.write_jacobian(k, J, last_error_); s != Status::ok) return s;
+  }
+  return Status::ok;
+}
+
 std::vector<bool> LineProblem::algebraic_rows() const {
   std::vector<bool> rows(static_cast<size_t>(size_), false);
   return lines_.mark_algebraic_rows(rows) ? rows : std::vector<bool>{};

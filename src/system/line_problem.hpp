@@ -52,6 +52,10 @@ class LineProblem final : public SecondOrderProblem {
                           const Eigen::VectorXd& a, Eigen::VectorXd& r) override;
   Status blended_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                           const Eigen::VectorXd& a, double c_q, double c_v, double c_a, SparseMatrix& J) override;
+  // One evaluation of the lines gives both (DynamicLine's Jacobian pass computes the residual too).
+  Status blended_residual_and_jacobian(const BlendedInstant& instant, const Eigen::VectorXd& q,
+                                       const Eigen::VectorXd& v, const Eigen::VectorXd& a, double c_q, double c_v,
+                                       double c_a, Eigen::VectorXd& r, SparseMatrix& J) override;
   std::vector<bool> algebraic_rows() const override;
   int num_events() const override;
   Status events(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,

@@ -196,6 +196,13 @@ TEST(LineProblem, NamesPatternAndJacobianOfTwoLines) {
   std::printf("[ jacobian ] LineProblem relative difference to central differences %.2e\n",
               relative_difference(Eigen::MatrixXd(J), fd));
   EXPECT_LT(relative_difference(Eigen::MatrixXd(J), fd), 1e-7);
+  // One evaluation for both (the Newton iterations that form a fresh J): the same residual and Jacobian as the
+  // two calls (waves: the flow is sampled with its gradients, whose values are the plain samples').
+  Eigen::VectorXd r_both(n);
+  SparseMatrix J_both = problem.pattern().make_matrix();
+  ASSERT_EQ(problem.blended_residual_and_jacobian({t, 0.0, 1.0}, q, v, a, 1.0, 30.0, 900.0, r_both, J_both), Status::ok);
+  EXPECT_LT((r_both - residual_of(q, v, a)).cwiseAbs().maxCoeff(), 1e-12 * residual_of(q, v, a).cwiseAbs().maxCoeff());
+  EXPECT_EQ((Eigen::MatrixXd(J_both) - Eigen::MatrixXd(J)).cwiseAbs().maxCoeff(), 0.0);
   // A table that ends before t is a fatal error naming the line.
   std::vector<DrivenLine> short_table;
   short_table.push_back({"short", DynamicLine({LineSection{wet, 835.5, 4}}, oc4_anchor),
