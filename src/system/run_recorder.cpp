@@ -30,7 +30,8 @@ std::string end_status(const RunSummary& summary) {
 }  // namespace
 
 RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, const ModelDescription& description,
-                         std::vector<RecordedLine> lines, std::vector<std::string> structure_nodes)
+                         std::vector<RecordedLine> lines, std::vector<std::string> structure_nodes,
+                         std::vector<std::string> structure_elements)
     : simulation_(description.simulation), lines_(std::move(lines)) {
   if (path.empty()) return;
   file_ = std::make_unique<ResultFile>(path);
@@ -119,6 +120,17 @@ RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, con
                                   "x, y, z (platform axes) of each node's displacement from the undeformed structure "
                                   "moving with the platform, nodes in the order of the attribute structure/nodes"});
     file_->set_attribute("structure", "nodes", names);
+    if (!structure_elements.empty()) {
+      section_forces_ = file_->declare(
+          {"structure/section_forces", 6 * static_cast<int>(structure_elements.size()), "N, N, N, N m, N m, N m",
+           "per element at its midpoint, in its section frame (axis 1 along the element from its first node): axial "
+           "force (tension > 0), shear along section axes 2 and 3, torsion, bending about axes 2 and 3 (elastic plus "
+           "damping), the loads the element's second-node side exerts on its first-node side; elements in the order "
+           "of the attribute structure/elements"});
+      std::string elements;
+      for (const std::string& e : structure_elements) elements += (elements.empty() ? "" : ", ") + e;
+      file_->set_attribute("structure", "elements", elements);
+    }
   }
   file_->start();
 }
@@ -127,6 +139,7 @@ void RunRecorder::record_structure(const StructureOutput& structure) {
   if (!file_ || clamp_load_ < 0) return;
   file_->append(clamp_load_, structure.clamp_load.data());
   file_->append(deflection_, structure.deflection.data());
+  if (section_forces_ >= 0) file_->append(section_forces_, structure.section_forces.data());
 }
 
 const std::vector<std::string>& RunRecorder::force_names() {

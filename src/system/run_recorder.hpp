@@ -30,9 +30,10 @@ class RunRecorder {
  public:
   // No file when path is empty (the recorder then only tracks rows).
   RunRecorder(const std::string& path, const RunOptions& options, const ModelDescription& description,
-              std::vector<RecordedLine> lines, std::vector<std::string> structure_nodes = {});
-  // With a structure (structure_nodes given): its row of structure/clamp_load and structure/deflection, before
-  // record() ends the row.
+              std::vector<RecordedLine> lines, std::vector<std::string> structure_nodes = {},
+              std::vector<std::string> structure_elements = {});
+  // With a structure (structure_nodes given; structure_elements names each element, "<node a>-<node b>"): its row
+  // of structure/clamp_load, structure/deflection and structure/section_forces, before record() ends the row.
   void record_structure(const StructureOutput& structure);
 
   // Whether the file wants element tensions and node positions (LineOutput details).
@@ -66,7 +67,7 @@ class RunRecorder {
   std::vector<LineColumns> columns_;
   std::vector<int> forces_;
   int platform_power_ = -1;
-  int clamp_load_ = -1, deflection_ = -1;
+  int clamp_load_ = -1, deflection_ = -1, section_forces_ = -1;
   long rows_ = 0;
 };
 

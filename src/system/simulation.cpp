@@ -338,10 +338,14 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
     for (const MooredLine& l : built.mooring->lines()) recorded.push_back({l.line.name(), nullptr});
   const LineAssembly& dynamic = built.system->lines();
   for (int k = 0; k < dynamic.count(); ++k) recorded.push_back({dynamic.name(k), &dynamic.line(k)});
-  std::vector<std::string> structure_nodes;
-  if (const StructureAssembly& s = built.system->structure(); s.present())
+  std::vector<std::string> structure_nodes, structure_elements;  // elements named "<node a>-<node b>"
+  if (const StructureAssembly& s = built.system->structure(); s.present()) {
     for (int i = 0; i < s.structure().nodes(); ++i) structure_nodes.push_back(s.node_name(i));
-  RunRecorder recorder(options.output_path, options, model, recorded, structure_nodes);
+    for (int e = 0; e < s.structure().elements(); ++e)
+      structure_elements.push_back(s.node_name(s.structure().element_spec(e).node_a) + "-" +
+                                   s.node_name(s.structure().element_spec(e).node_b));
+  }
+  RunRecorder recorder(options.output_path, options, model, recorded, structure_nodes, structure_elements);
   const auto frame = [&](double t) {
     Frame f;
     const Eigen::VectorXd &q = integrator->q(), &v = integrator->v(), &a = integrator->a();

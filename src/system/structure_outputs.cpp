@@ -16,6 +16,13 @@ StructureOutput structure_output(const CoupledSystem& system, const Eigen::Vecto
     const Vector3 d = R.transpose() * (x - q.head<3>()) - p;
     out.deflection.insert(out.deflection.end(), d.data(), d.data() + 3);
   }
+  Eigen::VectorXd qs, vs, as;
+  s.structure_state(q, v, a, qs, vs, as);
+  for (int e = 0; e < s.structure().elements(); ++e) {
+    const BeamResultants r = s.structure().resultants(e, qs, vs);
+    out.section_forces.insert(out.section_forces.end(), r.force.data(), r.force.data() + 3);
+    out.section_forces.insert(out.section_forces.end(), r.moment.data(), r.moment.data() + 3);
+  }
   return out;
 }
 

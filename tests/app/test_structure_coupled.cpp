@@ -327,6 +327,83 @@ TEST(StructureCoupled, TowerBaseLoadsBalanceTheStructuresWeightAndARunWritesThem
   std::filesystem::remove(path);
 }
 
+// Every element's section forces (structure_output) at the still-water equilibrium with the RNA off the tower
+// axis, against the free-body balance of the part of the tower beyond the element's midpoint: the force the
+// upper side exerts on the lower, R_m [N, V2, V3], is that part's weight, -W_above e_z, and the moment about the
+// midpoint, R_m [T, M2, M3], is the moment of those weights, sum (x_i - x_m) x (-m_i g e_z) (the RNA at
+// x_top + R_top d); the tower is in compression, most at its base. A run writes them with their units.
+TEST(StructureCoupled, SectionForcesBalanceTheWeightBeyondEachElement) {
+  const std::vector<std::string> sets = {"structure.point_masses[0].offset=[-0.405,0,1.966]"};
+  BuiltModel m = build_model(validation_deck(tower_deck, sets), SeaCondition::still_water);
+  CoupledSystem& p = *m.system;
+  const Eigen::VectorXd q = p.solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  const StructureOutput out = structure_output(p, q, zero, zero);
+  const StructureAssembly& s = p.structure();
+  const BeamStructure& tower = s.structure();
+  Eigen::VectorXd qs, vs, as;
+  s.structure_state(q, zero, zero, qs, vs, as);
+  const double g = 9.80665, rna = 350000.0;
+  const Vector3 rna_offset(-0.405, 0.0, 1.966);
+  ASSERT_EQ(out.section_forces.size(), static_cast<size_t>(6 * tower.elements()));
+  double total_weight = 0.0, largest_error = 0.0, largest_moment_error = 0.0;
+  for (int i = 0; i < tower.nodes(); ++i) total_weight += tower.node_mass(i) * g;
+  for (int e = 0; e < tower.elements(); ++e) {
+    const int a = tower.element_spec(e).node_a, b = tower.element_spec(e).node_b;
+    // The side of node b: the nodes whose reference height is at or beyond b's, along a -> b.
+    const double za = tower.node(a).position.z(), zb = tower.node(b).position.z();
+    const Vector3 x_m = 0.5 * (qs.segment<3>(6 * a) + qs.segment<3>(6 * b));
+    Vector3 force = Vector3::Zero(), moment = Vector3::Zero();  // of the weights on b's side, about x_m
+    for (int i = 0; i < tower.nodes(); ++i) {
+      const double zi = tower.node(i).position.z();
+      if ((zi - 0.5 * (za + zb)) * (zb - za) <= 0.0) continue;
+      const bool top = s.node_name(i) == "tower_top";
+      const double mass = tower.node_mass(i) - (top ? rna : 0.0);
+      const Vector3 w(0.0, 0.0, -mass * g);
+      force += w;
+      moment += (qs.segment<3>(6 * i) - x_m).cross(w);
+      if (top) {
+        const Vector3 w_rna(0.0, 0.0, -rna * g);
+        force += w_rna;
+        moment += (qs.segment<3>(6 * i) + tower.node_rotation(i, qs) * rna_offset - x_m).cross(w_rna);
+      }
+    }
+    const BeamResultants r = tower.resultants(e, qs, zero.head(qs.size()));
+    const Vector3 n(out.section_forces[static_cast<size_t>(6 * e)], out.section_forces[static_cast<size_t>(6 * e + 1)],
+                    out.section_forces[static_cast<size_t>(6 * e + 2)]);
+    const Vector3 mm(out.section_forces[static_cast<size_t>(6 * e + 3)],
+                     out.section_forces[static_cast<size_t>(6 * e + 4)],
+                     out.section_forces[static_cast<size_t>(6 * e + 5)]);
+    // b's side is held by the cut: -R_m n + weights = 0 and -R_m m + their moment = 0.
+    largest_error = std::max(largest_error, (r.frame * n - force).norm());
+    largest_moment_error = std::max(largest_moment_error, (r.frame * mm - moment).norm());
+    if ((zb - za) > 0.0) {
+      EXPECT_LT(n[0], 0.0) << "element " << e << " is in compression";
+    }
+  }
+  std::printf("[ structure ] section forces at equilibrium: largest force error %.2e N, moment error %.2e N m "
+              "(structure weight %.6e N)\n", largest_error, largest_moment_error, total_weight);
+  EXPECT_LT(largest_error, 1e-9 * total_weight);
+  EXPECT_LT(largest_moment_error, 1e-9 * total_weight * 10.0);
+
+  const std::string path = (std::filesystem::temp_directory_path() / "floatdyn_section_forces.h5").string();
+  RunOptions options;
+  options.output_path = path;
+  std::vector<std::string> run_sets = sets;
+  for (const char* set : {"simulation.duration=1", "simulation.output_dt=0.5"}) run_sets.push_back(set);
+  run_simulation(validation_deck(tower_deck, run_sets), options);
+  std::vector<hsize_t> dims;
+  const std::vector<double> written = read_dataset(path, "structure/section_forces", &dims);
+  ASSERT_EQ(dims.size(), 2u);
+  EXPECT_EQ(dims[0], 3u);
+  EXPECT_EQ(dims[1], static_cast<hsize_t>(6 * tower.elements()));
+  for (size_t k = 0; k < out.section_forces.size(); ++k)
+    EXPECT_NEAR(written[k], out.section_forces[k], 1e-6 * total_weight) << k;
+  EXPECT_EQ(read_string_attribute(path, "structure/section_forces", "units"), "N, N, N, N m, N m, N m");
+  EXPECT_EQ(read_string_attribute(path, "structure", "elements").rfind("tower_base-tower.1, tower.1-tower.2", 0), 0u);
+  std::filesystem::remove(path);
+}
+
 // Bad input: one line naming the file and the key, exit status 2, no output file.
 class StructureInput : public testing::InputFilesTest {
  protected:
