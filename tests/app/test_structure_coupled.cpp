@@ -268,6 +268,17 @@ TEST(StructureCoupled, AllFourIntegratorsRunTheFlexibleTowerDeck) {
   }
 }
 
+// A 1 s run of the tower deck with sets (output every 0.5 s: three rows) into a temporary file; returns its path.
+std::string run_tower_deck_for_a_second(const std::vector<std::string>& sets, const std::string& file) {
+  const std::string path = (std::filesystem::temp_directory_path() / file).string();
+  RunOptions options;
+  options.output_path = path;
+  std::vector<std::string> run_sets = sets;
+  for (const char* set : {"simulation.duration=1", "simulation.output_dt=0.5"}) run_sets.push_back(set);
+  run_simulation(validation_deck(tower_deck, run_sets), options);
+  return path;
+}
+
 // The tower-base loads (structure_output) at the still-water equilibrium with the detailed RNA's centre of gravity
 // off the tower axis, against the tower's free-body balance: the platform carries the structure's weight,
 // F = W e_z, and the moment of every mass's weight about the clamp point, M = sum (x_i - x_c) x m_i g e_z (node
@@ -307,12 +318,7 @@ TEST(StructureCoupled, TowerBaseLoadsBalanceTheStructuresWeightAndARunWritesThem
   EXPECT_GT(std::abs(out.clamp_load[4]), 1e6);  // the RNA's offset bends the tower
   EXPECT_LT(out.deflection[3], 0.0);              // and its top leans towards the RNA's side (x < 0)
 
-  const std::string path = (std::filesystem::temp_directory_path() / "floatdyn_structure_outputs.h5").string();
-  RunOptions options;
-  options.output_path = path;
-  std::vector<std::string> run_sets = sets;
-  for (const char* set : {"simulation.duration=1", "simulation.output_dt=0.5"}) run_sets.push_back(set);
-  run_simulation(validation_deck(tower_deck, run_sets), options);
+  const std::string path = run_tower_deck_for_a_second(sets, "floatdyn_structure_outputs.h5");
   std::vector<hsize_t> dims;
   const std::vector<double> load = read_dataset(path, "structure/clamp_load", &dims);
   ASSERT_EQ(dims.size(), 2u);
@@ -386,12 +392,7 @@ TEST(StructureCoupled, SectionForcesBalanceTheWeightBeyondEachElement) {
   EXPECT_LT(largest_error, 1e-9 * total_weight);
   EXPECT_LT(largest_moment_error, 1e-9 * total_weight * 10.0);
 
-  const std::string path = (std::filesystem::temp_directory_path() / "floatdyn_section_forces.h5").string();
-  RunOptions options;
-  options.output_path = path;
-  std::vector<std::string> run_sets = sets;
-  for (const char* set : {"simulation.duration=1", "simulation.output_dt=0.5"}) run_sets.push_back(set);
-  run_simulation(validation_deck(tower_deck, run_sets), options);
+  const std::string path = run_tower_deck_for_a_second(sets, "floatdyn_section_forces.h5");
   std::vector<hsize_t> dims;
   const std::vector<double> written = read_dataset(path, "structure/section_forces", &dims);
   ASSERT_EQ(dims.size(), 2u);
