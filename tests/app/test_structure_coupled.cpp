@@ -279,20 +279,35 @@ std::string run_tower_deck_for_a_second(const std::vector<std::string>& sets, co
   return path;
 }
 
+// The tower deck with the detailed RNA's centre of gravity off the tower axis, at its still-water equilibrium q (at
+// rest), its structure outputs there and the structure's coordinates qs (the clamped node's from the body's).
+struct TowerAtRest {
+  std::vector<std::string> sets = {"structure.point_masses[0].offset=[-0.405,0,1.966]"};
+  BuiltModel model = build_model(validation_deck(tower_deck, sets), SeaCondition::still_water);
+  Eigen::VectorXd q = model.system->solve_equilibrium(Vector6::Zero());
+  StructureOutput out = structure_output(*model.system, q, zero(), zero());
+  Eigen::VectorXd qs = structure_coordinates();
+
+  const CoupledSystem& system() const { return *model.system; }
+  Eigen::VectorXd zero() const { return Eigen::VectorXd::Zero(q.size()); }
+  Eigen::VectorXd structure_coordinates() const {
+    Eigen::VectorXd qs_, vs, as;
+    model.system->structure().structure_state(q, zero(), zero(), qs_, vs, as);
+    return qs_;
+  }
+};
+
 // The tower-base loads (structure_output) at the still-water equilibrium with the detailed RNA's centre of gravity
 // off the tower axis, against the tower's free-body balance: the platform carries the structure's weight,
 // F = W e_z, and the moment of every mass's weight about the clamp point, M = sum (x_i - x_c) x m_i g e_z (node
 // masses at the nodes' positions, the RNA at x_top + R_top d); and a run writes them with their units.
 TEST(StructureCoupled, TowerBaseLoadsBalanceTheStructuresWeightAndARunWritesThem) {
-  const std::vector<std::string> sets = {"structure.point_masses[0].offset=[-0.405,0,1.966]"};
-  BuiltModel m = build_model(validation_deck(tower_deck, sets), SeaCondition::still_water);
-  CoupledSystem& p = *m.system;
-  const Eigen::VectorXd q = p.solve_equilibrium(Vector6::Zero());
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
-  const StructureOutput out = structure_output(p, q, zero, zero);
-  const StructureAssembly& s = p.structure();
-  Eigen::VectorXd qs, vs, as;
-  s.structure_state(q, zero, zero, qs, vs, as);
+  const TowerAtRest rest;
+  const std::vector<std::string>& sets = rest.sets;
+  const StructureOutput& out = rest.out;
+  const StructureAssembly& s = rest.system().structure();
+  const Eigen::VectorXd& q = rest.q;
+  const Eigen::VectorXd& qs = rest.qs;
   const double g = 9.80665, rna = 350000.0;
   const Vector3 x_c = qs.segment<3>(6 * s.clamp_node());
   double weight = 0.0;
@@ -339,16 +354,13 @@ TEST(StructureCoupled, TowerBaseLoadsBalanceTheStructuresWeightAndARunWritesThem
 // midpoint, R_m [T, M2, M3], is the moment of those weights, sum (x_i - x_m) x (-m_i g e_z) (the RNA at
 // x_top + R_top d); the tower is in compression, most at its base. A run writes them with their units.
 TEST(StructureCoupled, SectionForcesBalanceTheWeightBeyondEachElement) {
-  const std::vector<std::string> sets = {"structure.point_masses[0].offset=[-0.405,0,1.966]"};
-  BuiltModel m = build_model(validation_deck(tower_deck, sets), SeaCondition::still_water);
-  CoupledSystem& p = *m.system;
-  const Eigen::VectorXd q = p.solve_equilibrium(Vector6::Zero());
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
-  const StructureOutput out = structure_output(p, q, zero, zero);
-  const StructureAssembly& s = p.structure();
+  const TowerAtRest rest;
+  const std::vector<std::string>& sets = rest.sets;
+  const StructureOutput& out = rest.out;
+  const StructureAssembly& s = rest.system().structure();
   const BeamStructure& tower = s.structure();
-  Eigen::VectorXd qs, vs, as;
-  s.structure_state(q, zero, zero, qs, vs, as);
+  const Eigen::VectorXd& qs = rest.qs;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(qs.size());
   const double g = 9.80665, rna = 350000.0;
   const Vector3 rna_offset(-0.405, 0.0, 1.966);
   ASSERT_EQ(out.section_forces.size(), static_cast<size_t>(6 * tower.elements()));
@@ -374,7 +386,7 @@ TEST(StructureCoupled, SectionForcesBalanceTheWeightBeyondEachElement) {
         moment += (qs.segment<3>(6 * i) + tower.node_rotation(i, qs) * rna_offset - x_m).cross(w_rna);
       }
     }
-    const BeamResultants r = tower.resultants(e, qs, zero.head(qs.size()));
+    const BeamResultants r = tower.resultants(e, qs, zero);
     const Vector3 n(out.section_forces[static_cast<size_t>(6 * e)], out.section_forces[static_cast<size_t>(6 * e + 1)],
                     out.section_forces[static_cast<size_t>(6 * e + 2)]);
     const Vector3 mm(out.section_forces[static_cast<size_t>(6 * e + 3)],
