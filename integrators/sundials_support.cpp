@@ -1,5 +1,7 @@
 #include "integrators/sundials_support.hpp"
 
+#include "integrators/serial_vector_operations.hpp"
+
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -33,6 +35,7 @@ Context make_context() {
 Vector make_vector(Index length, SUNContext context) {
   Vector vector(N_VNew_Serial(length, context));
   if (!vector) throw std::runtime_error("N_VNew_Serial(" + std::to_string(length) + ") failed");
+  install_serial_operations(vector.get());
   N_VConst(0.0, vector.get());
   return vector;
 }

@@ -61,7 +61,7 @@ using CvodeMemory = std::unique_ptr<void, CvodeMemoryDeleter>;
 
 // Each throws std::runtime_error naming the call if SUNDIALS could not create the object.
 Context make_context();
-Vector make_vector(Index length, SUNContext context);  // serial, values zero
+Vector make_vector(Index length, SUNContext context);  // serial, values zero, floatdyn's own operations
 Matrix make_sparse_matrix(Index rows, Index columns, Index nonzeros, SUNContext context);  // CSC
 LinearSolver make_klu_solver(N_Vector y, SUNMatrix A, SUNContext context);  // SUNLinSol_KLU
 
