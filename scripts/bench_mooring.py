@@ -9,7 +9,7 @@ For each (configuration, N):
   - two references (REFERENCES); the finer one is the reference, and their difference is printed to show it is
     converged;
   - for each integrator, the cheapest setting of a small ladder (coarse to fine, the first that passes) whose
-    error is <= 5e-5, with error = max over the last 150 s of |T(t) - T_ref(t)| / T_ref(t), T the fairlead
+    error is <= 5e-5 (Newmark and HHT: the step, at Newton tolerance 1e-8, see NEWTON_TOLERANCE), with error = max over the last 150 s of |T(t) - T_ref(t)| / T_ref(t), T the fairlead
     tension at the output instants (every 0.1 s);
   - its simulated seconds per CPU second (user + sys of the whole run, statics included), beside MoorDyn v2.7.1's
     figure from issue 11 (its best of RK2/RK4 at its largest stable step, same metric) and the ratio.
@@ -38,6 +38,15 @@ MOORDYN = {"A": {20: 121, 50: 38, 100: 22, 200: 15.5, 400: 6.5},
 ISSUE_FLOATDYN = {"A": {20: 110, 50: 43, 100: 11, 200: 3.3},
                   "B": {20: 968, 50: 298, 100: 131, 200: 176, 400: 82}}
 
+# The fixed-step integrators' Newton tolerance in the ladders (`newton_tolerance`, relative to 1 + |q_i|). The
+# default 1e-10 is meant for convergence studies down to dt ~ 1e-4 s, where the Newton error must stay below a
+# truncation error of order 1e-9; IDA and CVODE stop their Newton at a third of their error weights (about
+# rtol / 3 relative: 3e-6 at rtol 1e-5), so 1e-10 made Newmark solve each step ~4 orders of magnitude tighter
+# than the adaptive methods it is compared with. Measured (200 s, B): the tension error is that of the default
+# to within 4 % (N = 200 dt 0.02: 3.75e-5 at 1e-10, 3.91e-5 at 1e-8, 8.0e-5 at 1e-7; N = 400 dt 0.1: 4.608e-5
+# and 4.609e-5), with 1.3 instead of 1.8 Newton iterations a step at N = 200.
+NEWTON_TOLERANCE = 1e-8
+
 # Ladders, coarse to fine: (label, --set assignments). BDF order 5 only for IDA and CVODE: at order 2 they need
 # about 10x more steps for the same error (measured: A, N = 50, IDA rtol 1e-8: 229k steps, error 4.9e-4 at
 # order 2; 117k steps, 7.5e-6 at order 5).
@@ -45,12 +54,16 @@ def ladders(names):
     # Steps that divide the 0.1 s output interval; 0.02 and 1/60 between 0.025 and 0.0125, where N = 200 passes
     # (its error falls from 5.3e-5 at 0.025 to 3.8e-5 at 0.02, 2.2e-5 at 1/60 and 1.6e-5 at 0.0125); 0.1, where
     # N = 400 passes (4.6e-5; 1.9e-5 at 0.05).
-    fixed = [(f"dt {dt:.4g}", [f"simulation.dt={dt!r}"])
-             for dt in (0.1, 0.05, 0.025, 0.02, 1.0 / 60.0, 0.0125, 0.01, 0.00625, 0.005)]
+    # Newton tolerance 1e-8 (NEWTON_TOLERANCE below) instead of the default 1e-10; each chosen setting is also run
+    # at the default, printed beside it.
+    def fixed(name):
+        return [(f"dt {dt:.4g}", [f"simulation.dt={dt!r}", f"simulation.{name}.newton_tolerance={NEWTON_TOLERANCE:g}"])
+                for dt in (0.1, 0.05, 0.025, 0.02, 1.0 / 60.0, 0.0125, 0.01, 0.00625, 0.005)]
     def adaptive(name):
         return [(f"rtol {rtol:g}", [f"simulation.{name}.rtol={rtol:g}", f"simulation.{name}.max_order=5"])
                 for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 1e-8)]
-    all_ladders = {"newmark": fixed, "hht": fixed, "ida": adaptive("ida"), "cvode": adaptive("cvode")}
+    all_ladders = {"newmark": fixed("newmark"), "hht": fixed("hht"), "ida": adaptive("ida"),
+                   "cvode": adaptive("cvode")}
     return {n: all_ladders[n] for n in names}
 
 
@@ -155,6 +168,14 @@ def main():
                 moordyn = MOORDYN[config].get(n)
                 print(f"{config:>3s} {n:4d} {name:>10s} {label:>14s} {e:9.2e} {r[4]:7d} {r[2]:7.2f} {rate:11.1f} "
                       f"{moordyn:8g} {rate / moordyn:6.2f}")
+                if name in ("newmark", "hht"):  # the same step at the default Newton tolerance, for comparison
+                    default = run(a.floatdyn, a.case, a.out, name, n, config, a.duration,
+                                  [x for x in dict(ladder)[label] if "newton_tolerance" not in x])
+                    if default is not None:
+                        rate_default = a.duration / default[2]
+                        print(f"{config:>3s} {n:4d} {name:>10s} {'(Newton 1e-10)':>14s} {error(default, fine):9.2e} "
+                              f"{default[4]:7d} {default[2]:7.2f} {rate_default:11.1f} {moordyn:8g} "
+                              f"{rate_default / moordyn:6.2f}")
                 sys.stdout.flush()
                 if best is None or rate > best[1]:
                     best = (name + " " + label, rate)
