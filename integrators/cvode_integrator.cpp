@@ -169,6 +169,8 @@ void CvodeIntegrator::start(double t, const Eigen::VectorXd& q, const Eigen::Vec
   y.head(n_) = q;
   y.tail(n_) = v;
   if (!a_guess_.allFinite()) a_guess_.setZero();
+  guess_known_ = previous_known_ = false;  // a restart (an event may have changed the state): no history
+  guess_predictor_.reset();
   if (solve_accelerations(t, y_.get()) != 0)
     throw diagnostics_.error("no initial accelerations at t = " + seconds(t), t);
   if (!created_) {
@@ -304,12 +306,34 @@ int CvodeIntegrator::current_order() const {
   return order;
 }
 
-// q, v from y and a(t, q, v) into the work vectors, from the last a; the callback code.
+// The Newton start for a(t) into a_work_. At the time of the last right-hand side (CVODE's Newton iterations
+// of one step) that one's a; at a later time (a new step) the accelerations of the last distinct times
+// extrapolated to t, which makes the first correction small enough for the carried rate to end the solve
+// with one residual where the last a needed two (the change of a over a step is far above the solve's
+// tolerance); at an earlier time (a step retried shorter) the last a, the history restarting. Which start
+// changes the number of residuals, not the answer (Newton's tolerance).
+void CvodeIntegrator::guess_accelerations(double t) {
+  a_work_ = a_guess_;
+  if (!settings_.extrapolate_acceleration_guess || !guess_known_ || t == guess_t_) return;
+  if (t < guess_t_) {
+    guess_predictor_.reset();
+    previous_known_ = false;
+    return;
+  }
+  if (previous_known_)  // the "step" previous_t_ -> guess_t_ scores the orders (the weighting's beta is moot)
+    guess_predictor_.accept(previous_a_, a_guess_, q_guess_, guess_t_ - previous_t_, 0.25);
+  previous_a_ = a_guess_;
+  previous_t_ = guess_t_;
+  previous_known_ = true;
+  guess_predictor_.predict(a_guess_, t - guess_t_, a_work_);
+}
+
+// q, v from y and a(t, q, v) into the work vectors; the callback code.
 int CvodeIntegrator::solve_accelerations(double t, N_Vector y) {
   const auto values_y = values(y);
   q_work_ = values_y.head(n_);
   v_work_ = values_y.tail(n_);
-  a_work_ = a_guess_;
+  guess_accelerations(t);
   const NewtonReport report = accelerations_.solve(t, q_work_, v_work_, a_work_, work_);
   if (!report.converged()) {
     diagnostics_.note_callback_failure(accelerations_.describe(report, t));
@@ -325,6 +349,9 @@ int CvodeIntegrator::solve_accelerations(double t, N_Vector y) {
     }
   }
   a_guess_ = a_work_;
+  q_guess_ = q_work_;
+  guess_t_ = t;
+  guess_known_ = true;
   return 0;
 }
 

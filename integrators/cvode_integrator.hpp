@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "integrators/acceleration_predictor.hpp"
 #include "integrators/problem.hpp"
 #include "integrators/reduced_linear_solver.hpp"
 #include "integrators/sundials_support.hpp"
@@ -43,6 +44,10 @@ struct CvodeSettings {
   // solve and ends after one correction when it is small enough (sundials_support.cpp, AccelerationSolver);
   // false: every right-hand side checks its correction with a second residual.
   bool carry_acceleration_rate = true;
+  // A right-hand side at a time not seen before starts its Newton for a from the accelerations of the last
+  // distinct times extrapolated to it (AccelerationPredictor, order chosen by how it would have done) instead
+  // of the last right-hand side's a; false: from the last a.
+  bool extrapolate_acceleration_guess = true;
 
   // Throws std::invalid_argument naming the offending setting; n is the problem's size.
   void validate(Index n) const;
@@ -90,6 +95,7 @@ class CvodeIntegrator final : public TimeIntegrator {
   void add_finished_segment();
   void refresh_statistics();
 
+  void guess_accelerations(double t);
   int solve_accelerations(double t, N_Vector y);
   int right_hand_side(double t, N_Vector y, N_Vector ydot);
   int linear_system(double t, N_Vector y, N_Vector fy, bool jacobian_ok, int* jacobian_current, double gamma);
@@ -116,6 +122,12 @@ class CvodeIntegrator final : public TimeIntegrator {
   double t_ = 0.0;
   Eigen::VectorXd q_, v_, a_;
   Eigen::VectorXd q_work_, v_work_, a_work_, a_guess_, g_work_;
+  // The guess's history: a_guess_ is a(guess_t_) (q there: q_guess_), the newest time a right-hand side was
+  // evaluated at; previous_a_ is a(previous_t_) at the distinct time before it.
+  AccelerationPredictor guess_predictor_;
+  bool guess_known_ = false, previous_known_ = false;
+  double guess_t_ = 0.0, previous_t_ = 0.0;
+  Eigen::VectorXd q_guess_, previous_a_;
 
   SolverStatistics statistics_;
   SolverStatistics work_;      // our own counts: problem evaluations, acceleration solves

@@ -164,6 +164,7 @@ struct AdaptiveDescription {
   std::string linear_solver = "reduced";  // IDA: reduced (n x n KLU) | full (2n x 2n SUNMatrix_Sparse)
   double nonlinear_convergence = 0.0;    // Newton stop as a fraction of the error tolerance; 0: SUNDIALS' default
   bool carry_acceleration_rate = true;  // CVODE: the right-hand sides' Newton carries M's rate (CvodeSettings)
+  bool extrapolate_acceleration_guess = true;  // CVODE: new times start a's Newton from extrapolated a (CvodeSettings)
   double jacobian_cj_change = 0.5;       // IDA: relative change of c_j that re-forms the Jacobian (IdaSettings;
                                          // IDA's own default is 0.25, docs/model-file.md says why 0.5)
 };

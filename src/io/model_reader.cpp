@@ -831,6 +831,7 @@ AdaptiveDescription read_adaptive(const InputNode& node, bool ida) {
   if (ida) a.linear_solver = node.choice("linear_solver", {"reduced", "full"}, "reduced");
   a.nonlinear_convergence = node.non_negative("nonlinear_convergence", 0.0, "Newton convergence coefficient");
   if (!ida) a.carry_acceleration_rate = node.boolean("carry_acceleration_rate", true);
+  if (!ida) a.extrapolate_acceleration_guess = node.boolean("extrapolate_acceleration_guess", true);
   if (ida) {
     a.jacobian_cj_change = node.positive("jacobian_cj_change", 0.5, "relative change of c_j that re-forms J");
     if (a.jacobian_cj_change >= 1.0) node.fail("jacobian_cj_change", "expected a fraction in (0, 1)");

@@ -40,6 +40,7 @@ std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, 
     CvodeSettings settings;
     set_adaptive(s.cvode, s.dt, angle, settings);
     settings.carry_acceleration_rate = s.cvode.carry_acceleration_rate;
+    settings.extrapolate_acceleration_guess = s.cvode.extrapolate_acceleration_guess;
     return std::make_unique<CvodeIntegrator>(problem, settings);
   }
   NewmarkSettings settings;

@@ -151,32 +151,42 @@ TEST(CvodeAccuracy, StiffTwoDofWithADecayingFastMode) {
   expect_tolerance_proportional("stiff 2-DOF", errors);
 }
 
-// A position-dependent mass (M = 1 + q^2): no closed form, but the energy is conserved; a() solves R = 0. With the
-// right-hand sides' carried rate (the default) and without: the same energy bound; carried, a() is within the
-// acceleration solve's tolerance, |da| <= tol (1 + |a|), so |R| <= M tol (1 + |a|); checked by a second residual,
-// to rounding. The carried rate saves right-hand-side residuals.
+// A position-dependent mass (M = 1 + q^2): no closed form, but the energy is conserved; a() solves R = 0. Three
+// ways to start and end the right-hand sides' Newton for a: the last a and a second residual checking every
+// correction; the last a with the carried rate (one correction may end a solve); and, the default, a new time's
+// start extrapolated from the last distinct times with the carried rate. Each has the same energy bound; carried,
+// a() is within the acceleration solve's tolerance, |da| <= tol (1 + |a|), so |R| <= M tol (1 + |a|); checked by a
+// second residual, to rounding. The carried rate saves right-hand-side residuals, the extrapolated start more.
 TEST(CvodeAccuracy, VariableMassConservesEnergy) {
   VariableMassOscillator problem(2.0 * pi);
   const double e0 = problem.energy(1.0, 0.5);
+  struct Variant {
+    bool carry, extrapolate;
+  };
+  const Variant variants[3] = {{false, false}, {true, false}, {true, true}};
   for (double rtol : tolerances) {
-    long residuals[2] = {0, 0};
-    for (const bool carry : {false, true}) {
+    long residuals[3] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
       CvodeSettings settings = cvode(rtol, 1.0, 2.0 * pi);
-      settings.carry_acceleration_rate = carry;
+      settings.carry_acceleration_rate = variants[k].carry;
+      settings.extrapolate_acceleration_guess = variants[k].extrapolate;
       CvodeIntegrator integrator(problem, settings);
       integrator.initialise(0.0, vector_of({1.0}), vector_of({0.5}));
       integrator.advance_to(1.0);
       const double q = integrator.q()[0], v = integrator.v()[0], a = integrator.a()[0];
       const double drift = std::abs(problem.energy(q, v) - e0) / e0;
-      residuals[carry] = integrator.statistics().residual_evaluations;
-      std::printf("[ accuracy ] variable mass, rtol %.0e, carried rate %d: |E - E0| / E0 = %.2e (%.1f rtol), steps %ld, "
-                  "residuals %ld\n", rtol, carry, drift, drift / rtol, integrator.statistics().steps, residuals[carry]);
+      residuals[k] = integrator.statistics().residual_evaluations;
+      std::printf("[ accuracy ] variable mass, rtol %.0e, carried rate %d, extrapolated start %d: |E - E0| / E0 = "
+                  "%.2e (%.1f rtol), steps %ld, residuals %ld\n", rtol, variants[k].carry, variants[k].extrapolate,
+                  drift, drift / rtol, integrator.statistics().steps, residuals[k]);
       EXPECT_LT(drift, allowed_error(rtol)) << rtol;
       const double R = (1.0 + q * q) * a + q * v * v + 4.0 * pi * pi * q;
-      const double bound = carry ? (1.0 + q * q) * settings.acceleration_tolerance * (1.0 + std::abs(a)) : 1e-10;
-      EXPECT_LE(std::abs(R), bound) << rtol << (carry ? ", carried" : "");
+      const double bound =
+          variants[k].carry ? (1.0 + q * q) * settings.acceleration_tolerance * (1.0 + std::abs(a)) : 1e-10;
+      EXPECT_LE(std::abs(R), bound) << rtol << ", variant " << k;
     }
     EXPECT_LT(residuals[1], residuals[0]) << rtol;
+    EXPECT_LT(residuals[2], residuals[1]) << rtol;
   }
 }
 
