@@ -62,6 +62,8 @@ class LineAssembly {
   // anchor_force, tension (the axial section force), hydrodynamic_force, seabed_force, normal_force; its other
   // fairlead partials are in fairlead_coupling(k).
   const LineEvaluation& evaluation(int k) const { return evaluations_[static_cast<size_t>(k)]; }
+  // A beam line's own last evaluation (its bending moments); k must be a beam line.
+  const BeamLineEvaluation& beam_evaluation(int k) const { return beam_evaluations_[static_cast<size_t>(k)]; }
   // Line k's fairlead coupling, from the last evaluation with the Jacobian (truss and beam lines alike).
   const FairleadCoupling& fairlead_coupling(int k) const { return couplings_[static_cast<size_t>(k)]; }
   // Whether coordinate i (global) is an angle (rad): a beam line's rotation vectors.

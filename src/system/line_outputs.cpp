@@ -69,6 +69,7 @@ std::vector<LineOutput> dynamic_line_outputs(const LineAssembly& lines, const Ei
     o.seabed_length = line.seabed_length(lines.part(q, k), fairlead);
     if (details) {
       o.element_tension = ev.tension;
+      if (lines.beam(k)) o.element_bending_moment = lines.beam_evaluation(k).bending_moment;
       for (int i = 0; i < line.nodes(); ++i) o.nodes.push_back(line.node_position(i, lines.part(q, k), fairlead));
     }
     out.push_back(std::move(o));

@@ -26,6 +26,7 @@ struct LineOutput {
   int nodes_in_contact = 0;       // dynamic lines
   std::vector<double> element_tension;  // N, dynamic lines, when details are asked for
   std::vector<Vector3> nodes;           // m, world, anchor to fairlead, when details are asked for
+  std::vector<double> element_bending_moment;  // N m, beam lines, |M_2, M_3| at each element's midpoint, likewise
 };
 
 std::vector<std::string> line_names(const BuiltModel& model);

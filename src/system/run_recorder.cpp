@@ -89,6 +89,11 @@ RunRecorder::RunRecorder(const std::string& path, const RunOptions& options, con
       if (simulation_.line_tensions)
         c.tensions = file_->declare({base + "element_tension", line.dynamic->elements(), "N",
                                      "tension of each element, anchor to fairlead"});
+      if (simulation_.line_tensions && line.beam)
+        c.bending = file_->declare({base + "element_bending_moment", line.dynamic->elements(), "N m",
+                                    "magnitude of the bending moment |(M_2, M_3)| at each element's midpoint, anchor "
+                                    "to fairlead (the line's ends are pinned: the moment at the fairlead itself is 0, "
+                                    "the last column is the top element's)"});
       if (simulation_.line_nodes_every > 0) {
         c.nodes_width = 3 * line.dynamic->nodes();
         c.nodes = file_->declare({base + "node_positions", c.nodes_width, "m",
@@ -180,6 +185,11 @@ void RunRecorder::record(double t, const Vector6& q, const Vector6& v, const Vec
     file_->append(c.seabed, &lines[i].seabed_length);
     if (c.contacts >= 0) file_->append(c.contacts, &contacts);
     if (c.tensions >= 0) file_->append(c.tensions, lines[i].element_tension.data());
+    if (c.bending >= 0) {
+      std::vector<double> row = lines[i].element_bending_moment;
+      row.resize(static_cast<size_t>(lines_[i].dynamic->elements()), std::nan(""));  // NaN if not evaluated
+      file_->append(c.bending, row.data());
+    }
     if (c.nodes >= 0) {
       std::vector<double> row(static_cast<size_t>(c.nodes_width), std::nan(""));
       if (nodes_now)

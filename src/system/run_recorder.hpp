@@ -24,6 +24,7 @@ namespace floatdyn {
 struct RecordedLine {
   std::string name;
   const DynamicLine* dynamic = nullptr;  // null for a quasi-static line
+  bool beam = false;                     // a beam line (dynamic is then its truss: geometry and names)
 };
 
 class RunRecorder {
@@ -57,7 +58,7 @@ class RunRecorder {
  private:
   struct LineColumns {
     int fairlead = -1, anchor = -1, fairlead_force = -1, anchor_force = -1, seabed = -1, contacts = -1, tensions = -1,
-        nodes = -1, power = -1;
+        bending = -1, nodes = -1, power = -1;
     int nodes_width = 0;
   };
   SimulationDescription simulation_;

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "src/io/hdf5_file.hpp"
 #include "src/system/line_outputs.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/model_check.hpp"
@@ -188,6 +190,52 @@ TEST(BeamLineCoupled, HhtIdaAndCvodeRunTheBeamLineDeck) {
     EXPECT_LT(motion, 1.5e-3) << integrator;
     EXPECT_LT(tension, 2e-4) << integrator;
   }
+}
+
+// The result file holds each beam line's bending moments (output.line_tensions): N x elements, N m. Checked at
+// t = 0, the still-water equilibrium, against the node positions of the same row: a cable (EI 1e4 N m^2, bending
+// length sqrt(EI / T) ~ 0.1 m against 16.7 m elements) bends as a string does, so at node i the moment is EI
+// kappa_i with kappa_i the angle between the chords of elements i - 1 and i over their mean length. The beam
+// elements' moments at their midpoints alternate about that (measured +-6 % here: with the bending length far
+// below the element, each element's mean rotation follows its chord and the nodal rotations keep a checkerboard
+// that only the small bending energy sets), so the node's moment is the mean of its two elements'. The nodes
+// within 1 m of the seabed (the contact's curvature is the penalty's) and the ends are left out.
+TEST(BeamLineCoupled, ResultFileHoldsTheBendingMomentsOfTheBeamLines) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "floatdyn-beam-moments.h5";
+  const int elements = 50;
+  const double bending_stiffness = 1e4;  // N m^2
+  std::vector<std::string> settings = short_run("newmark", 1.0);
+  settings.push_back("simulation.output={line_nodes_every: 1, line_tensions: true}");
+  RunOptions options;
+  options.output_path = file.string();
+  run_simulation(oc4(dynamic_lines(elements, bending_stiffness), settings), options);
+
+  std::vector<hsize_t> dims;
+  const std::vector<double> moments = read_dataset(file.string(), "mooring/line1/element_bending_moment", &dims);
+  ASSERT_EQ(dims, (std::vector<hsize_t>{3, static_cast<hsize_t>(elements)}));  // t = 0, 0.5, 1 s
+  EXPECT_EQ(read_string_attribute(file.string(), "mooring/line1/element_bending_moment", "units"), "N m");
+  const std::vector<double> nodes = read_dataset(file.string(), "mooring/line1/node_positions", &dims);
+  ASSERT_EQ(dims.at(1), static_cast<hsize_t>(3 * (elements + 1)));
+  const auto node = [&](int i) { return Vector3(nodes[3 * i], nodes[3 * i + 1], nodes[3 * i + 2]); };
+  const double seabed_z = -200.0;
+  double worst = 0.0, largest = 0.0, alternation = 0.0;
+  int compared = 0;
+  for (int i = 2; i + 1 < elements; ++i) {
+    if (node(i - 1).z() < seabed_z + 1.0) continue;
+    const Vector3 before = node(i) - node(i - 1), after = node(i + 1) - node(i);
+    const double angle = std::atan2(before.cross(after).norm(), before.dot(after));
+    const double expected = bending_stiffness * angle / (0.5 * (before.norm() + after.norm()));
+    const double left = moments[static_cast<size_t>(i - 1)], right = moments[static_cast<size_t>(i)];
+    largest = std::max(largest, expected);
+    worst = std::max(worst, std::abs(0.5 * (left + right) - expected) / expected);
+    alternation = std::max(alternation, std::abs(right - left) / (left + right));
+    ++compared;
+  }
+  std::printf("[ beam line ] %d nodes' bending moments (up to %.1f N m, the elements' alternating by +-%.1f %%) within "
+              "%.2e of EI times the chords' curvature\n", compared, largest, 100.0 * alternation, worst);
+  EXPECT_GE(compared, 10);
+  EXPECT_LT(worst, 1e-2);
+  std::filesystem::remove(file);
 }
 }  // namespace
 }  // namespace floatdyn
