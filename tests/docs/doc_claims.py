@@ -188,6 +188,11 @@ CLAIMS = [
     Claim(VALIDATION, YAW_DECAY + STICK_SLIP, run=YAW_DECAY + STICK_SLIP + " --json",
           fragments=["(`--json`, `\"line_seabed\"`)"], context=["falls from -0.0109 J to -0.00077 J"],
           numbers=["-0.00077"]),
+    Claim(VALIDATION, "floatdyn run validation/cases/case4-jonswap.yaml -o out/case4.h5 --quiet && "
+                      "floatdyn spectrum out/case4.h5 --from 20 --segment 60",
+          context=["| wave elevation | 0.05914 m |", "| surge | 0.022 m |", "| heave | 0.007745 m |",
+                   "| pitch | 0.0158 rad |"],
+          numbers=["0.05914", "0.022", "0.007745", "0.0158"], heavy=True),
     Claim(VALIDATION, "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json",
           context=["| 1.60 | 0.577 | 0.182 | 16.89 | -8 | 15.55 | 0.182 |", "| 1.80 | 0.697 | 0.138 | 15.47 | -32 | 13.90 | 0.139 |", "| 2.00 | 0.814 | 0.288 | 13.98 | -96 | 12.38 | 0.288 |", "| 2.20 | 0.926 | 0.861 | 16.24 | -81 | 15.53 | 0.860 |", "| 2.40 | 1.024 | 1.344 | 21.35 | -48 | 21.15 | 1.344 |", "| 2.60 | 1.149 | 1.407 | 19.93 | -23 | 19.55 | 1.407 |", "| 2.80 | 1.302 | 1.279 | 18.03 | -11 | 18.28 | 1.278 |", "| 3.00 | 1.468 | 1.175 | 21.17 | -7 | 22.85 | 1.173 |"],
           numbers=["0.577", "0.182", "16.89", "0.697", "0.138", "15.47", "0.814", "0.288", "13.98", "0.926", "0.861",
