@@ -61,6 +61,16 @@ CONTROLLED_TABLE = [
     "| yaw | 5.525, 3.27 % | 5.724, 2.95 % | 5.725, 3.30 % | +0.32 | +0.35 | 39 % |",
 ]
 
+# The stick-slip table of docs/validation.md (case 2's decays under both friction laws).
+STICK_SLIP_TABLE = [
+    "| surge | 3.34 / 3.33 % | 3.51 / 3.39 % | 25 / 16 % | -3.79, -1.57 / none |",
+    "| sway | 3.33 / 3.32 % | 3.50 / 3.36 % | 25 / 16 % | -3.97, -2.34 / -0.36 |",
+    "| heave | 3.39 / 3.39 % | 3.42 / 3.42 % | 11 / 11 % | none / none |",
+    "| roll | 3.29 / 3.36 % | 3.30 / 3.30 % | 13 / 12 % | none / none |",
+    "| pitch | 3.22 / 3.30 % | 3.24 / 3.25 % | 13 / 12 % | none / none |",
+    "| yaw | 3.27 / 3.28 % | 3.53 / 3.29 % | 39 / 22 % | 4 of 8 / none |",
+]
+
 CLAIMS = [
     # README: the default simulation's summary (scripts/run), and the examples.
     Claim(README, "scripts/run",
@@ -188,6 +198,15 @@ CLAIMS = [
     Claim(VALIDATION, YAW_DECAY + STICK_SLIP, run=YAW_DECAY + STICK_SLIP + " --json",
           fragments=["(`--json`, `\"line_seabed\"`)"], context=["falls from -0.0109 J to -0.00077 J"],
           numbers=["-0.00077"]),
+    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5",
+          context=STICK_SLIP_TABLE,
+          percent=["3.34", "3.33", "3.39", "3.29", "3.22", "3.27", "3.51", "3.50", "3.42", "3.30", "3.24", "3.53"],
+          numbers=["25", "11", "13", "39", "-3.79", "-1.57", "-3.97", "-2.34"]),
+    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5"
+                      + STICK_SLIP,
+          context=STICK_SLIP_TABLE,
+          percent=["3.33", "3.32", "3.39", "3.36", "3.30", "3.28", "3.39", "3.36", "3.42", "3.25", "3.29"],
+          numbers=["16", "11", "12", "22", "-0.36"]),
     Claim(VALIDATION, "floatdyn run validation/cases/case4-jonswap.yaml -o out/case4.h5 --quiet && "
                       "floatdyn spectrum out/case4.h5 --from 20 --segment 60",
           context=["| wave elevation | 0.05914 m |", "| surge | 0.022 m |", "| heave | 0.007745 m |",
