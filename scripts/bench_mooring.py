@@ -14,7 +14,7 @@ For each (configuration, N):
   - its simulated seconds per CPU second (user + sys of the whole run, statics included), beside MoorDyn v2.7.1's
     figure from issue 11 (its best of RK2/RK4 at its largest stable step, same metric) and the ratio.
 
-Usage: bench_mooring.py FLOATDYN CASE OUT_DIR [--duration S] [--n 20,50] [--a-n 20,50] [--configs A,B]
+Usage: bench_mooring.py FLOATDYN CASE OUT_DIR [--duration S] [--n 20,50] [--a-n 20,50,100,200] [--configs A,B]
                         [--integrators newmark,ida,cvode]
 """
 import argparse
@@ -123,8 +123,10 @@ def main():
     p.add_argument("--n", default="20,50,100,200,400")
     p.add_argument("--configs", default="A,B")
     p.add_argument("--integrators", default="newmark,ida,cvode")
-    p.add_argument("--a-n", default="20,50", help="N of configuration A (its IDA runs are limited by the "
-                   "undamped element modes, cost ~ N^2)")
+    # Configuration A's IDA steps are bounded by the undamped element modes (BDF orders 3-5 are not A-stable):
+    # measured at rtol 1e-6 and at the reference 1e-10 alike, 261k and 276k steps at N = 100, 500k and 856k at
+    # N = 200, so its cost grows ~N^2 (N = 200: about 4 minutes with the references); N = 400 is left out.
+    p.add_argument("--a-n", default="20,50,100,200", help="N of configuration A")
     a = p.parse_args()
     sizes = [int(x) for x in a.n.split(",")]
     names = a.integrators.split(",")
