@@ -71,44 +71,37 @@ int linear_combination(int count, sunrealtype* c, N_Vector* X, N_Vector z) {
   }
   return 0;
 }
+// The operations on k vectors at once, one vector at a time: each(k) for k < count; SUNDIALS' -1 for count < 1.
+template <class Each>
+int for_each_vector(int count, Each each) {
+  if (count < 1) return -1;
+  for (int k = 0; k < count; ++k) each(k);
+  return 0;
+}
 // Z_k = a_k x + Y_k.
 int scale_add_multi(int count, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
-  if (count < 1) return -1;
-  for (int k = 0; k < count; ++k) array(Z[k]) = a[k] * read(x) + read(Y[k]);
-  return 0;
+  return for_each_vector(count, [&](int k) { array(Z[k]) = a[k] * read(x) + read(Y[k]); });
 }
 // d_k = x . Y_k.
 int dot_multi(int count, N_Vector x, N_Vector* Y, sunrealtype* d) {
-  if (count < 1) return -1;
-  for (int k = 0; k < count; ++k) d[k] = dot(x, Y[k]);
-  return 0;
+  return for_each_vector(count, [&](int k) { d[k] = dot(x, Y[k]); });
 }
 // Z_k = a X_k + b Y_k.
 int linear_sum_array(int count, sunrealtype a, N_Vector* X, sunrealtype b, N_Vector* Y, N_Vector* Z) {
-  if (count < 1) return -1;
-  for (int k = 0; k < count; ++k) linear_sum(a, X[k], b, Y[k], Z[k]);
-  return 0;
+  return for_each_vector(count, [&](int k) { linear_sum(a, X[k], b, Y[k], Z[k]); });
 }
 // Z_k = c_k X_k.
 int scale_array(int count, sunrealtype* c, N_Vector* X, N_Vector* Z) {
-  if (count < 1) return -1;
-  for (int k = 0; k < count; ++k) scale(c[k], X[k], Z[k]);
-  return 0;
+  return for_each_vector(count, [&](int k) { scale(c[k], X[k], Z[k]); });
 }
 int constant_array(int count, sunrealtype c, N_Vector* Z) {
-  if (count < 1) return -1;
-  for (int k = 0; k < count; ++k) constant(c, Z[k]);
-  return 0;
+  return for_each_vector(count, [&](int k) { constant(c, Z[k]); });
 }
 int wrms_norm_array(int count, N_Vector* X, N_Vector* W, sunrealtype* norms) {
-  if (count < 1) return -1;
-  for (int k = 0; k < count; ++k) norms[k] = wrms_norm(X[k], W[k]);
-  return 0;
+  return for_each_vector(count, [&](int k) { norms[k] = wrms_norm(X[k], W[k]); });
 }
 int wrms_norm_mask_array(int count, N_Vector* X, N_Vector* W, N_Vector id, sunrealtype* norms) {
-  if (count < 1) return -1;
-  for (int k = 0; k < count; ++k) norms[k] = wrms_norm_mask(X[k], W[k], id);
-  return 0;
+  return for_each_vector(count, [&](int k) { norms[k] = wrms_norm_mask(X[k], W[k], id); });
 }
 
 }  // namespace
