@@ -21,7 +21,7 @@ if(FLOATDYN_WERROR)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6 REQUIRED COMPONENTS ida cvode sunlinsolklu sunmatrixsparse nvecserial)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS ida cvode arkode sunlinsolklu sunmatrixsparse nvecserial)
 # Debian installs both serial and OpenMPI HDF5; insist on the serial C library.
 set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 REQUIRED COMPONENTS C)

@@ -3,4 +3,4 @@ file(GLOB_RECURSE FLOATDYN_INTEGRATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_
 add_library(floatdyn_integrators ${FLOATDYN_INTEGRATOR_SOURCES})
 target_include_directories(floatdyn_integrators PUBLIC ${CMAKE_SOURCE_DIR} ${KLU_INCLUDE_DIR})
 target_link_libraries(floatdyn_integrators PUBLIC Eigen3::Eigen ${KLU_LIBRARY}
-  SUNDIALS::ida SUNDIALS::cvode SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::nvecserial)
+  SUNDIALS::ida SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::nvecserial)

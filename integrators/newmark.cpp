@@ -1,5 +1,7 @@
 #include "integrators/newmark.hpp"
 
+#include "integrators/initial_acceleration.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -174,27 +176,6 @@ class NewmarkIntegrator::StepSystem final : public NonlinearSystem {
   const Eigen::VectorXd &q0_, &v0_, &a0_;
   Eigen::VectorXd &q1_, &v1_, &a1_;
   Eigen::VectorXd q_alpha_, v_alpha_;
-};
-
-// R(t0, q0, v0, a) = 0 for a: Newton with c_q = c_v = 0, c_a = 1 (one linear solve if R is linear in a).
-class NewmarkIntegrator::InitialAccelerationSystem final : public NonlinearSystem {
- public:
-  InitialAccelerationSystem(SecondOrderProblem& problem, double t, const Eigen::VectorXd& q,
-                            const Eigen::VectorXd& v, Eigen::VectorXd& a)
-      : problem_(problem), t_(t), q_(q), v_(v), a_(a) {}
-
-  Status residual(Eigen::VectorXd& r) override { return problem_.residual(t_, q_, v_, a_, r); }
-  Status jacobian(SparseMatrix& J) override { return problem_.jacobian(t_, q_, v_, a_, 0.0, 0.0, 1.0, J); }
-  void correct(const Eigen::VectorXd& da) override { a_ += da; }
-  const Eigen::VectorXd& unknowns() const override { return a_; }
-  std::string coordinate_name(Index i) const override { return problem_.coordinate_name(static_cast<int>(i)); }
-  std::string last_error() const override { return problem_.last_error(); }
-
- private:
-  SecondOrderProblem& problem_;
-  double t_;
-  const Eigen::VectorXd &q_, &v_;
-  Eigen::VectorXd& a_;
 };
 
 NewmarkIntegrator::NewmarkIntegrator(SecondOrderProblem& problem, const NewmarkSettings& settings)

@@ -80,7 +80,6 @@ class NewmarkIntegrator final : public TimeIntegrator {
 
  private:
   class StepSystem;
-  class InitialAccelerationSystem;
 
   void take_step(double t_start, double h, int depth);
   NewtonReport try_step(double t_start, double h);

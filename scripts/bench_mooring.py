@@ -5,6 +5,7 @@ The line of validation/cases/oc4-line-surge.yaml with its fairlead surging 10 m 
 first period), N = 20, 50, 100, 200, 400 elements, in two configurations:
   A  no axial damping (BA = 0);
   B  MoorDyn's BA = -1: critical damping of the element's axial mode, BA = (L/N) sqrt(EA w) per line.
+Integrators: Newmark, HHT (fixed steps), IDA, CVODE (BDF order 5) and ESDIRK (order 5, L-stable).
 For each (configuration, N):
   - two references (REFERENCES); the finer one is the reference, and their difference is printed to show it is
     converged;
@@ -15,7 +16,7 @@ For each (configuration, N):
     figure from issue 11 (its best of RK2/RK4 at its largest stable step, same metric) and the ratio.
 
 Usage: bench_mooring.py FLOATDYN CASE OUT_DIR [--duration S] [--n 20,50] [--a-n 20,50,100,200] [--configs A,B]
-                        [--integrators newmark,ida,cvode]
+                        [--integrators newmark,ida,cvode,esdirk]
 """
 import argparse
 import os
@@ -62,17 +63,21 @@ def ladders(names):
     def adaptive(name):
         return [(f"rtol {rtol:g}", [f"simulation.{name}.rtol={rtol:g}", f"simulation.{name}.max_order=5"])
                 for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 1e-8)]
+    # ESDIRK (order 5, L-stable, no order to choose): its steps do not depend on N (A, rtol 1e-7: 9812 steps at
+    # N = 50, 9455 at N = 200).
+    esdirk = [(f"rtol {rtol:g}", [f"simulation.esdirk.rtol={rtol:g}"]) for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8)]
     all_ladders = {"newmark": fixed("newmark"), "hht": fixed("hht"), "ida": adaptive("ida"),
-                   "cvode": adaptive("cvode")}
+                   "cvode": adaptive("cvode"), "esdirk": esdirk}
     return {n: all_ladders[n] for n in names}
 
 
 # The references, two per case, the finer one the reference and their difference printed to show it converged.
-# A: IDA with BDF order 5 at rtol 1e-9 and 1e-10 (Newmark is no reference without axial damping: the undamped
-# axial modes keep ringing and its phase error grows; dt 0.001 s and 0.0005 s differ by 2.3e-4 at N = 50).
+# A: ESDIRK at rtol 1e-9 against IDA with BDF order 5 at rtol 1e-10, two methods (N = 200: 3.4e-8 apart; Newmark
+# is no reference without axial damping: the undamped axial modes keep ringing and its phase error grows; dt
+# 0.001 s and 0.0005 s differ by 2.3e-4 at N = 50).
 # B: Newmark at dt 0.002 s and 0.001 s (second order, their difference about 3/4 of the coarser one's error;
 # 3x cheaper than IDA at 1e-10 at N = 200, where IDA's steps are bounded by the element modes).
-REFERENCES = {"A": [("ida rtol 1e-9", "ida", ["simulation.ida.rtol=1e-9", "simulation.ida.max_order=5"]),
+REFERENCES = {"A": [("esdirk rtol 1e-9", "esdirk", ["simulation.esdirk.rtol=1e-9"]),
                     ("ida rtol 1e-10", "ida", ["simulation.ida.rtol=1e-10", "simulation.ida.max_order=5"])],
               "B": [("newmark dt 0.002", "newmark", ["simulation.dt=0.002"]),
                     ("newmark dt 0.001", "newmark", ["simulation.dt=0.001"])]}
@@ -122,11 +127,11 @@ def main():
     p.add_argument("--duration", type=float, default=200.0)
     p.add_argument("--n", default="20,50,100,200,400")
     p.add_argument("--configs", default="A,B")
-    p.add_argument("--integrators", default="newmark,ida,cvode")
+    p.add_argument("--integrators", default="newmark,ida,cvode,esdirk")
     # Configuration A's IDA steps are bounded by the undamped element modes (BDF orders 3-5 are not A-stable):
     # measured at rtol 1e-6 and at the reference 1e-10 alike, 261k and 276k steps at N = 100, 500k and 856k at
-    # N = 200, so its cost grows ~N^2 (N = 200: about 4 minutes with the references); N = 400 is left out.
-    p.add_argument("--a-n", default="20,50,100,200", help="N of configuration A")
+    # N = 200, so its cost grows ~N^2; at N = 400 only its reference runs (about 2 minutes).
+    p.add_argument("--a-n", default="20,50,100,200,400", help="N of configuration A")
     a = p.parse_args()
     sizes = [int(x) for x in a.n.split(",")]
     names = a.integrators.split(",")
@@ -151,7 +156,9 @@ def main():
             # CPU s) is 2.3x slower than IDA's there, nothing passing at N = 20.
             # IDA and CVODE are left out at N = 400: their steps are bounded by the element modes (cost ~ N^2; IDA at
             # N = 400, B: rtol 1e-6 in 53 CPU s, 3.8 sim s per CPU s, its ladder ~2 minutes), Newmark wins there.
-            chosen = [x for x in names if (config == "B" or x != "cvode") and (n < 400 or x in ("newmark", "hht"))]
+            # ESDIRK runs at every N (L-stable: its steps are not bounded by those modes).
+            chosen = [x for x in names if (config == "B" or x != "cvode") and
+                      (n < 400 or x in ("newmark", "hht", "esdirk"))]
             for name, ladder in ladders(chosen).items():
                 found = None
                 for label, sets in ladder:

@@ -26,7 +26,7 @@ std::vector<std::string> model_overrides(Arguments& args) {
     }
     return value;
   };
-  if (const std::string v = choice("--integrator", {"newmark", "hht", "ida", "cvode"}); !v.empty())
+  if (const std::string v = choice("--integrator", {"newmark", "hht", "ida", "cvode", "esdirk"}); !v.empty())
     sets.push_back("simulation.integrator=" + v);
   if (const std::string v = choice("--mooring", {"quasi-static", "dynamic"}); !v.empty())
     sets.push_back("mooring.model=" + v);

@@ -65,7 +65,7 @@ const char* usage_text =
     "  rao MODEL --periods 1.6:0.1:3.0 --height H [-o FILE.h5] [--heading DEG] [--transient N] [--fit N] [--json]\n"
     "      regular-wave runs (in parallel): amplitude per unit wave amplitude and phase of motions and tensions\n"
     "      (at most 10000 periods; --transient and --fit are whole numbers of periods, 1 to 1000)\n"
-    "  study convergence MODEL --integrators newmark,hht,ida,cvode [--dt 0.4,0.2,...] [--rtol 1e-3,...]\n"
+    "  study convergence MODEL --integrators newmark,hht,ida,cvode,esdirk [--dt 0.4,0.2,...] [--rtol 1e-3,...]\n"
     "        [--reference ida:1e-11] [-o study.h5]\n"
     "      each setting against a reference run: errors, wall time, work (a work-precision table)\n"
     "  spectrum RESULT.h5 [--from T0] [--segment S] [-o PSD.h5] [--json]\n"
@@ -86,7 +86,7 @@ const char* usage_text =
     "\n"
     "every command that reads a MODEL also takes, for one run without editing the file:\n"
     "  --set key.path=value      any value of the model file (repeatable)\n"
-    "  --integrator NAME         newmark, hht, ida or cvode (simulation.integrator)\n"
+    "  --integrator NAME         newmark, hht, ida, cvode or esdirk (simulation.integrator)\n"
     "  --mooring MODEL           quasi-static or dynamic (mooring.model)\n"
     "  --dynpre on|off           the axial Froude-Krylov load of slender members (hydro.axial_froude_krylov)\n"
     "\n"
@@ -477,7 +477,7 @@ int command_rao(Arguments& args) {
 }
 
 
-const std::vector<std::string> study_integrators = {"newmark", "hht", "ida", "cvode"};
+const std::vector<std::string> study_integrators = {"newmark", "hht", "ida", "cvode", "esdirk"};
 
 void write_study_file(const std::string& path, const ConvergenceStudy& study, const std::string& model_text,
                       const std::string& command_line) {
@@ -497,7 +497,7 @@ void write_study_file(const std::string& path, const ConvergenceStudy& study, co
     return file.declare({"study/" + name, 1, units, what});
   };
   const int code = scalar("integrator", "-", "integrator code: " + codes);
-  const int value = scalar("setting", "s or -", "time step (newmark, hht) or relative tolerance (ida, cvode)");
+  const int value = scalar("setting", "s or -", "time step (newmark, hht) or relative tolerance (ida, cvode, esdirk)");
   const int wall = scalar("wall_time", "s", "wall time of the whole run");
   const int cpu = scalar("cpu_time", "s", "user + system CPU time of the whole run");
   const int steps = scalar("steps", "-", "accepted steps");

@@ -165,6 +165,7 @@ struct AdaptiveDescription {
   double nonlinear_convergence = 0.0;    // Newton stop as a fraction of the error tolerance; 0: SUNDIALS' default
   bool carry_acceleration_rate = true;  // CVODE: the right-hand sides' Newton carries M's rate (CvodeSettings)
   bool extrapolate_acceleration_guess = true;  // CVODE: new times start a's Newton from extrapolated a (CvodeSettings)
+  std::string method = "ESDIRK547L2SA2";  // ESDIRK: the table (EsdirkSettings::method)
   double jacobian_cj_change = 0.5;       // IDA: relative change of c_j that re-forms the Jacobian (IdaSettings;
                                          // IDA's own default is 0.25, docs/model-file.md says why 0.5)
 };
@@ -195,6 +196,7 @@ struct SimulationDescription {
   NewmarkDescription newmark;
   AdaptiveDescription ida;
   AdaptiveDescription cvode;
+  AdaptiveDescription esdirk;
   bool start_from_equilibrium = true;
   Vector6 initial_offset = Vector6::Zero();    // added to the start position (m, rad)
   Vector6 initial_velocity = Vector6::Zero();  // m/s, rad/s

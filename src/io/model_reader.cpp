@@ -840,6 +840,21 @@ AdaptiveDescription read_adaptive(const InputNode& node, bool ida) {
   return a;
 }
 
+// simulation.esdirk: the tolerances of read_adaptive's, the table, the step limit and Newton's fraction.
+AdaptiveDescription read_esdirk(const InputNode& node) {
+  AdaptiveDescription a;
+  a.rtol = node.positive("rtol", 1e-6, "relative tolerance");
+  a.length_scale = node.positive("length_scale", 1.0, "length scale of the absolute tolerance, m");
+  a.angle_scale = node.positive("angle_scale", 0.01, "angle scale of the absolute tolerance, rad");
+  a.method = node.choice("method", {"ESDIRK547L2SA2", "ESDIRK547L2SA", "ESDIRK437L2SA", "ESDIRK436L2SA",
+                                    "ESDIRK43I6L2SA", "QESDIRK436L2SA", "ESDIRK325L2SA", "ESDIRK324L2SA"},
+                         "ESDIRK547L2SA2");
+  a.max_step = node.non_negative("max_step", 0.0, "largest step, s (0: no limit)");
+  a.nonlinear_convergence = node.non_negative("nonlinear_convergence", 0.0, "Newton convergence coefficient");
+  node.reject_unknown_keys();
+  return a;
+}
+
 PrescribedMotionDescription read_prescribed(const InputNode& node) {
   PrescribedMotionDescription p;
   p.type = node.choice("type", {"harmonic", "table"});
@@ -869,7 +884,7 @@ PrescribedMotionDescription read_prescribed(const InputNode& node) {
 
 SimulationDescription read_simulation(const InputNode& node) {
   SimulationDescription s;
-  s.integrator = node.choice("integrator", {"newmark", "hht", "ida", "cvode"}, "newmark");
+  s.integrator = node.choice("integrator", {"newmark", "hht", "ida", "cvode", "esdirk"}, "newmark");
   const bool fixed_step = s.integrator == "newmark" || s.integrator == "hht";
   s.duration = node.positive("duration", "simulated duration, s");
   if (fixed_step) {
@@ -913,6 +928,7 @@ SimulationDescription read_simulation(const InputNode& node) {
   }
   if (const auto ida = node.optional_child("ida")) s.ida = read_adaptive(*ida, true);
   if (const auto cvode = node.optional_child("cvode")) s.cvode = read_adaptive(*cvode, false);
+  if (const auto esdirk = node.optional_child("esdirk")) s.esdirk = read_esdirk(*esdirk);
   if (const auto motion = node.optional_child("prescribed_motion")) s.prescribed = read_prescribed(*motion);
   if (const auto output = node.optional_child("output")) {
     s.line_nodes_every = output->integer("line_nodes_every", 0);

@@ -70,9 +70,11 @@ ModelDescription with_setting(const ModelDescription& model, const StudySetting&
     s.ida.rtol = setting.value;
   } else if (setting.integrator == "cvode") {
     s.cvode.rtol = setting.value;
+  } else if (setting.integrator == "esdirk") {
+    s.esdirk.rtol = setting.value;
   } else {
     throw InputError("command line", "--integrators",
-                     "expected newmark, hht, ida or cvode, got \"" + setting.integrator + "\"");
+                     "expected newmark, hht, ida, cvode or esdirk, got \"" + setting.integrator + "\"");
   }
   return m;
 }

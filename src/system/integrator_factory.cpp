@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "integrators/cvode_integrator.hpp"
+#include "integrators/esdirk_integrator.hpp"
 #include "integrators/ida_integrator.hpp"
 #include "integrators/newmark.hpp"
 
@@ -42,6 +43,22 @@ std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, 
     settings.carry_acceleration_rate = s.cvode.carry_acceleration_rate;
     settings.extrapolate_acceleration_guess = s.cvode.extrapolate_acceleration_guess;
     return std::make_unique<CvodeIntegrator>(problem, settings);
+  }
+  if (s.integrator == "esdirk") {
+    EsdirkSettings settings;
+    const AdaptiveDescription& a = s.esdirk;
+    settings.rtol = a.rtol;
+    settings.atol_q.resize(angle.size());
+    settings.atol_v.resize(angle.size());
+    for (size_t i = 0; i < angle.size(); ++i) {
+      settings.atol_q[i] = a.rtol * (angle[i] ? a.angle_scale : a.length_scale);
+      settings.atol_v[i] = settings.atol_q[i];  // per second
+    }
+    settings.max_step = a.max_step;
+    settings.initial_step = s.dt;
+    if (a.nonlinear_convergence > 0.0) settings.nonlinear_convergence = a.nonlinear_convergence;
+    settings.method = a.method;
+    return std::make_unique<EsdirkIntegrator>(problem, settings);
   }
   NewmarkSettings settings;
   if (s.integrator == "hht") {

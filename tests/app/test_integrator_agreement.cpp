@@ -1,5 +1,5 @@
 // Issue 3: on a short OC4 run in waves, IDA at rtol 1e-8 and Newmark at dt 0.005 s agree to 1e-4 relative in
-// platform motion; CVODE at 1e-8 too; and the fixed-step error falls as dt^2.
+// platform motion; CVODE and ESDIRK at 1e-8 too; and the fixed-step error falls as dt^2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,9 +28,10 @@ ModelDescription short_run(const std::vector<std::string>& settings = {}) {
 
 TEST(IntegratorAgreement, IdaAndNewmarkAgreeOnAShortOc4Run) {
   const ConvergenceStudy s =
-      run_convergence_study(short_run(), {{"newmark", 0.005}, {"cvode", 1e-8}}, {"ida", 1e-8});
+      run_convergence_study(short_run(), {{"newmark", 0.005}, {"cvode", 1e-8}, {"esdirk", 1e-8}}, {"ida", 1e-8});
   EXPECT_LT(s.runs[0].motion_error, 1e-4);
   EXPECT_LT(s.runs[1].motion_error, 1e-4);
+  EXPECT_LT(s.runs[2].motion_error, 1e-4);
   EXPECT_GT(s.reference_amplitude[0], 0.1);  // surge moves (m)
 }
 
