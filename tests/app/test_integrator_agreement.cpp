@@ -81,5 +81,23 @@ TEST(IntegratorAgreement, NewmarkJacobianReuseMatchesFullNewtonOnOc4) {
               reuse.statistics.residual_evaluations, full.statistics.residual_evaluations);
 }
 
+// Issue 11: one OC4 line without axial damping (40 elements, fairlead surging 10 m at 50 s, 30 s). IDA's BDF order 5 is
+// not A-stable, so the line's undamped element axial modes bound its step whatever rtol; the L-stable ESDIRK takes
+// its steps from the motion. At rtol 1e-7 ESDIRK's fairlead tension is within 5e-5 of IDA at rtol 1e-10 (the
+// benchmark's matched accuracy) with a fifth of the steps IDA takes at rtol 1e-6.
+TEST(IntegratorAgreement, EsdirkStepsAreNotBoundByAnUndampedLinesElementModes) {
+  YamlReader reader = YamlReader::from_file(std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-line-surge.yaml");
+  for (const char* setting : {"simulation.duration=30", "simulation.output_dt=0.1", "mooring.lines[0].elements=40",
+                              "mooring.line_types[0].axial_damping=0"})
+    reader.set(setting);
+  const ConvergenceStudy s = run_convergence_study(read_model(reader), {{"esdirk", 1e-7}, {"ida", 1e-6}}, {"ida", 1e-10});
+  const StudyRun &esdirk = s.runs[0], &ida = s.runs[1];
+  std::printf("[ steps    ] undamped line, 40 elements, 30 s: ESDIRK rtol 1e-7 %ld steps (tension error %.2e), IDA "
+              "rtol 1e-6 %ld steps (%.2e)\n", esdirk.statistics.steps, esdirk.tension_error, ida.statistics.steps,
+              ida.tension_error);
+  EXPECT_LT(esdirk.tension_error, 5e-5);
+  EXPECT_LT(5 * esdirk.statistics.steps, ida.statistics.steps);
+}
+
 }  // namespace
 }  // namespace floatdyn
