@@ -65,7 +65,8 @@ def ladders(names):
                 for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 1e-8)]
     # ESDIRK (order 5, L-stable, no order to choose): its steps do not depend on N (A, rtol 1e-7: 9812 steps at
     # N = 50, 9455 at N = 200).
-    esdirk = [(f"rtol {rtol:g}", [f"simulation.esdirk.rtol={rtol:g}"]) for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8)]
+    esdirk = [(f"rtol {rtol:g}", [f"simulation.esdirk.rtol={rtol:g}"])
+              for rtol in (1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8)]
     all_ladders = {"newmark": fixed("newmark"), "hht": fixed("hht"), "ida": adaptive("ida"),
                    "cvode": adaptive("cvode"), "esdirk": esdirk}
     return {n: all_ladders[n] for n in names}
