@@ -324,11 +324,15 @@ void EsdirkIntegrator::advance_to(double t_out) {
     if (fixed) continue;
     const double proposal =
         h * (error > 0.0 ? std::clamp(0.9 * std::pow(error, exponent), 0.2, settings_.max_growth) : settings_.max_growth);
-    if (cut) {
-      if (proposal < h) h_next_ = std::min(h_next_, proposal);  // a cut step only says when to shrink
+    // A step cut short to end at an output says to shrink when even it was too long, and to grow past the step
+    // it was cut from when its error allows (else, with outputs closer than two steps, every step would be cut
+    // and the step would never grow: OC4 regular, output every 0.4 s, rtol 1e-3: 3001 steps of 0.2 s in 600 s).
+    const double base = cut ? h_next_ : h;
+    if (cut && proposal < base && proposal >= h) {
+      // keep h_next_: the cut step neither needed shrinking nor allows more than h_next_
     } else {
-      const double ratio = proposal / h;
-      h_next_ = ratio >= 1.0 && ratio < settings_.growth_deadband ? h : proposal;
+      const double ratio = proposal / base;
+      h_next_ = ratio >= 1.0 && ratio < settings_.growth_deadband ? base : proposal;
     }
     if (settings_.max_step > 0.0) h_next_ = std::min(h_next_, settings_.max_step);
   }
