@@ -164,14 +164,14 @@ TEST(BeamLineCoupled, TinyBendingStiffnessAgreesWithTheTrussLinesInARegularWaveR
   EXPECT_LT(tension, 1e-8);
 }
 
-// HHT (alpha -0.1, dt 0.05 s), IDA and CVODE (rtol 1e-6) run the beam-line deck from its statics and agree with
-// Newmark at dt 0.025 s over the first 5 s of the wave's ramp (20 elements a line); their costs are printed.
-TEST(BeamLineCoupled, HhtIdaAndCvodeRunTheBeamLineDeck) {
+// HHT (alpha -0.1, dt 0.05 s), IDA, CVODE and ESDIRK (rtol 1e-6) run the beam-line deck from its statics and agree
+// with Newmark at dt 0.025 s over the first 5 s of the wave's ramp (20 elements a line); their costs are printed.
+TEST(BeamLineCoupled, HhtIdaCvodeAndEsdirkRunTheBeamLineDeck) {
   const double duration = 5.0;  // s
   std::vector<std::string> fine = short_run("newmark", duration);
   fine.push_back("simulation.dt=0.025");
   const RunSummary reference = run(oc4(dynamic_lines(20, 10.0), fine));
-  for (const std::string integrator : {"hht", "ida", "cvode"}) {
+  for (const std::string integrator : {"hht", "ida", "cvode", "esdirk"}) {
     const RunSummary r = run(oc4(dynamic_lines(20, 10.0), short_run(integrator, duration)));
     double motion = 0.0;
     for (int dof : {0, 2, 4}) {

@@ -422,14 +422,14 @@ TEST(Oc4PotentialDeck, RaosWithTheOc4ExcitationAgreeWithTheFrequencyDomainSoluti
 }
 
 TEST_F(PotentialFlowCoupled, EveryIntegratorTakesTheRadiationStatesAndTheConvolution) {
-  // 40 s in a 1 m, 9 s regular wave with the synthetic .3, no drag: IDA and CVODE (rtol 1e-6) against Newmark at
-  // dt 0.05 s, with the radiation memory as states and as the convolution (which IDA and CVODE commit at their
-  // output instants, 0.1 s apart, Newmark at every step). Heave and pitch over the last 15 s, relative to their
-  // range: measured within 3.0e-4 for both memories and both integrators; asserted 1e-2.
+  // 40 s in a 1 m, 9 s regular wave with the synthetic .3, no drag: IDA, CVODE and ESDIRK (rtol 1e-6) against
+  // Newmark at dt 0.05 s, with the radiation memory as states and as the convolution (which IDA and CVODE commit at
+  // their output instants, 0.1 s apart, Newmark and ESDIRK at every step). Heave and pitch over the last 15 s,
+  // relative to their range: measured within 3.0e-4 for both memories and the three; asserted 1e-2.
   const std::string x3 = three({2.0 * pi / 9.0});
   for (const std::string memory : {"state_space", "convolution"}) {
     std::vector<RunSeries> runs;
-    for (const std::string integrator : {"newmark", "ida", "cvode"}) {
+    for (const std::string integrator : {"newmark", "ida", "cvode", "esdirk"}) {
       ModelDescription model = without_members(potential_deck(
           "memory: " + memory + ", wamit_3: '" + x3 + "', state_space: {tolerance: 0.02}, convolution: {dt: 0.1}",
           {"environment.waves={type: regular, height: 1, period: 9, ramp_time: 20}"}));
@@ -437,7 +437,7 @@ TEST_F(PotentialFlowCoupled, EveryIntegratorTakesTheRadiationStatesAndTheConvolu
       model.simulation.dt = integrator == "newmark" ? 0.05 : 0.0;
       model.simulation.output_dt = 0.1;
       model.simulation.duration = 40.0;
-      model.simulation.ida.rtol = model.simulation.cvode.rtol = 1e-6;
+      model.simulation.ida.rtol = model.simulation.cvode.rtol = model.simulation.esdirk.rtol = 1e-6;
       RunOptions options;
       options.keep_series = true;
       const RunSummary summary = run_simulation(model, options);
@@ -446,16 +446,19 @@ TEST_F(PotentialFlowCoupled, EveryIntegratorTakesTheRadiationStatesAndTheConvolu
       runs.push_back(summary.series);
     }
     for (const int dof : {2, 4}) {
-      double range = 0.0, worst_ida = 0.0, worst_cvode = 0.0;
+      double range = 0.0, worst_ida = 0.0, worst_cvode = 0.0, worst_esdirk = 0.0;
       for (std::size_t k = 250; k < runs[0].time.size(); ++k) {
         range = std::max(range, std::abs(runs[0].position[k][dof]));
         worst_ida = std::max(worst_ida, std::abs(runs[1].position[k][dof] - runs[0].position[k][dof]));
         worst_cvode = std::max(worst_cvode, std::abs(runs[2].position[k][dof] - runs[0].position[k][dof]));
+        worst_esdirk = std::max(worst_esdirk, std::abs(runs[3].position[k][dof] - runs[0].position[k][dof]));
       }
-      std::printf("OC4 potential flow, %s, %s: IDA - Newmark %.3g, CVODE - Newmark %.3g of the amplitude\n", memory.c_str(),
-                  CoupledSystem::coordinate_label(dof), worst_ida / range, worst_cvode / range);
+      std::printf("OC4 potential flow, %s, %s: IDA - Newmark %.3g, CVODE - Newmark %.3g, ESDIRK - Newmark %.3g of the "
+                  "amplitude\n", memory.c_str(), CoupledSystem::coordinate_label(dof), worst_ida / range,
+                  worst_cvode / range, worst_esdirk / range);
       EXPECT_LT(worst_ida / range, 1e-2) << memory << dof;
       EXPECT_LT(worst_cvode / range, 1e-2) << memory << dof;
+      EXPECT_LT(worst_esdirk / range, 1e-2) << memory << dof;
     }
   }
 }

@@ -101,13 +101,13 @@ std::unique_ptr<TimeIntegrator> integrator_for(const std::string& name, LineProb
   SimulationDescription sim;
   sim.integrator = name;
   sim.dt = 0.005;
-  sim.ida.rtol = sim.cvode.rtol = 1e-8;
-  sim.ida.length_scale = sim.cvode.length_scale = 0.01;
+  sim.ida.rtol = sim.cvode.rtol = sim.esdirk.rtol = 1e-8;
+  sim.ida.length_scale = sim.cvode.length_scale = sim.esdirk.length_scale = 0.01;
   return make_integrator(sim, problem, std::vector<bool>(static_cast<size_t>(problem.size()), false));
 }
 
 TEST(StickSlipFrictionRun, AChainHeldByFrictionSticksHoldsWithoutCreepAndSlidesAtMuFn) {
-  for (const std::string name : {"newmark", "hht", "ida", "cvode"}) {
+  for (const std::string name : {"newmark", "hht", "ida", "cvode", "esdirk"}) {
     SCOPED_TRACE(name);
     LineProblem problem = pulled_chain(true);
     ASSERT_EQ(problem.size(), 3 + 2);  // one free node and its bristle

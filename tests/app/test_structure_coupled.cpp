@@ -240,8 +240,8 @@ TEST(StructureCoupled, ARigidTowerOnABaseSpringRocksAtTheSpringFrequency) {
 }
 
 // The flexible-tower deck from a 2-degree pitch offset (the tower settled on the held platform first), 6 s: Newmark
-// and HHT (alpha -0.1) at dt 0.05 s, IDA and CVODE (rtol 1e-6) against Newmark at dt 0.0125 s in pitch.
-TEST(StructureCoupled, AllFourIntegratorsRunTheFlexibleTowerDeck) {
+// and HHT (alpha -0.1) at dt 0.05 s, IDA, CVODE and ESDIRK (rtol 1e-6) against Newmark at dt 0.0125 s in pitch.
+TEST(StructureCoupled, EveryIntegratorRunsTheFlexibleTowerDeck) {
   const auto run = [](const std::string& integrator, double dt) {
     RunOptions options;
     options.keep_series = true;
@@ -252,7 +252,7 @@ TEST(StructureCoupled, AllFourIntegratorsRunTheFlexibleTowerDeck) {
                           options);
   };
   const RunSummary reference = run("newmark", 0.0125);
-  for (const std::string integrator : {"newmark", "hht", "ida", "cvode"}) {
+  for (const std::string integrator : {"newmark", "hht", "ida", "cvode", "esdirk"}) {
     const RunSummary r = run(integrator, integrator == "newmark" || integrator == "hht" ? 0.05 : 0.0);
     ASSERT_EQ(r.series.position.size(), reference.series.position.size());
     double worst = 0.0, amplitude = 0.0;
