@@ -293,9 +293,7 @@ void EsdirkIntegrator::advance_to(double t_out) {
       const Attempt attempt = try_step(h, error);
       if (attempt == Attempt::accepted || fixed) {
         if (attempt == Attempt::newton_failed)
-          throw IntegrationError("ESDIRK: a stage's Newton failed at t = " + seconds(t_ + h) +
-                                     " with the fixed step; try a smaller fixed_step",
-                                 t_ + h);
+          throw IntegrationError("ESDIRK: " + last_failure_ + " with the fixed step; try a smaller fixed_step", t_);
         break;
       }
       if (attempt == Attempt::error_test_failed) {
@@ -308,8 +306,8 @@ void EsdirkIntegrator::advance_to(double t_out) {
       h_next_ = h;
       if (h < smallest_step_ratio * std::max(1.0, std::abs(t_)))
         throw IntegrationError("ESDIRK: the step fell below " + seconds(h) + " at t = " + seconds(t_) +
-                                   (attempt == Attempt::newton_failed ? " (the stages' Newton does not converge: " +
-                                                                            problem_.last_error() + ")"
+                                   (attempt == Attempt::newton_failed ? " (the stages' Newton does not converge; the last: " +
+                                                                            last_failure_ + ")"
                                                                       : " (the local error test keeps failing)"),
                                t_);
     }
@@ -391,9 +389,9 @@ EsdirkIntegrator::Attempt EsdirkIntegrator::try_step(double h, double& error) {
       report = newton_->solve(*stage_system_, statistics_);
     }
     if (!report.converged()) {
-      if (report.outcome == NewtonOutcome::fatal)
-        throw IntegrationError("ESDIRK: " + describe_failure(report, *stage_system_, "at t = " + seconds(t_ + c_[i] * h)),
-                               t_ + c_[i] * h);
+      last_failure_ = describe_failure(report, *stage_system_, "at t = " + seconds(t_ + c_[i] * h));
+      if (report.outcome == NewtonOutcome::fatal)  // the state stays the last accepted step's, at t_
+        throw IntegrationError("ESDIRK: " + last_failure_ + " (in the step from t = " + seconds(t_) + ")", t_);
       newton_->invalidate_jacobian();
       jacobian_h_gamma_ = 0.0;
       return Attempt::newton_failed;

@@ -116,6 +116,7 @@ class EsdirkIntegrator final : public TimeIntegrator {
   double previous_t_ = 0.0;
   bool previous_known_ = false;
   std::vector<Eigen::VectorXd> stage_v_, stage_a_;  // V_i, A_i of the step being taken
+  std::string last_failure_;  // why the last stage solve failed (describe_failure)
   Eigen::VectorXd q_end_;  // Q_s of the step being taken
   Eigen::VectorXd q_hat_, v_hat_, error_q_, error_v_;
   SolverStatistics statistics_;

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "analytic_problems.hpp"
+#include "failing_problems.hpp"
 #include "integrators/cvode_integrator.hpp"
 #include "integrators/reduced_linear_solver.hpp"
 #include "integrators/sundials_support.hpp"
@@ -24,6 +25,9 @@ using analytic::ParabolicFollower;
 using analytic::StiffTwoDof;
 using analytic::UndampedOscillator;
 using analytic::VariableMassOscillator;
+using failing::FatalAfter;
+using failing::NanResidual;
+using failing::RecoverableOnce;
 
 constexpr double pi = 3.14159265358979323846;
 const std::vector<double> tolerances = {1e-4, 1e-6, 1e-8};
@@ -350,20 +354,6 @@ TEST(CvodeFailure, TooFewStepsIsAClearError) {
   EXPECT_EQ(integrator.statistics().steps, 20);
 }
 
-class NanResidual : public UndampedOscillator {
- public:
-  explicit NanResidual(double t_bad) : UndampedOscillator(1.0, "platform.heave"), t_bad_(t_bad) {}
-  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                  Eigen::VectorXd& r) override {
-    UndampedOscillator::residual(t, q, v, a, r);
-    if (t >= t_bad_) r[0] = std::numeric_limits<double>::quiet_NaN();
-    return Status::ok;
-  }
-
- private:
-  double t_bad_;
-};
-
 TEST(CvodeFailure, NanResidualIsAClearError) {
   NanResidual problem(0.25);
   CvodeIntegrator integrator(problem, cvode(1e-6));
@@ -382,24 +372,6 @@ TEST(CvodeFailure, NanResidualIsAClearError) {
   }
 }
 
-class RecoverableOnce : public UndampedOscillator {
- public:
-  RecoverableOnce(double t_from, double t_to) : UndampedOscillator(1.0), t_from_(t_from), t_to_(t_to) {}
-  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                  Eigen::VectorXd& r) override {
-    if (t > t_from_ && t <= t_to_ && refused_ == 0) {
-      ++refused_;
-      return Status::recoverable;
-    }
-    return UndampedOscillator::residual(t, q, v, a, r);
-  }
-  int refused() const { return refused_; }
-
- private:
-  double t_from_, t_to_;
-  int refused_ = 0;
-};
-
 TEST(CvodeFailure, RecoverableFailureIsRetriedWithASmallerStep) {
   RecoverableOnce problem(0.3, 0.6);
   const double rtol = 1e-8;
@@ -411,17 +383,6 @@ TEST(CvodeFailure, RecoverableFailureIsRetriedWithASmallerStep) {
   EXPECT_NEAR(integrator.q()[0], std::cos(2.0), allowed_error(rtol));
   EXPECT_NEAR(integrator.v()[0], -std::sin(2.0), allowed_error(rtol));
 }
-
-class FatalAfter : public UndampedOscillator {
- public:
-  FatalAfter() : UndampedOscillator(1.0) {}
-  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                  Eigen::VectorXd& r) override {
-    if (t > 0.2) return Status::fatal;
-    return UndampedOscillator::residual(t, q, v, a, r);
-  }
-  std::string last_error() const override { return "mooring line 3 broke"; }
-};
 
 TEST(CvodeFailure, FatalStatusStopsWithTheProblemsExplanation) {
   FatalAfter problem;

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "analytic_problems.hpp"
+#include "failing_problems.hpp"
 #include "integrators/esdirk_integrator.hpp"
 
 namespace floatdyn {
@@ -238,6 +239,64 @@ TEST(Esdirk, ValidatesItsSettingsAndTable) {
   s.method = "ARKODE_ESDIRK436L2SA_6_3_4";  // the full name works too
   EsdirkIntegrator full(problem, s);
   EXPECT_EQ(full.order(), 4);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Failures: each a clear error, or a retry with a smaller step.
+
+std::string failure_of(SecondOrderProblem& problem, const EsdirkSettings& settings, double t_end, double* time = nullptr) {
+  EsdirkIntegrator integrator(problem, settings);
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  try {
+    integrator.advance_to(t_end);
+  } catch (const IntegrationError& e) {
+    std::printf("[ failure  ] %s\n", e.what());
+    if (time != nullptr) *time = e.time();
+    EXPECT_EQ(integrator.time(), e.time()) << "the state is the last accepted step's";
+    return e.what();
+  }
+  return "no failure";
+}
+
+TEST(EsdirkFailure, NanResidualIsAClearError) {
+  failing::NanResidual problem(0.25);
+  double when = 0.0;
+  const std::string what = failure_of(problem, adaptive(1e-6), 1.0, &when);
+  EXPECT_NE(what.find("ESDIRK: the step fell below"), std::string::npos) << what;
+  EXPECT_NE(what.find("the stages' Newton does not converge"), std::string::npos) << what;
+  EXPECT_NE(what.find("not finite"), std::string::npos) << what;
+  EXPECT_NE(what.find("platform.heave"), std::string::npos) << what;
+  EXPECT_LE(when, 0.25);
+  EXPECT_GT(when, 0.2);
+}
+
+TEST(EsdirkFailure, FatalStatusStopsWithTheProblemsExplanation) {
+  failing::FatalAfter problem;
+  const std::string what = failure_of(problem, adaptive(1e-6), 1.0);
+  EXPECT_NE(what.find("ESDIRK: "), std::string::npos) << what;
+  EXPECT_NE(what.find("mooring line 3 broke"), std::string::npos) << what;
+}
+
+TEST(EsdirkFailure, TooFewStepsIsAClearError) {
+  analytic::UndampedOscillator problem(2.0 * pi);
+  EsdirkSettings s = adaptive(1e-8);
+  s.max_num_steps = 20;
+  double when = 0.0;
+  const std::string what = failure_of(problem, s, 10.0, &when);
+  EXPECT_NE(what.find("more than max_num_steps (20) steps before t = 10 s"), std::string::npos) << what;
+  EXPECT_GT(when, 0.0);
+  EXPECT_LT(when, 10.0);
+}
+
+TEST(EsdirkFailure, RecoverableFailureIsRetriedWithASmallerStep) {
+  failing::RecoverableOnce problem(0.3, 0.6);
+  EsdirkIntegrator integrator(problem, adaptive(1e-8));
+  integrator.initialise(0.0, vector_of({1.0}), vector_of({0.0}));
+  integrator.advance_to(2.0);
+  EXPECT_EQ(problem.refused(), 1);
+  EXPECT_GE(integrator.statistics().newton_failures, 1);
+  EXPECT_NEAR(integrator.q()[0], std::cos(2.0), 1e-6);
+  EXPECT_NEAR(integrator.v()[0], -std::sin(2.0), 1e-6);
 }
 
 }  // namespace
