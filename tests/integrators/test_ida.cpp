@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "analytic_problems.hpp"
+#include "failing_problems.hpp"
 #include "integrators/ida_integrator.hpp"
 #include "integrators/reduced_linear_solver.hpp"
 #include "integrators/sundials_support.hpp"
@@ -24,6 +25,8 @@ using analytic::NonlinearSpringChain;
 using analytic::ParabolicFollower;
 using analytic::StiffTwoDof;
 using analytic::UndampedOscillator;
+using failing::FatalAfter;
+using failing::NanResidual;
 
 constexpr double pi = 3.14159265358979323846;
 constexpr IdaLinearSolver both_modes[] = {IdaLinearSolver::full, IdaLinearSolver::reduced};
@@ -474,20 +477,6 @@ TEST(IdaFailure, TooFewStepsIsAClearError) {
 }
 
 // q'' + q = 0 whose residual is NaN from t_bad on.
-class NanResidual : public UndampedOscillator {
- public:
-  explicit NanResidual(double t_bad) : UndampedOscillator(1.0, "platform.heave"), t_bad_(t_bad) {}
-  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                  Eigen::VectorXd& r) override {
-    UndampedOscillator::residual(t, q, v, a, r);
-    if (t >= t_bad_) r[0] = std::numeric_limits<double>::quiet_NaN();
-    return Status::ok;
-  }
-
- private:
-  double t_bad_;
-};
-
 TEST(IdaFailure, NanResidualIsAClearError) {
   for (IdaLinearSolver mode : both_modes) {
     NanResidual problem(0.25);
@@ -541,17 +530,6 @@ TEST(IdaFailure, RecoverableFailureIsRetriedWithASmallerStep) {
     EXPECT_NEAR(integrator.v()[0], -std::sin(2.0), allowed_error(rtol)) << mode_name(mode);
   }
 }
-
-class FatalAfter : public UndampedOscillator {
- public:
-  FatalAfter() : UndampedOscillator(1.0) {}
-  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                  Eigen::VectorXd& r) override {
-    if (t > 0.2) return Status::fatal;
-    return UndampedOscillator::residual(t, q, v, a, r);
-  }
-  std::string last_error() const override { return "mooring line 3 broke"; }
-};
 
 TEST(IdaFailure, FatalStatusStopsWithTheProblemsExplanation) {
   FatalAfter problem;
