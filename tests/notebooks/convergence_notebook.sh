@@ -8,7 +8,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$floatdyn" study convergence "$source_dir/validation/cases/oc4-semi-regular.yaml" \
   --set simulation.duration=40 --set simulation.output_dt=0.4 \
-  --integrators newmark,hht,ida,cvode --dt 0.4,0.2,0.1 --rtol 1e-4,1e-5,1e-6 --reference ida:1e-9 \
+  --integrators newmark,hht,ida,cvode,esdirk --dt 0.4,0.2,0.1 --rtol 1e-4,1e-5,1e-6 --reference ida:1e-9 \
   -o "$work/study.h5"
 FLOATDYN_STUDY="$work/study.h5" FLOATDYN_FIGURES="$work" \
   /usr/bin/jupyter nbconvert --to notebook --execute --ExecutePreprocessor.timeout=300 \
