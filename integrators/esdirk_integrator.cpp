@@ -1,7 +1,6 @@
 #include "integrators/esdirk_integrator.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -11,6 +10,7 @@
 #include <arkode/arkode_butcher_dirk.h>
 
 #include "integrators/initial_acceleration.hpp"
+#include "integrators/sundials_support.hpp"
 
 namespace floatdyn {
 
@@ -18,23 +18,8 @@ namespace {
 
 constexpr double smallest_step_ratio = 1e-12;  // a step below this times max(1, |t|) s ends the run
 
-class WallClock {
- public:
-  explicit WallClock(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~WallClock() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-  WallClock(const WallClock&) = delete;
-  WallClock& operator=(const WallClock&) = delete;
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
-std::string seconds(double t) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.10g s", t);
-  return text;
-}
+using sundials::seconds;
+using sundials::WallClock;
 
 void require(bool condition, const char* setting, const char* rule, double value) {
   if (condition) return;
