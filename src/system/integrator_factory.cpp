@@ -11,8 +11,9 @@ namespace floatdyn {
 
 namespace {
 
+// The settings every adaptive integrator has: tolerances with their units, the step limits, Newton's fraction.
 template <class Settings>
-void set_adaptive(const AdaptiveDescription& a, double first_step, const std::vector<bool>& angle, Settings& out) {
+void set_tolerances(const AdaptiveDescription& a, double first_step, const std::vector<bool>& angle, Settings& out) {
   out.rtol = a.rtol;
   out.atol_q.resize(angle.size());
   out.atol_v.resize(angle.size());
@@ -20,10 +21,16 @@ void set_adaptive(const AdaptiveDescription& a, double first_step, const std::ve
     out.atol_q[i] = a.rtol * (angle[i] ? a.angle_scale : a.length_scale);
     out.atol_v[i] = out.atol_q[i];  // per second
   }
-  out.max_order = a.max_order;
   out.max_step = a.max_step;
   out.initial_step = first_step;
   if (a.nonlinear_convergence > 0.0) out.nonlinear_convergence = a.nonlinear_convergence;
+}
+
+// IDA and CVODE: the tolerances and the BDF order limit.
+template <class Settings>
+void set_adaptive(const AdaptiveDescription& a, double first_step, const std::vector<bool>& angle, Settings& out) {
+  set_tolerances(a, first_step, angle, out);
+  out.max_order = a.max_order;
 }
 
 }  // namespace
@@ -46,18 +53,8 @@ std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, 
   }
   if (s.integrator == "esdirk") {
     EsdirkSettings settings;
-    const AdaptiveDescription& a = s.esdirk;
-    settings.rtol = a.rtol;
-    settings.atol_q.resize(angle.size());
-    settings.atol_v.resize(angle.size());
-    for (size_t i = 0; i < angle.size(); ++i) {
-      settings.atol_q[i] = a.rtol * (angle[i] ? a.angle_scale : a.length_scale);
-      settings.atol_v[i] = settings.atol_q[i];  // per second
-    }
-    settings.max_step = a.max_step;
-    settings.initial_step = s.dt;
-    if (a.nonlinear_convergence > 0.0) settings.nonlinear_convergence = a.nonlinear_convergence;
-    settings.method = a.method;
+    set_tolerances(s.esdirk, s.dt, angle, settings);
+    settings.method = s.esdirk.method;
     return std::make_unique<EsdirkIntegrator>(problem, settings);
   }
   NewmarkSettings settings;

@@ -1,4 +1,4 @@
-// Problems that fail on purpose, for the integrators' failure tests (CVODE, ESDIRK): the undamped oscillator of
+// Problems that fail on purpose, for the integrators' failure tests (IDA, CVODE, ESDIRK): the undamped oscillator of
 // analytic_problems.hpp whose residual turns NaN, refuses once as recoverable, or is fatal, past a given time.
 #pragma once
 
@@ -39,6 +39,7 @@ class RecoverableOnce : public UndampedOscillator {
     }
     return UndampedOscillator::residual(t, q, v, a, r);
   }
+  std::string last_error() const override { return "fairlead outside the line's reach"; }
   int refused() const { return refused_; }
 
  private:

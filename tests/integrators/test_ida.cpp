@@ -27,6 +27,7 @@ using analytic::StiffTwoDof;
 using analytic::UndampedOscillator;
 using failing::FatalAfter;
 using failing::NanResidual;
+using failing::RecoverableOnce;
 
 constexpr double pi = 3.14159265358979323846;
 constexpr IdaLinearSolver both_modes[] = {IdaLinearSolver::full, IdaLinearSolver::reduced};
@@ -496,26 +497,6 @@ TEST(IdaFailure, NanResidualIsAClearError) {
     }
   }
 }
-
-// q'' + q = 0 that refuses (recoverable) the first residual evaluation in (t_from, t_to].
-class RecoverableOnce : public UndampedOscillator {
- public:
-  RecoverableOnce(double t_from, double t_to) : UndampedOscillator(1.0), t_from_(t_from), t_to_(t_to) {}
-  Status residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                  Eigen::VectorXd& r) override {
-    if (t > t_from_ && t <= t_to_ && refused_ == 0) {
-      ++refused_;
-      return Status::recoverable;
-    }
-    return UndampedOscillator::residual(t, q, v, a, r);
-  }
-  std::string last_error() const override { return "fairlead outside the line's reach"; }
-  int refused() const { return refused_; }
-
- private:
-  double t_from_, t_to_;
-  int refused_ = 0;
-};
 
 TEST(IdaFailure, RecoverableFailureIsRetriedWithASmallerStep) {
   for (IdaLinearSolver mode : both_modes) {
