@@ -89,7 +89,7 @@ CvodeIntegrator::CvodeIntegrator(SecondOrderProblem& problem, const CvodeSetting
       num_events_(problem.num_events()),
       diagnostics_("CVODE", &CVodeGetReturnFlagName, &CVodeGetLinReturnFlagName),
       accelerations_(problem, settings_.acceleration_tolerance, settings_.max_acceleration_iterations,
-                     settings_.carry_acceleration_rate) {
+                     settings_.carry_acceleration_rate, settings_.direct_solver) {
   if (n_ <= 0 || problem_.pattern().size() != n_)
     throw std::invalid_argument("CVODE: the problem's size and its pattern's must agree and be positive (size " +
                                 std::to_string(n_) + ", pattern " + std::to_string(problem_.pattern().size()) +
@@ -106,7 +106,7 @@ CvodeIntegrator::CvodeIntegrator(SecondOrderProblem& problem, const CvodeSetting
   atol_ = sundials::make_vector(2 * n_, context_.get());
   values(atol_.get()) = sundials::absolute_tolerances(settings_.atol_q, settings_.atol_v, n_, "CvodeSettings");
   reduced_ = std::make_unique<ReducedLinearSolver>(context_.get(), problem_.pattern(),
-                                                   ReducedLinearSolver::Form::cvode);
+                                                   ReducedLinearSolver::Form::cvode, settings_.direct_solver);
   q_.setZero(n_);
   v_.setZero(n_);
   a_.setZero(n_);

@@ -48,6 +48,8 @@ struct CvodeSettings {
   // distinct times extrapolated to it (AccelerationPredictor, order chosen by how it would have done) instead
   // of the last right-hand side's a; false: from the last a.
   bool extrapolate_acceleration_guess = true;
+  // the iteration matrix's solver: automatic (the block tridiagonal LU for a block tridiagonal pattern, one line's) or KLU
+  DirectSolverChoice direct_solver = DirectSolverChoice::automatic;
 
   // Throws std::invalid_argument naming the offending setting; n is the problem's size.
   void validate(Index n) const;

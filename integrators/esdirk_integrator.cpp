@@ -207,6 +207,8 @@ EsdirkIntegrator::EsdirkIntegrator(SecondOrderProblem& problem, const EsdirkSett
   newton.max_iterations = settings_.max_nonlinear_iterations;
   newton.jacobian_update_interval = std::numeric_limits<int>::max();
   newton.reuse = {true, 0.25, 20 * stages_, true};
+  newton.norm = NewtonNorm::rms;  // the error test's norm (error_norm)
+  newton.direct_solver = settings_.direct_solver;
   newton_ = std::make_unique<NewtonSolver>(problem_.pattern(), newton);
   stage_system_ = std::make_unique<StageSystem>(problem_, newton_scale_);
   stage_v_.assign(static_cast<size_t>(stages_), Eigen::VectorXd::Zero(n_));

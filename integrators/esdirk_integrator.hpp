@@ -45,8 +45,8 @@ struct EsdirkSettings {
   double max_step = 0.0;      // s; 0 = no limit
   double fixed_step = 0.0;    // s; > 0: no error control, every step this long (order-of-accuracy studies)
   long max_num_steps = 10000000;  // steps per advance_to call
-  // Newton on each stage stops at |dV_i| <= nonlinear_convergence rtol (|V_i| + atol_v_i / rtol * rtol) (max-norm),
-  // a fraction of the error weights as CVODE's 0.1 (which is on the WRMS norm).
+  // Newton on each stage stops at |dV_i| <= nonlinear_convergence (rtol |V_i| + atol_v_i) in the root mean square
+  // over the coordinates (NewtonNorm::rms): a fraction of the error weights in the error test's norm, as CVODE's 0.1.
   double nonlinear_convergence = 0.1;
   int max_nonlinear_iterations = 4;  // per stage solve; more, and the step is retried at h / 4 with a fresh J
   double jacobian_gamma_change = 0.3;  // re-form J when h gamma has changed by more than this fraction (ARKODE: 0.2)
@@ -54,6 +54,8 @@ struct EsdirkSettings {
   // An accepted step's proposed ratio below this (and >= 1) keeps h: the iteration matrix, which depends on
   // h gamma, then stays valid (IDA also grows its step only by a factor of 2).
   double growth_deadband = 1.5;
+  // the iteration matrix's solver: automatic (the block tridiagonal LU for a block tridiagonal pattern, one line's) or KLU
+  DirectSolverChoice direct_solver = DirectSolverChoice::automatic;
 
   // Throws std::invalid_argument naming the offending setting; n is the problem's size.
   void validate(Index n) const;

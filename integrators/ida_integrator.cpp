@@ -87,7 +87,8 @@ IdaIntegrator::IdaIntegrator(SecondOrderProblem& problem, const IdaSettings& set
       algebraic_(problem.algebraic_rows()),
       num_events_(problem.num_events()),
       diagnostics_("IDA", &IDAGetReturnFlagName, &IDAGetLinReturnFlagName),
-      accelerations_(problem, settings_.acceleration_tolerance, settings_.max_acceleration_iterations) {
+      accelerations_(problem, settings_.acceleration_tolerance, settings_.max_acceleration_iterations, false,
+                     settings_.direct_solver) {
   if (n_ <= 0 || problem_.pattern().size() != n_)
     throw std::invalid_argument("IDA: the problem's size and its pattern's must agree and be positive (size " +
                                 std::to_string(n_) + ", pattern " + std::to_string(problem_.pattern().size()) +
@@ -113,7 +114,8 @@ IdaIntegrator::IdaIntegrator(SecondOrderProblem& problem, const IdaSettings& set
 
   const SparsePattern& pattern = problem_.pattern();
   if (settings_.linear_solver == IdaLinearSolver::reduced) {
-    reduced_ = std::make_unique<ReducedLinearSolver>(context_.get(), pattern, ReducedLinearSolver::Form::ida);
+    reduced_ = std::make_unique<ReducedLinearSolver>(context_.get(), pattern, ReducedLinearSolver::Form::ida,
+                                                     settings_.direct_solver);
   } else {
     // Column j of q: c_j at row j, then R_q(:, j) at rows n + i; column j of v: -1 at row j, then
     // (R_v + c_j R_a)(:, j) at rows n + i.

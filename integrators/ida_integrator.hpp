@@ -51,6 +51,8 @@ struct IdaSettings {
   bool calc_ic = false;              // IDACalcIC also without algebraic rows (else Newton on R = 0 for a0)
   double acceleration_tolerance = 1e-12;  // Newton on R(t0, q0, v0, a0) = 0: |da_i| <= tol (1 + |a_i|)
   int max_acceleration_iterations = 25;
+  // the iteration matrix's solver: automatic (the block tridiagonal LU for a block tridiagonal pattern, one line's) or KLU
+  DirectSolverChoice direct_solver = DirectSolverChoice::automatic;
 
   // Throws std::invalid_argument naming the offending setting; n is the problem's size.
   void validate(Index n) const;

@@ -47,6 +47,7 @@ NewtonSettings newton_settings(const NewmarkSettings& s) {
   settings.max_iterations = s.max_newton_iterations;
   settings.jacobian_update_interval = s.reuse_jacobian ? std::numeric_limits<int>::max() : 1;
   settings.reuse = {s.reuse_jacobian, s.jacobian_max_rate, s.jacobian_max_age, s.carry_newton_rate};
+  settings.direct_solver = s.direct_solver;
   return settings;
 }
 

@@ -49,6 +49,8 @@ struct NewmarkSettings {
   bool carry_newton_rate = true;
   int max_step_halvings = 4;         // a recoverable failure retries the step as halves, at most this deep
   int predictor_max_order = 3;       // highest extrapolation order of the first guess (acceleration_predictor.hpp)
+  // the iteration matrix's solver: automatic (the block tridiagonal LU for a block tridiagonal pattern, one line's) or KLU
+  DirectSolverChoice direct_solver = DirectSolverChoice::automatic;
 
   // HHT-alpha with its second-order, dissipative parameters gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4.
   static NewmarkSettings hht(double alpha, double step);

@@ -29,11 +29,6 @@ std::string worst_entry(const NewtonReport& report, const NonlinearSystem& syste
          ")";
 }
 
-// Numeric factorisations KLU has made so far (fresh, refactored, and fresh after a rejected refactor).
-long numeric_factorizations(const KluSolver& klu) {
-  return klu.fresh_factorizations() + klu.refactorizations() + klu.refactor_fallbacks();
-}
-
 }  // namespace
 
 void validate(const NewtonSettings& settings) {
@@ -52,7 +47,7 @@ void validate(const NewtonSettings& settings) {
 NewtonSolver::NewtonSolver(const SparsePattern& pattern, const NewtonSettings& settings)
     : settings_(settings),
       J_(pattern.make_matrix()),
-      klu_(pattern),
+      linear_solver_(pattern, settings.direct_solver),
       r_(Eigen::VectorXd::Zero(pattern.size())),
       dx_(Eigen::VectorXd::Zero(pattern.size())) {
   validate(settings_);
@@ -103,17 +98,17 @@ bool NewtonSolver::factorise_jacobian(NonlinearSystem& system, SolverStatistics&
                         ") = " + format_number("%g", it.value());
         return false;
       }
-  const long before = numeric_factorizations(klu_);
+  const long before = linear_solver_.numeric_factorizations();
   try {
-    klu_.factor(J_);
+    linear_solver_.factor(J_);
   } catch (const SingularMatrixError& e) {
-    statistics.factorizations += numeric_factorizations(klu_) - before + 1;  // + the failed attempt
+    statistics.factorizations += linear_solver_.numeric_factorizations() - before + 1;  // + the failed attempt
     report.outcome = NewtonOutcome::singular_matrix;
     report.detail = e.what();
     if (e.column() >= 0) report.detail += ", which is " + system.coordinate_name(e.column());
     return false;
   }
-  statistics.factorizations += numeric_factorizations(klu_) - before;
+  statistics.factorizations += linear_solver_.numeric_factorizations() - before;
   jacobian_current_ = true;
   jacobian_from_this_solve_ = true;
   iterations_since_jacobian_ = 0;
@@ -124,7 +119,9 @@ bool NewtonSolver::factorise_jacobian(NonlinearSystem& system, SolverStatistics&
 
 double NewtonSolver::weighted_norm(const Eigen::VectorXd& x) const {
   if (dx_.size() == 0) return 0.0;
-  return (dx_.array().abs() / (1.0 + x.array().abs())).maxCoeff() / settings_.tolerance;
+  const auto ratio = dx_.array().abs() / (1.0 + x.array().abs());
+  if (settings_.norm == NewtonNorm::rms) return std::sqrt(ratio.square().mean()) / settings_.tolerance;
+  return ratio.maxCoeff() / settings_.tolerance;
 }
 
 NewtonSolver::Verdict NewtonSolver::plain_test(double norm) {
@@ -159,7 +156,7 @@ bool NewtonSolver::iterate(NonlinearSystem& system, SolverStatistics& statistics
   if (!evaluate_residual(system, statistics, report, fresh)) return false;
   if (fresh && !factorise_jacobian(system, statistics, report)) return false;
   dx_ = -r_;
-  klu_.solve(dx_);
+  linear_solver_.solve(dx_);
   ++statistics.linear_solves;
   ++iterations_since_jacobian_;
   if (!dx_.allFinite()) {

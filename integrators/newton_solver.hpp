@@ -1,4 +1,4 @@
-// Newton-Raphson on a sparse nonlinear system F(x) = 0 with the iteration matrix factorised by KLU.
+// Newton-Raphson on a sparse nonlinear system F(x) = 0 with the iteration matrix factorised by DirectSolver.
 //
 // Each iteration solves J dx = -F(x) and corrects x <- x + dx. Corrections are measured in the weighted
 // max-norm |dx|_w = max_i |dx_i| / (tol (1 + |x_i|)), in which the tolerance is 1.
@@ -29,7 +29,7 @@
 
 #include <Eigen/Core>
 
-#include "integrators/klu_solver.hpp"
+#include "integrators/direct_solver.hpp"
 #include "integrators/problem.hpp"
 #include "integrators/sparse_pattern.hpp"
 #include "integrators/time_integrator.hpp"
@@ -67,11 +67,18 @@ struct JacobianReuse {
   double rate_floor = 0.01;  // a carried rate below this counts as this; in (0, 1/2]
 };
 
+// How the corrections are measured, each component in units of tolerance (1 + |x_i|): their largest (the
+// default), or their root mean square, the norm of IDA's, CVODE's and ARKODE's Newton tests and of their local
+// error tests (an integrator whose error test is a WRMS norm stops its Newton in the same norm).
+enum class NewtonNorm { max, rms };
+
 struct NewtonSettings {
   double tolerance = 1e-10;          // |dx_i| <= tolerance (1 + |x_i|)
   int max_iterations = 25;
   int jacobian_update_interval = 1;  // evaluate J every this many iterations; 1 = full Newton
   JacobianReuse reuse;
+  NewtonNorm norm = NewtonNorm::max;
+  DirectSolverChoice direct_solver = DirectSolverChoice::automatic;
 };
 // Throws std::invalid_argument naming the offending setting.
 void validate(const NewtonSettings& settings);
@@ -131,7 +138,7 @@ class NewtonSolver {
 
   NewtonSettings settings_;
   SparseMatrix J_;
-  KluSolver klu_;
+  DirectSolver linear_solver_;
   Eigen::VectorXd r_;
   Eigen::VectorXd dx_;
   bool jacobian_current_ = false;

@@ -5,14 +5,6 @@
 
 namespace floatdyn {
 
-namespace {
-
-long numeric_factorizations(const KluSolver& klu) {
-  return klu.fresh_factorizations() + klu.refactorizations() + klu.refactor_fallbacks();
-}
-
-}  // namespace
-
 // The C entry points SUNDIALS calls through the solver's and the matrix's operation tables; each finds
 // its ReducedLinearSolver in the object's content.
 struct ReducedLinearSolver::Callbacks {
@@ -42,12 +34,13 @@ struct ReducedLinearSolver::Callbacks {
   }
 };
 
-ReducedLinearSolver::ReducedLinearSolver(SUNContext context, const SparsePattern& pattern, Form form)
+ReducedLinearSolver::ReducedLinearSolver(SUNContext context, const SparsePattern& pattern, Form form,
+                                         DirectSolverChoice direct_solver)
     : form_(form),
       n_(pattern.size()),
       blocks_(form == Form::ida ? 2 : 3, pattern.make_matrix()),
       K_(pattern.make_matrix()),
-      klu_(pattern),
+      direct_(pattern, direct_solver),
       rhs_(Eigen::VectorXd::Zero(pattern.size())),
       product_(Eigen::VectorXd::Zero(pattern.size())) {
   solver_.reset(SUNLinSolNewEmpty(context));
@@ -96,13 +89,13 @@ void ReducedLinearSolver::assemble(double c) {
 }
 
 int ReducedLinearSolver::factorise() noexcept {
-  const long before = numeric_factorizations(klu_);
+  const long before = direct_.numeric_factorizations();
   try {
-    klu_.factor(K_);
-    factorizations_ += numeric_factorizations(klu_) - before;
+    direct_.factor(K_);
+    factorizations_ += direct_.numeric_factorizations() - before;
     return SUNLS_SUCCESS;
   } catch (const SingularMatrixError& e) {
-    factorizations_ += numeric_factorizations(klu_) - before + 1;  // + the failed attempt
+    factorizations_ += direct_.numeric_factorizations() - before + 1;  // + the failed attempt
     try {
       last_error_ = std::string("the reduced Newton matrix is singular: ") + e.what();
     } catch (...) {
@@ -133,14 +126,14 @@ int ReducedLinearSolver::eliminate(N_Vector x, N_Vector b) noexcept {
     if (form_ == Form::ida) {
       rhs_ = r2;
       rhs_.noalias() += blocks_[1] * r1;
-      klu_.solve(rhs_);
+      direct_.solve(rhs_);
       solution.tail(n_) = c_ * rhs_ - r1;
       solution.head(n_) = rhs_;
     } else {
       rhs_.noalias() = blocks_[2] * r2;
       product_.noalias() = blocks_[0] * r1;
       rhs_ -= c_ * product_;
-      klu_.solve(rhs_);
+      direct_.solve(rhs_);
       solution.head(n_) = r1 + c_ * rhs_;
       solution.tail(n_) = rhs_;
     }

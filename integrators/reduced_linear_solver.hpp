@@ -1,6 +1,7 @@
 // The 2n x 2n Newton systems of IDA and CVODE on y = [q; v], solved through one n x n sparse matrix with
-// the problem's pattern, factorised by KLU (analysed once, refactored). With R_q, R_v, R_a the partial
-// derivatives of R(t, q, v, a) and the right-hand side [r1; r2]:
+// the problem's pattern, factorised by DirectSolver (KLU analysed once and refactored, or the block LU for a
+// block tridiagonal pattern). With R_q, R_v, R_a the partial derivatives of R(t, q, v, a) and the right-hand
+// side [r1; r2]:
 //
 // IDA, F = [q' - v; R(t, q, v, v')], Newton matrix dF/dy + c dF/dy' = [[c I, -I], [R_q, B]], B = R_v + c R_a
 // (c = c_j); eliminating dv = c dq - r1:
@@ -25,7 +26,7 @@
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
 
-#include "integrators/klu_solver.hpp"
+#include "integrators/direct_solver.hpp"
 #include "integrators/sparse_pattern.hpp"
 #include "integrators/sundials_support.hpp"
 
@@ -39,7 +40,8 @@ class ReducedLinearSolver {
   };
 
   // Analyses the pattern; the SUNDIALS objects belong to context, which must outlive this solver.
-  ReducedLinearSolver(SUNContext context, const SparsePattern& pattern, Form form);
+  ReducedLinearSolver(SUNContext context, const SparsePattern& pattern, Form form,
+                      DirectSolverChoice direct_solver = DirectSolverChoice::automatic);
   ~ReducedLinearSolver();
   ReducedLinearSolver(const ReducedLinearSolver&) = delete;
   ReducedLinearSolver& operator=(const ReducedLinearSolver&) = delete;
@@ -76,7 +78,7 @@ class ReducedLinearSolver {
   Index n_;
   std::vector<SparseMatrix> blocks_;
   SparseMatrix K_;
-  KluSolver klu_;
+  DirectSolver direct_;  // KLU, or the block tridiagonal LU for a block tridiagonal pattern (direct_solver.hpp)
   double c_ = 0.0;
   Eigen::VectorXd rhs_;  // right-hand side of the n x n solve, then its solution
   Eigen::VectorXd product_;

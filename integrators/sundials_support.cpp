@@ -277,8 +277,10 @@ namespace {
 // of 1e-6 saved another 8 % of the residuals, one of 1e-2 accepted fewer (4264).
 constexpr double acceleration_rate_floor = 1e-4;
 
-NewtonSettings acceleration_newton(double tolerance, int max_iterations, bool carry_rate) {
+NewtonSettings acceleration_newton(double tolerance, int max_iterations, bool carry_rate,
+                                   DirectSolverChoice direct_solver) {
   NewtonSettings settings;
+  settings.direct_solver = direct_solver;
   settings.tolerance = tolerance;
   settings.max_iterations = max_iterations;
   settings.jacobian_update_interval = INT_MAX;  // M is kept until refresh() or a failure
@@ -294,9 +296,9 @@ NewtonSettings acceleration_newton(double tolerance, int max_iterations, bool ca
 }  // namespace
 
 AccelerationSolver::AccelerationSolver(SecondOrderProblem& problem, double tolerance, int max_iterations,
-                                       bool carry_rate)
+                                       bool carry_rate, DirectSolverChoice direct_solver)
     : system_(std::make_unique<System>(problem)),
-      newton_(problem.pattern(), acceleration_newton(tolerance, max_iterations, carry_rate)) {}
+      newton_(problem.pattern(), acceleration_newton(tolerance, max_iterations, carry_rate, direct_solver)) {}
 
 AccelerationSolver::~AccelerationSolver() = default;
 

@@ -181,7 +181,7 @@ Eigen::VectorXd absolute_tolerances(const std::vector<double>& atol_q, const std
 // Accelerations.
 
 // a(t, q, v) from R(t, q, v, a) = 0: Newton on a with the matrix M = dR/da (the problem's J with
-// (c_q, c_v, c_a) = (0, 0, 1)) factorised by KLU, until |da_i| <= tolerance (1 + |a_i|). M is kept from
+// (c_q, c_v, c_a) = (0, 0, 1)) factorised by DirectSolver, until |da_i| <= tolerance (1 + |a_i|). M is kept from
 // one solve to the next (modified Newton: for R affine in a with a constant M a solve costs two
 // residuals and two back-substitutions) until refresh(); a solve that fails with a kept M is repeated
 // once with a fresh one.
@@ -190,7 +190,8 @@ class AccelerationSolver {
   // Keeps a reference to problem. Throws std::invalid_argument for a bad tolerance or iteration limit.
   // carry_rate: the kept M's contraction rate, measured in earlier solves, ends a solve after one correction
   // (NewtonSolver's reuse.carry_rate, with the floor acceleration_rate_floor), and a rate above 0.2 re-forms M.
-  AccelerationSolver(SecondOrderProblem& problem, double tolerance, int max_iterations, bool carry_rate = false);
+  AccelerationSolver(SecondOrderProblem& problem, double tolerance, int max_iterations, bool carry_rate = false,
+                     DirectSolverChoice direct_solver = DirectSolverChoice::automatic);
   ~AccelerationSolver();
   AccelerationSolver(const AccelerationSolver&) = delete;
   AccelerationSolver& operator=(const AccelerationSolver&) = delete;

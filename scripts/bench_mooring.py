@@ -64,9 +64,10 @@ def ladders(names):
         return [(f"rtol {rtol:g}", [f"simulation.{name}.rtol={rtol:g}", f"simulation.{name}.max_order=5"])
                 for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 1e-8)]
     # ESDIRK (order 5, L-stable, no order to choose): its steps do not depend on N (A, rtol 1e-7: 9812 steps at
-    # N = 50, 9455 at N = 200).
+    # N = 50, 9455 at N = 200). 6e-7 between 1e-6 and 3e-7, where A at N = 200 passes (tension error 5.5e-5 at
+    # 1e-6, 4.9e-5 at 6e-7, 1.5e-5 at 3e-7).
     esdirk = [(f"rtol {rtol:g}", [f"simulation.esdirk.rtol={rtol:g}"])
-              for rtol in (1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8)]
+              for rtol in (1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 6e-7, 3e-7, 1e-7, 3e-8, 1e-8)]
     all_ladders = {"newmark": fixed("newmark"), "hht": fixed("hht"), "ida": adaptive("ida"),
                    "cvode": adaptive("cvode"), "esdirk": esdirk}
     return {n: all_ladders[n] for n in names}

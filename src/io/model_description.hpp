@@ -195,6 +195,8 @@ struct SimulationDescription {
   double dt = 0.05;                 // s; for ida and cvode the first step (0: their estimate)
   double duration = 0.0;            // s
   double output_dt = 0.0;           // s (default: dt)
+  // The iteration matrix's solver: auto (a block tridiagonal LU when the matrix is one, one line's, else KLU) | klu
+  std::string direct_solver = "auto";
   NewmarkDescription newmark;
   AdaptiveDescription ida;
   AdaptiveDescription cvode;

@@ -894,6 +894,7 @@ SimulationDescription read_simulation(const InputNode& node) {
   SimulationDescription s;
   s.integrator = node.choice("integrator", {"newmark", "hht", "ida", "cvode", "esdirk"}, "newmark");
   const bool fixed_step = s.integrator == "newmark" || s.integrator == "hht";
+  s.direct_solver = node.choice("direct_solver", {"auto", "klu"}, "auto");
   s.duration = node.positive("duration", "simulated duration, s");
   if (fixed_step) {
     s.dt = node.positive("dt", "time step, s");

@@ -37,11 +37,13 @@ void set_adaptive(const AdaptiveDescription& a, double first_step, const std::ve
 
 std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, SecondOrderProblem& problem,
                                                 const std::vector<bool>& angle) {
+  const DirectSolverChoice direct = s.direct_solver == "klu" ? DirectSolverChoice::klu : DirectSolverChoice::automatic;
   if (s.integrator == "ida") {
     IdaSettings settings;
     set_adaptive(s.ida, s.dt, angle, settings);
     settings.linear_solver = s.ida.linear_solver == "full" ? IdaLinearSolver::full : IdaLinearSolver::reduced;
     settings.jacobian_cj_change = s.ida.jacobian_cj_change;
+    settings.direct_solver = direct;
     return std::make_unique<IdaIntegrator>(problem, settings);
   }
   if (s.integrator == "cvode") {
@@ -49,12 +51,14 @@ std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, 
     set_adaptive(s.cvode, s.dt, angle, settings);
     settings.carry_acceleration_rate = s.cvode.carry_acceleration_rate;
     settings.extrapolate_acceleration_guess = s.cvode.extrapolate_acceleration_guess;
+    settings.direct_solver = direct;
     return std::make_unique<CvodeIntegrator>(problem, settings);
   }
   if (s.integrator == "esdirk") {
     EsdirkSettings settings;
     set_tolerances(s.esdirk, s.dt, angle, settings);
     settings.method = s.esdirk.method;
+    settings.direct_solver = direct;
     return std::make_unique<EsdirkIntegrator>(problem, settings);
   }
   NewmarkSettings settings;
@@ -73,6 +77,7 @@ std::unique_ptr<TimeIntegrator> make_integrator(const SimulationDescription& s, 
   settings.jacobian_max_rate = s.newmark.jacobian_max_rate;
   settings.jacobian_max_age = s.newmark.jacobian_max_age;
   settings.carry_newton_rate = s.newmark.carry_newton_rate;
+  settings.direct_solver = direct;
   return std::make_unique<NewmarkIntegrator>(problem, settings);
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "integrators/block_tridiagonal_solver.hpp"
 #include "integrators/newmark.hpp"
 #include "tests/support/oc4_line.hpp"
 #include "src/io/input_error.hpp"
@@ -83,6 +84,14 @@ std::vector<double> fairlead_tensions(LineProblem& problem, double h, double t_e
     tension.push_back(problem.evaluation(0).fairlead_tension());
   }
   return tension;
+}
+
+// A truss line's iteration matrix is block tridiagonal in blocks of 3 (each node's x, y, z, coupled only to its
+// neighbours'), which DirectSolver's block LU solves (integrators/direct_solver.hpp); a beam line's, with a
+// rotation vector on each element, is not, and goes to KLU.
+TEST(BeamLineProblem, OnlyTheTrussLinesMatrixIsBlockTridiagonal) {
+  EXPECT_EQ(BlockTridiagonalSolver::block_size_of(truss_problem().pattern()), 3);
+  EXPECT_EQ(BlockTridiagonalSolver::block_size_of(beam_problem().pattern()), 0);
 }
 
 TEST(BeamLineProblem, NamesTheRotationCoordinates) {

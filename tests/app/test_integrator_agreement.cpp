@@ -102,5 +102,43 @@ TEST(IntegratorAgreement, EsdirkStepsAreNotBoundByAnUndampedLinesElementModes) {
   EXPECT_LT(5 * esdirk.statistics.steps, ida.statistics.steps);
 }
 
+// Issue 11: one line's iteration matrix is block tridiagonal (its nodes in order: blocks of 3), so DirectSolver
+// solves it with the block LU instead of KLU (integrators/direct_solver.hpp). Both are exact to rounding, so the
+// same run with simulation.direct_solver = auto and = klu gives the same answer to rounding: with Newmark and ESDIRK
+// the same steps and Newton iterations, and the fairlead tension to 1e-9 relative. IDA's and CVODE's order and step
+// choices branch on rounding (here, rtol 1e-6: 793 and 740 IDA steps, tensions 1.9e-5 apart, a difference that
+// falls with rtol: 5.6e-8 at 1e-8), so they are compared at rtol 1e-10, to 1e-8.
+TEST(IntegratorAgreement, BlockTridiagonalAndKluSolvesGiveTheSameLineRun) {
+  for (const std::string integrator : {"newmark", "esdirk", "ida", "cvode"}) {
+    const bool bdf = integrator == "ida" || integrator == "cvode";
+    RunOptions options;
+    options.keep_series = true;
+    RunSummary runs[2];
+    for (int k = 0; k < 2; ++k) {
+      YamlReader reader = YamlReader::from_file(std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-line-surge.yaml");
+      for (const std::string& setting :
+           {"simulation.integrator=" + integrator, std::string("simulation.duration=20"),
+            std::string("simulation.output_dt=0.1"), std::string("mooring.lines[0].elements=40"),
+            std::string("mooring.line_types[0].axial_damping=-1"),
+            "simulation." + integrator + ".rtol=" + (bdf ? "1e-10" : "1e-6"),
+            std::string("simulation.direct_solver=") + (k == 0 ? "auto" : "klu")})
+        if (integrator != "newmark" || setting.find("rtol") == std::string::npos) reader.set(setting);
+      runs[k] = run_simulation(read_model(reader), options);
+    }
+    const RunSummary &block = runs[0], &klu = runs[1];
+    if (!bdf) {
+      EXPECT_EQ(block.statistics.steps, klu.statistics.steps) << integrator;
+      EXPECT_EQ(block.statistics.newton_iterations, klu.statistics.newton_iterations) << integrator;
+    }
+    ASSERT_EQ(block.series.time.size(), klu.series.time.size());
+    double worst = 0.0;
+    for (size_t i = 0; i < klu.series.time.size(); ++i)
+      worst = std::max(worst, std::abs(block.series.fairlead_tension[0][i] / klu.series.fairlead_tension[0][i] - 1.0));
+    std::printf("[ solvers  ] %s, one line of 40 elements, 20 s: %ld and %ld steps, fairlead tension within %.1e of "
+                "KLU's\n", integrator.c_str(), block.statistics.steps, klu.statistics.steps, worst);
+    EXPECT_LT(worst, bdf ? 1e-8 : 1e-9) << integrator;
+  }
+}
+
 }  // namespace
 }  // namespace floatdyn

@@ -254,6 +254,9 @@ TEST(IdaModes, FullAndReducedTakeTheSameStepsOnANonlinearChain) {
   const double rtol = 1e-6;
   IdaSettings s = ida(rtol, IdaLinearSolver::full, 2.0, 2.0);
   s.calc_ic = true;  // no solves outside IDA's Newton iterations
+  // Both through KLU, so that they differ only by the elimination (the chain's tridiagonal n x n matrix would
+  // otherwise go to the block tridiagonal LU, whose rounding differs from KLU's; test_block_tridiagonal_solver.cpp).
+  s.direct_solver = DirectSolverChoice::klu;
   const Outcome full = run(chain, s, q0, v0, 0.5);
   s.linear_solver = IdaLinearSolver::reduced;
   const Outcome reduced = run(chain, s, q0, v0, 0.5);

@@ -880,5 +880,49 @@ TEST(NewtonSolver, CarriedRateEndsASolveAfterOneCorrectionWithinTheTolerance) {
   }
 }
 
+// NewtonNorm::rms: F(x) = x - b on 16 components with J = 1.25 I (corrections dx = -0.8 e, rate 0.2), the error
+// in one component only. Its first correction is 3 tolerance units in the max-norm and 3 / sqrt(16) = 0.75 in
+// the root mean square: the max-norm test needs a second correction, the RMS test ends after the first, and the
+// error it leaves (0.2 of the first, in one component) is within the tolerance in that norm.
+class ScaledJacobianDiagonal : public NonlinearSystem {
+ public:
+  explicit ScaledJacobianDiagonal(double first_correction, double tolerance) : x_(b_) {
+    x_[5] = b_[5] - first_correction * tolerance * (1.0 + std::abs(b_[5])) / 0.8;
+  }
+  Status residual(Eigen::VectorXd& r) override {
+    r = x_ - b_;
+    return Status::ok;
+  }
+  Status jacobian(SparseMatrix& J) override {
+    for (Index i = 0; i < 16; ++i) add_to_pattern(J, i, i, 1.25);
+    return Status::ok;
+  }
+  void correct(const Eigen::VectorXd& dx) override { x_ += dx; }
+  const Eigen::VectorXd& unknowns() const override { return x_; }
+  const Eigen::VectorXd& root() const { return b_; }
+
+ private:
+  Eigen::VectorXd b_ = Eigen::VectorXd::LinSpaced(16, 1.0, 4.0);
+  Eigen::VectorXd x_;
+};
+
+TEST(NewtonSolver, RmsNormMeasuresTheCorrectionsRootMeanSquare) {
+  for (const NewtonNorm norm : {NewtonNorm::max, NewtonNorm::rms}) {
+    NewtonSettings settings;
+    settings.tolerance = 1e-8;
+    settings.jacobian_update_interval = 1 << 30;
+    settings.reuse = {true, 0.5, 100, false};
+    settings.norm = norm;
+    ScaledJacobianDiagonal system(3.0, settings.tolerance);
+    const NewtonReport report = solve_newton(system, SparsePattern::dense(16), settings);
+    ASSERT_TRUE(report.converged());
+    EXPECT_EQ(report.iterations, norm == NewtonNorm::rms ? 1 : 2);
+    const Eigen::ArrayXd error = (system.unknowns() - system.root()).array().abs() /
+                                 (settings.tolerance * (1.0 + system.root().array().abs()));
+    EXPECT_LE(norm == NewtonNorm::rms ? std::sqrt(error.square().mean()) : error.maxCoeff(), 1.0);
+    EXPECT_GT(error.maxCoeff(), norm == NewtonNorm::rms ? 0.5 : 0.1);  // the error of 1 and of 2 corrections
+  }
+}
+
 }  // namespace
 }  // namespace floatdyn
