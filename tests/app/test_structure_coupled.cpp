@@ -70,32 +70,45 @@ TEST(StructureCoupled, CoupledJacobianMatchesFiniteDifferencesConsistentMass) {
 // A tower a thousand times stiffer moves with the platform as the rigid deck's tower and RNA do (the same mass and
 // centre of gravity, docs of the deck): `check`'s coupled rigid-body periods (the structure following statically,
 // linearisation.hpp) and the first six modes of the platform with the structure (structure_modes.hpp) against the
-// rigid deck's coupled periods.
-TEST(StructureCoupled, AStiffTowerLeavesTheRigidBodyPeriodsUnchanged) {
-  const ModelCheck rigid = check_model(validation_deck("oc4-semi.yaml"));
-  const ModelCheck stiff =
-      check_model(validation_deck(tower_deck, {"structure.sections[0].E=2.1e14", "structure.sections[0].G=8.08e13"}));
+// rigid deck's coupled periods. `stiff` are the --set assignments of E and G x 1e3.
+void expect_a_stiff_tower_keeps_the_rigid_body_periods(const std::string& rigid_deck, const std::string& flexible_deck,
+                                                       const std::vector<std::string>& stiff_moduli) {
+  const ModelCheck rigid = check_model(validation_deck(rigid_deck));
+  const ModelCheck stiff = check_model(validation_deck(flexible_deck, stiff_moduli));
   ASSERT_EQ(stiff.coupled_modes.size(), 6u);
   ASSERT_GE(stiff.structure_modes.size(), 6u);
   std::vector<double> rigid_frequencies;
   for (int i = 0; i < 6; ++i) {
     const double T = stiff.coupled_modes[static_cast<size_t>(i)].period, T0 = rigid.coupled_modes[static_cast<size_t>(i)].period;
-    std::printf("[ structure ] stiff tower %-5s %.4f s, rigid deck %.4f s (%+.2e)\n",
+    std::printf("[ structure ] %s, stiff tower %-5s %.4f s, rigid deck %.4f s (%+.2e)\n", flexible_deck.c_str(),
                 CoupledSystem::coordinate_label(rigid.coupled_modes[static_cast<size_t>(i)].dominant_dof), T, T0, T / T0 - 1.0);
     EXPECT_EQ(stiff.coupled_modes[static_cast<size_t>(i)].dominant_dof, rigid.coupled_modes[static_cast<size_t>(i)].dominant_dof);
-    EXPECT_LT(std::abs(T / T0 - 1.0), 5e-3);  // measured at most 1e-4
+    EXPECT_LT(std::abs(T / T0 - 1.0), 5e-3);  // measured: at most 1e-4 on OC4, 3.8e-4 on the tank model (roll, pitch)
     rigid_frequencies.push_back(1.0 / T0);
   }
   std::sort(rigid_frequencies.begin(), rigid_frequencies.end());
   for (int i = 0; i < 6; ++i) {
     const double f = stiff.structure_modes[static_cast<size_t>(i)].frequency;
-    std::printf("[ structure ] coupled mode %d with the stiff tower %.6f Hz, rigid deck %.6f Hz (%+.2e)\n", i, f,
-                rigid_frequencies[static_cast<size_t>(i)], f / rigid_frequencies[static_cast<size_t>(i)] - 1.0);
+    std::printf("[ structure ] %s, coupled mode %d with the stiff tower %.6f Hz, rigid deck %.6f Hz (%+.2e)\n",
+                flexible_deck.c_str(), i, f, rigid_frequencies[static_cast<size_t>(i)],
+                f / rigid_frequencies[static_cast<size_t>(i)] - 1.0);
     EXPECT_LT(std::abs(f / rigid_frequencies[static_cast<size_t>(i)] - 1.0), 5e-3);
   }
   // The stiff tower's own first mode is far above the rigid-body modes.
   ASSERT_GE(stiff.structure_modes.size(), 7u);
   EXPECT_GT(stiff.structure_modes[6].frequency, 10.0);
+}
+
+TEST(StructureCoupled, AStiffTowerLeavesTheRigidBodyPeriodsUnchanged) {
+  expect_a_stiff_tower_keeps_the_rigid_body_periods("oc4-semi.yaml", tower_deck,
+                                                    {"structure.sections[0].E=2.1e14", "structure.sections[0].G=8.08e13"});
+}
+
+// The same on the tank model (mirai-1to50-tower.yaml, the Froude-scaled tower the paper's CAsT has as 11 beams): its
+// tower tube and RNA are the rigid deck's tower and RNA masses, so made stiff they give the rigid deck's periods.
+TEST(StructureCoupled, AStiffTankTowerLeavesTheTankModelsRigidBodyPeriodsUnchanged) {
+  expect_a_stiff_tower_keeps_the_rigid_body_periods("mirai-1to50.yaml", "mirai-1to50-tower.yaml",
+                                                    {"structure.sections[0].E=4.2e12", "structure.sections[0].G=1.616e12"});
 }
 
 // The flexible NREL 5 MW tower on the OC4 deck: its first coupled fore-aft mode (the tower top moving along x,
