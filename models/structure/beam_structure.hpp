@@ -106,6 +106,7 @@ class BeamStructure {
   int elements() const { return static_cast<int>(elements_.size()); }
   int springs() const { return static_cast<int>(springs_.size()); }
   int coordinates() const { return 6 * nodes(); }
+  BeamMassModel mass_model() const { return mass_model_; }
   const BeamElement& element(int e) const { return elements_[static_cast<size_t>(e)]; }
   const BeamElementSpec& element_spec(int e) const { return specs_[static_cast<size_t>(e)]; }
   const BeamSpringSpec& spring_spec(int k) const { return spring_specs_[static_cast<size_t>(k)]; }

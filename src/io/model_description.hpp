@@ -276,6 +276,10 @@ struct StructureElementDescription {
   std::string node_a, node_b, section;
   int divisions = 1;
   int node_a_index = -1, node_b_index = -1, section_index = -1;  // resolved by the reader
+  // A submerged element (Cd or Ca given) carries Morison loads and buoyancy (structure_hydrodynamics.hpp).
+  bool submerged = false;
+  double Cd = 0.0, Ca = 0.0, CdAx = 0.0, CaAx = 0.0;  // normal and axial drag and added-mass coefficients
+  double D = 0.0;  // m, the hydrodynamic diameter of a resultant section (a tube's is its own outer diameter)
 };
 
 struct StructurePointMassDescription {

@@ -40,6 +40,61 @@ void read_taper(const InputNode& node, const std::string& key, const std::string
   }
 }
 
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+// An element's hydrodynamic keys: Cd or Ca make it a submerged element (structure_hydrodynamics.hpp); CdAx, CaAx
+// and (for a resultant section) D go with them.
+void read_submerged(const InputNode& n, StructureElementDescription& d) {
+  d.submerged = n.has("Cd") || n.has("Ca");
+  if (!d.submerged) {
+    for (const char* key : {"CdAx", "CaAx", "D"})
+      if (n.has(key))
+        n.fail(key, "expected it only on a submerged element, one with Cd or Ca (its normal drag and added mass)");
+    return;
+  }
+  d.Cd = n.non_negative("Cd", 0.0, "normal drag coefficient, on the projected area D L");
+  d.Ca = n.non_negative("Ca", 0.0, "normal added-mass coefficient");
+  d.CdAx = n.non_negative("CdAx", 0.0, "axial drag coefficient, on the surface area pi D L");
+  d.CaAx = n.non_negative("CaAx", 0.0, "axial added-mass coefficient");
+  if (n.has("D")) d.D = n.positive("D", "hydrodynamic diameter, m");
+}
+
+// A submerged element: its hydrodynamic diameter (a resultant section's D, a tube's own), both nodes below the
+// still-water level by at least its radius (it is taken as fully submerged: a surface-piercing element would need
+// its strips cut at the surface, as the platform's members have).
+void require_submerged_geometry(const InputNode& n, StructureElementDescription& d, const StructureDescription& s) {
+  if (!d.submerged) return;
+  const StructureSectionDescription& section = s.sections[static_cast<size_t>(d.section_index)];
+  if (section.tube && d.D > 0.0)
+    n.fail("D", "expected no D on an element of a tube section: the tube's outer diameter is the element's");
+  if (!section.tube && !(d.D > 0.0))
+    n.fail("D", "expected the hydrodynamic diameter D (m) of a submerged element of a resultant section");
+  const double radius_a = 0.5 * (section.tube ? section.D_a : d.D), radius_b = 0.5 * (section.tube ? section.D_b : d.D);
+  const double z_a = s.nodes[static_cast<size_t>(d.node_a_index)].position.z();
+  const double z_b = s.nodes[static_cast<size_t>(d.node_b_index)].position.z();
+  if (z_a > -radius_a || z_b > -radius_b)
+    n.fail("nodes", "expected a submerged element below the still-water level by at least its radius at both nodes "
+                    "(z <= -D / 2, got z = " + number_text(z_a) + " and " + number_text(z_b) +
+                        " m): surface-piercing structure elements are not modelled yet");
+}
+
+// A node below the still-water level carries only submerged elements: the others have no hydrodynamic loads.
+void require_wet_nodes_on_submerged_elements(const std::vector<InputNode>& nodes, const StructureDescription& s) {
+  for (size_t i = 0; i < s.nodes.size(); ++i) {
+    if (s.nodes[i].position.z() >= 0.0) continue;
+    const int index = static_cast<int>(i);
+    for (const StructureElementDescription& e : s.elements)
+      if ((e.node_a_index == index || e.node_b_index == index) && !e.submerged)
+        nodes[i].fail("position", "expected a node above the still-water level (z >= 0), or only submerged "
+                                  "elements (with Cd or Ca) on it: element \"" + e.name + "\" carries no "
+                                  "hydrodynamic loads");
+  }
+}
+
 StructureSectionDescription read_section(const InputNode& node) {
   StructureSectionDescription s;
   s.name = node.text("name");
@@ -170,10 +225,6 @@ StructureDescription read_structure(const InputNode& node) {
     StructureNodeDescription d;
     d.name = n.text("name");
     d.position = n.vector3("position");
-    // The structure carries no hydrodynamic load: a node in the water would be a member without one.
-    if (d.position.z() < 0.0)
-      n.fail("position", "expected a node above the still-water level (z >= 0): the structure carries no "
-                         "hydrodynamic loads yet");
     n.reject_unknown_keys();
     if (index_of(s.nodes, d.name) >= 0) n.fail("name", "expected a unique node name");
     s.nodes.push_back(d);
@@ -194,6 +245,7 @@ StructureDescription read_structure(const InputNode& node) {
     d.divisions = n.integer("divisions", 1);
     if (d.divisions < 1 || d.divisions > max_divisions)
       n.fail("divisions", "expected 1 to 1000 beam elements, got " + std::to_string(d.divisions));
+    read_submerged(n, d);
     n.reject_unknown_keys();
     d.node_a_index = index_of(s.nodes, d.node_a);
     d.node_b_index = index_of(s.nodes, d.node_b);
@@ -206,6 +258,7 @@ StructureDescription read_structure(const InputNode& node) {
     d.section_index = index_of(s.sections, d.section);
     if (d.section_index < 0)
       n.fail("section", "unknown section \"" + d.section + "\" (defined: " + names(s.sections) + ")");
+    require_submerged_geometry(n, d, s);
     if (index_of(s.elements, d.name) >= 0) n.fail("name", "expected a unique element name");
     s.elements.push_back(d);
   }
@@ -255,6 +308,7 @@ StructureDescription read_structure(const InputNode& node) {
     nodes[i].fail("name", "expected every node to be used by an element (the clamped node: or by a spring), but "
                           "nothing uses node \"" + s.nodes[i].name + "\"");
   }
+  require_wet_nodes_on_submerged_elements(nodes, s);
   require_connected(node, s);
   node.reject_unknown_keys();
   return s;

@@ -84,7 +84,7 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const RigidBody> body, std::shared_
     if (lines_.clamped_fairlead(k))
       lines_.set_fairlead_frame(k, rotation_from_vector<double>(lines_.beam(k)->fairlead_rotation_at_rest(
                                        rest.point_position(fairleads_[static_cast<size_t>(k)]), sea_->rho(), sea_->g())));
-  if (structure) structure_ = StructureAssembly(std::move(*structure), body_dofs + lines_.size());
+  if (structure) structure_ = StructureAssembly(std::move(*structure), body_dofs + lines_.size(), sea_);
   radiation_offset_ = body_dofs + lines_.size() + structure_.size();
   size_ = radiation_offset_ + radiation_.state_count();
   std::vector<std::pair<Index, Index>> entries;
@@ -253,7 +253,7 @@ Status CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::
   }
   if (structure_.present()) {
     try {
-      rb += structure_.residual(q, v, a, r);
+      rb += structure_.residual(t, q, v, a, r);
     } catch (const std::exception& e) {
       return fail(e);
     }
@@ -330,7 +330,7 @@ Status CoupledSystem::jacobian(double t, const Eigen::VectorXd& q, const Eigen::
   }
   if (structure_.present()) {
     try {
-      rd += structure_.jacobian(q, v, a, c_q, c_v, c_a, qd, vd, ad, J);
+      rd += structure_.jacobian(t, q, v, a, c_q, c_v, c_a, qd, vd, ad, J);
     } catch (const std::exception& e) {
       return fail(e);
     }

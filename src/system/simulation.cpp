@@ -353,7 +353,7 @@ RunSummary run_simulation(const ModelDescription& model, const RunOptions& optio
   const auto frame = [&](double t) {
     Frame f;
     const Eigen::VectorXd &q = integrator->q(), &v = integrator->v(), &a = integrator->a();
-    if (built.system->structure().present()) f.structure = structure_output(*built.system, q, v, a);
+    if (built.system->structure().present()) f.structure = structure_output(*built.system, t, q, v, a);
     f.q = q.head<6>();
     f.v = v.head<6>();
     f.a = a.head<6>();

@@ -21,9 +21,12 @@ BodyMotion<double> body_motion_of(const Eigen::VectorXd& q, const Eigen::VectorX
 
 }  // namespace
 
-StructureAssembly::StructureAssembly(ClampedStructure structure, int first_coordinate)
-    : spec_(std::move(structure)), first_(first_coordinate) {
+StructureAssembly::StructureAssembly(ClampedStructure structure, int first_coordinate,
+                                     std::shared_ptr<const SeaState> sea)
+    : spec_(std::move(structure)), sea_(std::move(sea)), first_(first_coordinate) {
   const BeamStructure& s = spec_->structure;
+  if (!spec_->hydrodynamics.empty() && !sea_)
+    throw std::invalid_argument("structure: submerged elements need the sea");
   const int c = spec_->clamp_node;
   if (c < 0 || c >= s.nodes()) throw std::invalid_argument("structure: the clamped node is out of range");
   if (static_cast<int>(spec_->node_names.size()) != s.nodes())
@@ -116,30 +119,44 @@ void StructureAssembly::structure_state(const Eigen::VectorXd& q, const Eigen::V
   as.segment<6>(c) = ac;
 }
 
-Vector6 StructureAssembly::residual(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                                    Eigen::VectorXd& r) const {
+void StructureAssembly::structure_residual(double t, const Eigen::VectorXd& qs, const Eigen::VectorXd& vs,
+                                           const Eigen::VectorXd& as, Eigen::VectorXd& rs) const {
+  structure().residual(qs, vs, as, rs);
+  hydrodynamics().add_residual(structure(), *sea_, t, qs, vs, as, rs);
+}
+
+Vector6 StructureAssembly::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                    const Eigen::VectorXd& a, Eigen::VectorXd& r) const {
   Eigen::VectorXd qs, vs, as, rs;
   structure_state(q, v, a, qs, vs, as);
-  structure().residual(qs, vs, as, rs);
+  structure_residual(t, qs, vs, as, rs);
   for (int i = 0; i < structure().nodes(); ++i)
     if (const int o = node_coordinate(i); o >= 0) r.segment<6>(o) = rs.segment<6>(6 * i);
   return clamp_generalized_force<double>(body_motion_of(q, v, a), clamp_point_, clamp_frame,
                                          Vector6(rs.segment<6>(6 * clamp_node())));
 }
 
-Vec6<BodyDual> StructureAssembly::jacobian(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+Vec6<BodyDual> StructureAssembly::jacobian(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                                            double c_q, double c_v, double c_a, const Vec6<BodyDual>& qd,
                                            const Vec6<BodyDual>& vd, const Vec6<BodyDual>& ad, SparseMatrix& J) const {
   const BeamStructure& s = structure();
   const int c = clamp_node();
   Eigen::VectorXd qs, vs, as, rs;
   structure_state(q, v, a, qs, vs, as);
-  s.residual(qs, vs, as, rs);
+  structure_residual(t, qs, vs, as, rs);
   const BodyMotion<double> m = body_motion_of(q, v, a);
+  const StructureHydrodynamics& h = hydrodynamics();
+  // The submerged elements' partials, with the given coefficients and once each for dR/dq, dR/dv, dR/da.
+  const auto hydro_partials = [&](double cq, double cv, double ca) {
+    return h.empty() ? Eigen::SparseMatrix<double>(s.coordinates(), s.coordinates())
+                     : h.jacobian(s, *sea_, t, qs, vs, as, cq, cv, ca);
+  };
   Matrix6 phi_t;  // columns: Phi^T e_k
   for (int k = 0; k < 6; ++k) phi_t.col(k) = clamp_generalized_force<double>(m, clamp_point_, clamp_frame, Vector6::Unit(k));
   // Free rows x free columns, and the clamped rows x free columns carried to the body rows by Phi^T.
-  const Eigen::SparseMatrix<double> Js = s.jacobian(qs, vs, as, c_q, c_v, c_a);
+  const Eigen::SparseMatrix<double> Js = h.empty() ? s.jacobian(qs, vs, as, c_q, c_v, c_a)
+                                                    : Eigen::SparseMatrix<double>(s.jacobian(qs, vs, as, c_q, c_v, c_a) +
+                                                                                  hydro_partials(c_q, c_v, c_a));
   for (int k = 0; k < Js.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it; ++it) {
       const int row = static_cast<int>(it.row()), col = static_cast<int>(it.col());
@@ -172,14 +189,19 @@ Vec6<BodyDual> StructureAssembly::jacobian(const Eigen::VectorXd& q, const Eigen
   compose(s.node_jacobian(c, qs, vs, as, 1.0, 0.0, 0.0), qc);
   compose(s.node_jacobian(c, qs, vs, as, 0.0, 1.0, 0.0), vc);
   compose(s.node_jacobian(c, qs, vs, as, 0.0, 0.0, 1.0), ac);
+  if (!h.empty()) {  // compose reads only the clamped node's columns
+    compose(hydro_partials(1.0, 0.0, 0.0), qc);
+    compose(hydro_partials(0.0, 1.0, 0.0), vc);
+    compose(hydro_partials(0.0, 0.0, 1.0), ac);
+  }
   return clamp_generalized_force<BodyDual>(md, clamp_point_, clamp_frame, rc);
 }
 
-Vector6 StructureAssembly::clamp_load(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+Vector6 StructureAssembly::clamp_load(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                       const Eigen::VectorXd& a) const {
   Eigen::VectorXd qs, vs, as, rs;
   structure_state(q, v, a, qs, vs, as);
-  structure().residual(qs, vs, as, rs);
+  structure_residual(t, qs, vs, as, rs);
   const int c = 6 * clamp_node();
   const Vector3 psi = qs.segment<3>(c + 3);
   Vector6 out;

@@ -15,6 +15,18 @@ BeamSection section_of(const StructureSectionDescription& s, int k, int n) {
   return tubular_section(s.E, s.G, s.rho, D, t);
 }
 
+// The Morison coefficients of sub-element k of n of a submerged element: a tube's outer diameter at its midpoint
+// (as its section), or the element's D.
+LineType submerged_coefficients(const StructureElementDescription& el, const StructureSectionDescription& s, int k) {
+  LineType c;
+  c.diameter = s.tube ? s.D_a + (k + 0.5) / el.divisions * (s.D_b - s.D_a) : el.D;
+  c.added_mass_normal = el.Ca;
+  c.added_mass_tangential = el.CaAx;
+  c.drag_normal = el.Cd;
+  c.drag_tangential = el.CdAx;
+  return c;
+}
+
 ClampedStructure build_structure(const ModelDescription& model) {
   const StructureDescription& d = model.structure;
   std::vector<BeamNode> nodes;
@@ -27,6 +39,7 @@ ClampedStructure build_structure(const ModelDescription& model) {
   }
   std::vector<BeamElementSpec> specs;
   std::vector<size_t> element_of;  // description element of each beam element, for messages
+  std::vector<SubmergedElement> submerged;
   for (size_t e = 0; e < d.elements.size(); ++e) {
     const StructureElementDescription& el = d.elements[e];
     const Vector3 a = d.nodes[static_cast<size_t>(el.node_a_index)].position;
@@ -34,6 +47,7 @@ ClampedStructure build_structure(const ModelDescription& model) {
     const Vector3 chord = (b - a).normalized();
     // Section axis 2: world y made normal to the chord, or world x for an element along y.
     const Vector3 axis_2 = std::abs(chord.y()) > 0.9 ? Vector3::UnitX() : Vector3::UnitY();
+    const StructureSectionDescription& section = d.sections[static_cast<size_t>(el.section_index)];
     int previous = el.node_a_index;
     for (int k = 0; k < el.divisions; ++k) {
       int next = el.node_b_index;
@@ -50,6 +64,7 @@ ClampedStructure build_structure(const ModelDescription& model) {
       spec.section = section_of(d.sections[static_cast<size_t>(el.section_index)], k, el.divisions);
       spec.section_axis_2 = axis_2;
       spec.damping = {d.alpha, d.beta};
+      if (el.submerged) submerged.push_back({static_cast<int>(specs.size()), submerged_coefficients(el, section, k)});
       specs.push_back(spec);
       element_of.push_back(e);
       previous = next;
@@ -87,7 +102,8 @@ ClampedStructure build_structure(const ModelDescription& model) {
     point.inertia = p.inertia;  // body axes = the node frame at rest
     structure->add_point_mass(point);
   }
-  return {std::move(*structure), d.clamp_index, std::move(names)};
+  StructureHydrodynamics hydrodynamics(*structure, std::move(submerged));
+  return {std::move(*structure), d.clamp_index, std::move(names), std::move(hydrodynamics)};
 }
 
 }  // namespace floatdyn

@@ -2,12 +2,12 @@
 
 namespace floatdyn {
 
-StructureOutput structure_output(const CoupledSystem& system, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+StructureOutput structure_output(const CoupledSystem& system, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                  const Eigen::VectorXd& a) {
   const StructureAssembly& s = system.structure();
   StructureOutput out;
   const Matrix3 R = rotation_matrix<double>(Vector3(q.segment<3>(3)));
-  const Vector6 load = s.clamp_load(q, v, a);  // world
+  const Vector6 load = s.clamp_load(t, q, v, a);  // world
   out.clamp_load << R.transpose() * load.head<3>(), R.transpose() * load.tail<3>();
   for (int i = 0; i < s.structure().nodes(); ++i) {
     const int o = s.node_coordinate(i);

@@ -25,7 +25,7 @@ struct StructureOutput {
   std::vector<double> section_forces;
 };
 
-StructureOutput structure_output(const CoupledSystem& system, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+StructureOutput structure_output(const CoupledSystem& system, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                  const Eigen::VectorXd& a);
 
 }  // namespace floatdyn

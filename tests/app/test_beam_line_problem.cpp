@@ -16,6 +16,7 @@
 #include "src/system/simulation.hpp"
 #include "src/system/line_problem.hpp"
 #include "src/system/static_equilibrium.hpp"
+#include "tests/support/sea_states.hpp"
 
 namespace floatdyn {
 namespace {
@@ -37,13 +38,7 @@ LineType chain() {
   return t;
 }
 
-SeaState still_water() {
-  WaveSettings s;
-  s.depth = 200.0;
-  SeaState sea;
-  sea.waves = WaveField(s, {});
-  return sea;
-}
+using testing::still_water;
 
 Seabed seabed() {
   const LineType t = chain();

@@ -18,6 +18,7 @@
 #include "src/system/static_equilibrium.hpp"
 #include "tests/support/finite_difference.hpp"
 #include "tests/support/hanging_catenary.hpp"
+#include "tests/support/sea_states.hpp"
 
 namespace floatdyn {
 namespace {
@@ -53,13 +54,7 @@ LineType oc4_wet_type() {
 
 double oc4_weight() { return oc4_type().weight_in_water(rho, g); }
 
-SeaState still_water() {
-  WaveSettings s;
-  s.depth = 200.0;
-  SeaState sea;
-  sea.waves = WaveField(s, {});
-  return sea;
-}
+using testing::still_water;
 
 Seabed oc4_penalty(double penetration = 0.005, double damping_ratio = 1.0) {
   return Seabed::penalty(SeabedPlane::flat(200.0),

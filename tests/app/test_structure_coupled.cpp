@@ -211,6 +211,83 @@ TEST(StructureCoupled, CantileverWithATipMassOnAHeldPlatformMatchesTheFrequencyE
   EXPECT_LT(std::abs(f2 / f1 - 1.0), 1e-6);  // the two bending directions of a round tube (measured 5e-9)
 }
 
+// The tower deck's structure made a horizontal fin below the keel (issue 13, submerged elements,
+// structure_hydrodynamics.hpp): a uniform tube (D 1 m, t 0.02 m) from (0, 0, -21) to (0, 30, -21), clamped at its
+// root, in 20 elements with the coefficients Ca and Cd (axial CaAx 0.2, CdAx 0.1), a 1 t mass at its tip (no
+// offset, no rotary inertia), no structural damping.
+std::vector<std::string> submerged_fin(double Ca, double Cd) {
+  return {"structure.nodes=[{name: tower_base, position: [0, 0, -21]}, {name: tower_top, position: [0, 30, -21]}]",
+          "structure.sections[0].D=1", "structure.sections[0].t=0.02", "structure.elements[0].divisions=20",
+          "structure.elements[0].Ca=" + std::to_string(Ca), "structure.elements[0].Cd=" + std::to_string(Cd),
+          "structure.elements[0].CaAx=0.2", "structure.elements[0].CdAx=0.1", "structure.damping.beta=0",
+          "structure.point_masses[0].offset=[0,0,0]", "structure.point_masses[0].inertia=[0,0,0]",
+          "structure.point_masses[0].mass=1000"};
+}
+
+// The fin's first bending frequency on a held platform against the Euler-Bernoulli tip-mass equation with the mass
+// per length m + Ca rho pi D^2 / 4 (the added mass moves with the tube across its axis; the tip mass has none):
+// Ca = 1 lowers the frequency by a third here (the water's 805 kg/m on the tube's 523), Ca = 0 leaves the tube's
+// own; both bending directions alike.
+TEST(StructureCoupled, ASubmergedCantileversFrequencyFallsByItsAddedMass) {
+  const double E = 2.1e11, rho = 8500.0, D = 1.0, t = 0.02, L = 30.0, M = 1000.0;
+  const double d = D - 2.0 * t;
+  const double inertia = std::numbers::pi * (std::pow(D, 4) - std::pow(d, 4)) / 64.0;
+  const double tube_mass = rho * std::numbers::pi * (D * D - d * d) / 4.0;  // kg/m
+  double in_air = 0.0;
+  for (const double Ca : {0.0, 1.0}) {
+    BuiltModel m = build_model(validation_deck(tower_deck, submerged_fin(Ca, 1.0)), SeaCondition::still_water);
+    const auto [f1, f2] = held_platform_frequencies(*m.system);
+    const double water = validation_deck("oc4-semi.yaml").environment.rho;
+    const double mass_per_length = tube_mass + Ca * water * std::numbers::pi * D * D / 4.0;
+    const double b = tip_mass_root(M / (mass_per_length * L));
+    const double expected = b * b * std::sqrt(E * inertia / (mass_per_length * std::pow(L, 4))) / (2.0 * std::numbers::pi);
+    std::printf("[ structure ] submerged fin, Ca %.0f: %.6f and %.6f Hz, closed form %.6f Hz (%+.2e)\n", Ca, f1, f2,
+                expected, f1 / expected - 1.0);
+    EXPECT_LT(std::abs(f1 / expected - 1.0), 5e-3);
+    EXPECT_LT(std::abs(f2 / f1 - 1.0), 1e-4);  // the horizontal and the vertical bending
+    if (Ca == 0.0) in_air = f1;
+    else EXPECT_LT(f1, 0.8 * in_air);  // the added mass lowers it
+  }
+}
+
+// The coupled Jacobian with the fin in a regular wave (dynamic lines, a deformed moving state), every block: the
+// submerged elements' Morison partials in the free nodes' rows and, through the clamp, in the platform's.
+TEST(StructureCoupled, CoupledJacobianWithASubmergedFinMatchesFiniteDifferences) {
+  expect_tower_jacobian_matches("lumped", submerged_fin(1.0, 1.2), "submerged fin");
+  expect_tower_jacobian_matches("consistent", submerged_fin(0.8, 0.9), "submerged fin");
+}
+
+// The fin at its still-water equilibrium: the platform carries the structure's weight less its buoyancy (here a
+// net uplift), and their
+// moments about the clamp point (each element's buoyancy rho g pi D^2 / 4 L, half on each node, at the deflected
+// nodes), as the clamp load written to the file (structure_output) says.
+TEST(StructureCoupled, ASubmergedFinsClampCarriesItsWeightLessItsBuoyancy) {
+  BuiltModel model = build_model(validation_deck(tower_deck, submerged_fin(1.0, 1.0)), SeaCondition::still_water);
+  const Eigen::VectorXd q = model.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  const StructureOutput out = structure_output(*model.system, 0.0, q, zero, zero);
+  const StructureAssembly& s = model.system->structure();
+  Eigen::VectorXd qs, vs, as;
+  s.structure_state(q, zero, zero, qs, vs, as);
+  const double g = 9.80665, rho = validation_deck("oc4-semi.yaml").environment.rho, L = 30.0 / 20.0;
+  const double half_buoyancy = 0.5 * rho * g * std::numbers::pi / 4.0 * L;  // N, per node of each element (D 1 m)
+  const Vector3 x_c = qs.segment<3>(6 * s.clamp_node());
+  Vector3 force = Vector3::Zero(), moment = Vector3::Zero();
+  for (int i = 0; i < s.structure().nodes(); ++i) {
+    const bool end = s.node_name(i) == "tower_base" || s.node_name(i) == "tower_top";
+    const Vector3 load(0.0, 0.0, s.structure().node_mass(i) * g - (end ? 1.0 : 2.0) * half_buoyancy);
+    force += load;
+    moment += (qs.segment<3>(6 * i) - x_c).cross(load);
+  }
+  const Matrix3 R = rotation_matrix<double>(Vector3(q.segment<3>(3)));
+  const Vector3 F = R * out.clamp_load.head<3>(), Mc = R * out.clamp_load.tail<3>();
+  std::printf("[ structure ] submerged fin at rest: clamp force %.1f N (weight less buoyancy %.1f N), moment %.1f N m "
+              "(%.1f N m)\n", F.z(), force.z(), Mc.x(), moment.x());
+  EXPECT_LT(force.z(), -5e4);  // the tube (523 kg/m of steel, 805 kg/m of water displaced) floats: the clamp holds it down
+  EXPECT_LT((F - force).norm(), 1e-6 * force.norm());
+  EXPECT_LT((Mc - moment).norm(), 1e-6 * moment.norm());
+}
+
 // The tower deck with its base joined to the platform by a 6-DOF spring instead of the clamp (issue 13: the paper's
 // spring elements): the clamp holds a node `platform_top` at the tower base's position, and the spring joins it to
 // `tower_base`. `stiffness` and `damping` as the model file gives them.
@@ -319,7 +396,7 @@ struct TowerAtRest {
   std::vector<std::string> sets = {"structure.point_masses[0].offset=[-0.405,0,1.966]"};
   BuiltModel model = build_model(validation_deck(tower_deck, sets), SeaCondition::still_water);
   Eigen::VectorXd q = model.system->solve_equilibrium(Vector6::Zero());
-  StructureOutput out = structure_output(*model.system, q, zero(), zero());
+  StructureOutput out = structure_output(*model.system, 0.0, q, zero(), zero());
   Eigen::VectorXd qs = structure_coordinates();
 
   const CoupledSystem& system() const { return *model.system; }
@@ -522,6 +599,28 @@ TEST_F(StructureInput, AStructureAttachedToNothingIsRefused) {
 
 TEST_F(StructureInput, AClampOnAnUnknownNodeIsRefused) {
   expect_refused(deck("clamp: {node: tower_base", "clamp: {node: tower_bottom"), {"structure.clamp.node", "tower_bottom"});
+}
+
+// Submerged elements (structure_hydrodynamics.hpp): a node in the water under an element without Cd or Ca, an element
+// that pierces the surface, CdAx without Cd or Ca, a D on a tube's element.
+TEST_F(StructureInput, ADryElementOnAWetNodeIsRefused) {
+  expect_refused(deck("{name: tower_base, position: [0, 0, 10]}", "{name: tower_base, position: [0, 0, -30]}"),
+                 {"structure.nodes[0].position", "only submerged elements", "\"tower\""});
+}
+
+TEST_F(StructureInput, ASurfacePiercingSubmergedElementIsRefused) {  // the tower above water, given a Cd
+  expect_refused(deck("section: tower_tube, divisions: 10}", "section: tower_tube, divisions: 10, Cd: 1}"),
+                 {"structure.elements[0].nodes", "surface-piercing", "z = 10 and 87.6"});
+}
+
+TEST_F(StructureInput, AxialCoefficientsWithoutCdOrCaAreRefused) {
+  expect_refused(deck("section: tower_tube, divisions: 10}", "section: tower_tube, divisions: 10, CdAx: 0.5}"),
+                 {"structure.elements[0].CdAx", "submerged element"});
+}
+
+TEST_F(StructureInput, ADiameterOnATubesElementIsRefused) {
+  expect_refused(deck("section: tower_tube, divisions: 10}", "section: tower_tube, divisions: 10, Cd: 1, D: 3}"),
+                 {"structure.elements[0].D", "tube's outer diameter"});
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "models/mooring/line_hydrodynamics.hpp"
 #include "models/mooring/seabed.hpp"
 #include "tests/support/finite_difference.hpp"
+#include "tests/support/sea_states.hpp"
 
 namespace floatdyn {
 namespace {
@@ -55,22 +56,9 @@ LineType busy_type() {
 using testing::oc4_anchor;
 using testing::oc4_fairlead;
 
-SeaState waves_and_current() {
-  WaveSettings s;
-  s.depth = 200.0;
-  SeaState sea;
-  sea.waves = WaveField::regular(s, 6.0, 12.0, 0.3);
-  sea.current = Current::power_law(0.6, 1.0, 200.0);
-  return sea;
-}
+using testing::waves_and_current;
 
-SeaState still_water() {
-  WaveSettings s;
-  s.depth = 200.0;
-  SeaState sea;
-  sea.waves = WaveField(s, {});
-  return sea;
-}
+using testing::still_water;
 
 // Dense matrix of the local pattern values.
 Eigen::MatrixXd dense(const DynamicLine& line, const std::vector<double>& values) {

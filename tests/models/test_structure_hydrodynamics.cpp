@@ -1,0 +1,142 @@
+// Hydrodynamic loads on a structure's submerged elements (models/structure/structure_hydrodynamics.hpp, issue 13):
+// their Jacobian against central differences, the buoyancy at rest and the drag in a uniform current against their
+// closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "models/structure/structure_hydrodynamics.hpp"
+#include "tests/support/sea_states.hpp"
+
+namespace floatdyn {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// A bent, inclined tube of three elements below the surface: (0, 0, -20) -> (4, 1, -24) -> (9, 1, -25) -> (12, -2, -30).
+BeamStructure three_elements(BeamMassModel mass) {
+  std::vector<BeamNode> nodes(4);
+  nodes[0].position = Vector3(0, 0, -20);
+  nodes[1].position = Vector3(4, 1, -24);
+  nodes[2].position = Vector3(9, 1, -25);
+  nodes[3].position = Vector3(12, -2, -30);
+  std::vector<BeamElementSpec> elements(3);
+  for (int e = 0; e < 3; ++e) {
+    elements[static_cast<size_t>(e)].node_a = e;
+    elements[static_cast<size_t>(e)].node_b = e + 1;
+    elements[static_cast<size_t>(e)].section = tubular_section(2.1e11, 8.08e10, 7850.0, 1.2, 0.02);
+  }
+  return BeamStructure(nodes, elements, mass, Vector3(0, 0, -9.81));
+}
+
+LineType coefficients(double D, double Ca, double Cd, double CaAx, double CdAx) {
+  LineType c;
+  c.diameter = D;
+  c.added_mass_normal = Ca;
+  c.added_mass_tangential = CaAx;
+  c.drag_normal = Cd;
+  c.drag_tangential = CdAx;
+  return c;
+}
+
+StructureHydrodynamics submerged_tube(const BeamStructure& s) {
+  return StructureHydrodynamics(s, {{0, coefficients(1.2, 1.0, 1.1, 0.3, 0.2)},
+                                    {1, coefficients(1.2, 0.9, 0.8, 0.0, 0.0)},
+                                    {2, coefficients(1.0, 1.0, 1.2, 0.5, 0.1)}});
+}
+
+using testing::still_water;
+using testing::waves_and_current;
+
+// dR/dq, dR/dv, dR/da of the loads' rows (R = -F) against central differences, at a deformed moving state.
+TEST(StructureHydrodynamics, JacobianMatchesCentralDifferences) {
+  for (const BeamMassModel mass : {BeamMassModel::lumped, BeamMassModel::consistent}) {
+    const BeamStructure s = three_elements(mass);
+    const StructureHydrodynamics h = submerged_tube(s);
+    const SeaState sea = waves_and_current();
+    const double t = 3.7;
+    const Eigen::Index n = s.coordinates();
+    Eigen::VectorXd q = s.reference_coordinates(), v(n), a(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      q[i] += 0.05 * std::sin(1.3 * static_cast<double>(i));
+      v[i] = 0.4 * std::cos(0.7 * static_cast<double>(i));
+      a[i] = 0.2 * std::sin(0.4 * static_cast<double>(i) + 1.0);
+    }
+    const auto rows = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv, const Eigen::VectorXd& aa) {
+      Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+      h.add_residual(s, sea, t, qq, vv, aa, r);
+      return r;
+    };
+    for (int kind = 0; kind < 3; ++kind) {
+      const Eigen::MatrixXd J(h.jacobian(s, sea, t, q, v, a, kind == 0, kind == 1, kind == 2));
+      Eigen::MatrixXd fd(n, n);
+      const double step = 1e-6;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        Eigen::VectorXd plus[3] = {q, v, a}, minus[3] = {q, v, a};
+        plus[kind][j] += step;
+        minus[kind][j] -= step;
+        fd.col(j) = (rows(plus[0], plus[1], plus[2]) - rows(minus[0], minus[1], minus[2])) / (2.0 * step);
+      }
+      const double scale = fd.cwiseAbs().maxCoeff();
+      ASSERT_GT(scale, 1.0);
+      EXPECT_LT((J - fd).cwiseAbs().maxCoeff(), 1e-6 * scale)
+          << "d/d" << "qva"[kind] << ", " << (mass == BeamMassModel::lumped ? "lumped" : "consistent");
+    }
+  }
+}
+
+// At rest in still water the loads are the buoyancy rho g (pi D^2 / 4) L, half on each node of each element.
+TEST(StructureHydrodynamics, BuoyancyAtRestIsTheDisplacedWeight) {
+  const BeamStructure s = three_elements(BeamMassModel::lumped);
+  const StructureHydrodynamics h = submerged_tube(s);
+  const SeaState sea = still_water();
+  const Eigen::VectorXd q = s.reference_coordinates(), zero = Eigen::VectorXd::Zero(s.coordinates());
+  const Eigen::VectorXd f = h.nodal_forces(s, sea, 0.0, q, zero, zero);
+  const double D[3] = {1.2, 1.2, 1.0};
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(s.coordinates());
+  for (int e = 0; e < 3; ++e) {
+    const double L = (s.node(e + 1).position - s.node(e).position).norm();
+    const double half = 0.5 * sea.rho() * sea.g() * pi * D[e] * D[e] / 4.0 * L;
+    expected[6 * e + 2] += half;
+    expected[6 * (e + 1) + 2] += half;
+  }
+  EXPECT_LT((f - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+}
+
+// A horizontal element along y, at rest in a uniform current U along x (no waves): on each node half the drag
+// 1/2 rho Cd D L U^2 along x, and the buoyancy; the axial coefficients see no flow along y.
+TEST(StructureHydrodynamics, DragInAUniformCurrentIsTheClosedForm) {
+  std::vector<BeamNode> nodes(2);
+  nodes[0].position = Vector3(0, -3, -15);
+  nodes[1].position = Vector3(0, 5, -15);
+  BeamElementSpec e;
+  e.node_a = 0;
+  e.node_b = 1;
+  e.section = tubular_section(2.1e11, 8.08e10, 7850.0, 0.8, 0.02);
+  e.section_axis_2 = Vector3::UnitX();
+  const BeamStructure s(nodes, {e});
+  const double Cd = 1.05, D = 0.8, L = 8.0, U = 1.3;
+  const StructureHydrodynamics h(s, {{0, coefficients(D, 1.0, Cd, 0.5, 0.4)}});
+  SeaState sea = still_water();
+  sea.current = Current::uniform(U, 0.0);
+  const Eigen::VectorXd q = s.reference_coordinates(), zero = Eigen::VectorXd::Zero(s.coordinates());
+  const Eigen::VectorXd f = h.nodal_forces(s, sea, 0.0, q, zero, zero);
+  const double drag = 0.5 * sea.rho() * Cd * D * L * U * U;  // N, the element's
+  const double buoyancy = sea.rho() * sea.g() * pi * D * D / 4.0 * L;
+  for (int node = 0; node < 2; ++node) {
+    EXPECT_NEAR(f[6 * node], 0.5 * drag, 1e-9 * drag) << "node " << node;
+    EXPECT_NEAR(f[6 * node + 1], 0.0, 1e-9 * drag);
+    EXPECT_NEAR(f[6 * node + 2], 0.5 * buoyancy, 1e-9 * buoyancy);
+  }
+}
+
+TEST(StructureHydrodynamics, RefusesAnUnknownElementOrNoDiameter) {
+  const BeamStructure s = three_elements(BeamMassModel::lumped);
+  EXPECT_THROW(StructureHydrodynamics(s, {{3, coefficients(1.0, 1.0, 1.0, 0.0, 0.0)}}), std::invalid_argument);
+  EXPECT_THROW(StructureHydrodynamics(s, {{0, coefficients(0.0, 1.0, 1.0, 0.0, 0.0)}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace floatdyn
