@@ -25,6 +25,12 @@ StructureHydrodynamics::StructureHydrodynamics(const BeamStructure& structure, s
   }
 }
 
+double StructureHydrodynamics::displaced_volume() const {
+  double volume = 0.0;
+  for (size_t k = 0; k < elements_.size(); ++k) volume += elements_[k].coefficients.area() * reference_length_[k];
+  return volume;
+}
+
 void StructureHydrodynamics::evaluate(const BeamStructure& structure, const SeaState& sea, double t,
                                       const SubmergedElement& element, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& v, const Eigen::VectorXd& a, bool derivatives,

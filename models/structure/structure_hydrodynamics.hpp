@@ -38,6 +38,8 @@ class StructureHydrodynamics {
 
   bool empty() const { return elements_.empty(); }
   const std::vector<SubmergedElement>& elements() const { return elements_; }
+  // The submerged elements' displaced volume, sum of pi D^2 / 4 L (m^3): their buoyancy is rho g times it.
+  double displaced_volume() const;
 
   // r -= the loads at time t (r, q, v, a: the structure's coordinates, 6 a node).
   void add_residual(const BeamStructure& structure, const SeaState& sea, double t, const Eigen::VectorXd& q,

@@ -70,6 +70,8 @@ std::string check_json(const ModelCheck& c, const EquivalentDrag* drag) {
   w.end_array();
   if (!c.structure_modes.empty()) {
     w.key("structure_mass").number(c.structure_mass);
+    w.key("structure_submerged_elements").number(c.structure_submerged_elements);
+    w.key("structure_displaced_volume").number(c.structure_displaced_volume);
     w.key("structure_modes").begin_array();
     for (const StructureMode& m : c.structure_modes)
       w.begin_object()

@@ -286,6 +286,10 @@ TEST(StructureCoupled, ASubmergedFinsClampCarriesItsWeightLessItsBuoyancy) {
   EXPECT_LT(force.z(), -5e4);  // the tube (523 kg/m of steel, 805 kg/m of water displaced) floats: the clamp holds it down
   EXPECT_LT((F - force).norm(), 1e-6 * force.norm());
   EXPECT_LT((Mc - moment).norm(), 1e-6 * moment.norm());
+  // `check` reports the submerged elements and their displaced volume, pi D^2 / 4 x 30 m.
+  const ModelCheck check = check_model(validation_deck(tower_deck, submerged_fin(1.0, 1.0)));
+  EXPECT_EQ(check.structure_submerged_elements, 20);
+  EXPECT_NEAR(check.structure_displaced_volume, std::numbers::pi / 4.0 * 30.0, 1e-12 * 30.0);
 }
 
 // The tower deck with its base joined to the platform by a 6-DOF spring instead of the clamp (issue 13: the paper's
