@@ -67,11 +67,11 @@ void StructureHydrodynamics::add_residual(const BeamStructure& structure, const 
   if (!empty()) r -= nodal_forces(structure, sea, t, q, v, a);
 }
 
-Eigen::SparseMatrix<double> StructureHydrodynamics::jacobian(const BeamStructure& structure, const SeaState& sea,
-                                                             double t, const Eigen::VectorXd& q,
-                                                             const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                                                             double c_q, double c_v, double c_a) const {
-  std::vector<Eigen::Triplet<double>> entries;
+StructureHydrodynamics::Partials StructureHydrodynamics::partials(const BeamStructure& structure, const SeaState& sea,
+                                                                  double t, const Eigen::VectorXd& q,
+                                                                  const Eigen::VectorXd& v,
+                                                                  const Eigen::VectorXd& a) const {
+  std::vector<Eigen::Triplet<double>> entries[3];  // position, velocity, acceleration
   ElementLoad load;
   for (const SubmergedElement& e : elements_) {
     evaluate(structure, sea, t, e, q, v, a, true, load);
@@ -80,15 +80,26 @@ Eigen::SparseMatrix<double> StructureHydrodynamics::jacobian(const BeamStructure
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) {  // dR_i / d(.)_j = -dF_i / d(.)_j
         const size_t ui = static_cast<size_t>(i), uj = static_cast<size_t>(j);
-        const Matrix3 block = -(c_q * load.d_position[ui][uj] + c_v * load.d_velocity[ui][uj] +
-                                c_a * load.d_acceleration[ui][uj]);
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) entries.emplace_back(6 * node[i] + r, 6 * node[j] + c, block(r, c));
+        const Matrix3* blocks[3] = {&load.d_position[ui][uj], &load.d_velocity[ui][uj], &load.d_acceleration[ui][uj]};
+        for (int kind = 0; kind < 3; ++kind)
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) entries[kind].emplace_back(6 * node[i] + r, 6 * node[j] + c, -(*blocks[kind])(r, c));
       }
   }
-  Eigen::SparseMatrix<double> J(structure.coordinates(), structure.coordinates());
-  J.setFromTriplets(entries.begin(), entries.end());
-  return J;
+  const int n = structure.coordinates();
+  Partials out{Eigen::SparseMatrix<double>(n, n), Eigen::SparseMatrix<double>(n, n), Eigen::SparseMatrix<double>(n, n)};
+  out.position.setFromTriplets(entries[0].begin(), entries[0].end());
+  out.velocity.setFromTriplets(entries[1].begin(), entries[1].end());
+  out.acceleration.setFromTriplets(entries[2].begin(), entries[2].end());
+  return out;
+}
+
+Eigen::SparseMatrix<double> StructureHydrodynamics::jacobian(const BeamStructure& structure, const SeaState& sea,
+                                                             double t, const Eigen::VectorXd& q,
+                                                             const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                                                             double c_q, double c_v, double c_a) const {
+  const Partials p = partials(structure, sea, t, q, v, a);
+  return c_q * p.position + c_v * p.velocity + c_a * p.acceleration;
 }
 
 }  // namespace floatdyn

@@ -44,8 +44,14 @@ class StructureHydrodynamics {
   // r -= the loads at time t (r, q, v, a: the structure's coordinates, 6 a node).
   void add_residual(const BeamStructure& structure, const SeaState& sea, double t, const Eigen::VectorXd& q,
                     const Eigen::VectorXd& v, const Eigen::VectorXd& a, Eigen::VectorXd& r) const;
-  // c_q dR/dq + c_v dR/dv + c_a dR/da of the loads' terms (the translation blocks of each element's two nodes),
-  // a structure-sized matrix.
+  // dR/dq, dR/dv and dR/da of the loads' terms (the translation blocks of each element's two nodes), structure-sized
+  // matrices, from one evaluation.
+  struct Partials {
+    Eigen::SparseMatrix<double> position, velocity, acceleration;
+  };
+  Partials partials(const BeamStructure& structure, const SeaState& sea, double t, const Eigen::VectorXd& q,
+                    const Eigen::VectorXd& v, const Eigen::VectorXd& a) const;
+  // c_q dR/dq + c_v dR/dv + c_a dR/da of the same.
   Eigen::SparseMatrix<double> jacobian(const BeamStructure& structure, const SeaState& sea, double t,
                                        const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                                        double c_q, double c_v, double c_a) const;

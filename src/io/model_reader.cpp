@@ -41,13 +41,6 @@ constexpr double max_line_diameter = 10.0;         // m
 constexpr double max_axial_damping_ratio = 10.0;   // -, zeta of a negative axial_damping
 constexpr int max_line_elements = 100000;
 
-// A number as a user wrote it: shortest round form ("-6.5", not "-6.500000").
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
-
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -972,6 +965,12 @@ void check_structure_settings(const ModelDescription& model) {
 }  // namespace
 
 Matrix3 inertia_tensor_of(const InputNode& node) { return inertia_tensor(node); }
+
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
 
 Matrix6 matrix6_of(const InputNode& node, const std::string& key) { return matrix6(node, key); }
 

@@ -40,12 +40,6 @@ void read_taper(const InputNode& node, const std::string& key, const std::string
   }
 }
 
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
-
 // An element's hydrodynamic keys: Cd or Ca make it a submerged element (structure_hydrodynamics.hpp); CdAx, CaAx
 // and (for a resultant section) D go with them.
 void read_submerged(const InputNode& n, StructureElementDescription& d) {

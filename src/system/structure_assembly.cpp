@@ -146,17 +146,13 @@ Vec6<BodyDual> StructureAssembly::jacobian(double t, const Eigen::VectorXd& q, c
   structure_residual(t, qs, vs, as, rs);
   const BodyMotion<double> m = body_motion_of(q, v, a);
   const StructureHydrodynamics& h = hydrodynamics();
-  // The submerged elements' partials, with the given coefficients and once each for dR/dq, dR/dv, dR/da.
-  const auto hydro_partials = [&](double cq, double cv, double ca) {
-    return h.empty() ? Eigen::SparseMatrix<double>(s.coordinates(), s.coordinates())
-                     : h.jacobian(s, *sea_, t, qs, vs, as, cq, cv, ca);
-  };
+  std::optional<StructureHydrodynamics::Partials> hydro;  // the submerged elements' dR/dq, dR/dv, dR/da
+  if (!h.empty()) hydro = h.partials(s, *sea_, t, qs, vs, as);
   Matrix6 phi_t;  // columns: Phi^T e_k
   for (int k = 0; k < 6; ++k) phi_t.col(k) = clamp_generalized_force<double>(m, clamp_point_, clamp_frame, Vector6::Unit(k));
   // Free rows x free columns, and the clamped rows x free columns carried to the body rows by Phi^T.
-  const Eigen::SparseMatrix<double> Js = h.empty() ? s.jacobian(qs, vs, as, c_q, c_v, c_a)
-                                                    : Eigen::SparseMatrix<double>(s.jacobian(qs, vs, as, c_q, c_v, c_a) +
-                                                                                  hydro_partials(c_q, c_v, c_a));
+  Eigen::SparseMatrix<double> Js = s.jacobian(qs, vs, as, c_q, c_v, c_a);
+  if (hydro) Js += c_q * hydro->position + c_v * hydro->velocity + c_a * hydro->acceleration;
   for (int k = 0; k < Js.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it; ++it) {
       const int row = static_cast<int>(it.row()), col = static_cast<int>(it.col());
@@ -189,10 +185,10 @@ Vec6<BodyDual> StructureAssembly::jacobian(double t, const Eigen::VectorXd& q, c
   compose(s.node_jacobian(c, qs, vs, as, 1.0, 0.0, 0.0), qc);
   compose(s.node_jacobian(c, qs, vs, as, 0.0, 1.0, 0.0), vc);
   compose(s.node_jacobian(c, qs, vs, as, 0.0, 0.0, 1.0), ac);
-  if (!h.empty()) {  // compose reads only the clamped node's columns
-    compose(hydro_partials(1.0, 0.0, 0.0), qc);
-    compose(hydro_partials(0.0, 1.0, 0.0), vc);
-    compose(hydro_partials(0.0, 0.0, 1.0), ac);
+  if (hydro) {  // compose reads only the clamped node's columns
+    compose(hydro->position, qc);
+    compose(hydro->velocity, vc);
+    compose(hydro->acceleration, ac);
   }
   return clamp_generalized_force<BodyDual>(md, clamp_point_, clamp_frame, rc);
 }
