@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/LU>
 
@@ -32,6 +33,19 @@ bool is_block_tridiagonal(const SparsePattern& pattern, int b) {
 template <class Matrix>
 double one_norm(const Matrix& m) {
   return m.cwiseAbs().colwise().sum().maxCoeff();
+}
+
+// f(std::integral_constant<int, B>{}) for the block size b in 1..6: the kernels are compiled per block size.
+template <class F>
+auto with_block_size(int b, F&& f) {
+  switch (b) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    default: return f(std::integral_constant<int, 6>{});
+  }
 }
 
 }  // namespace
@@ -75,14 +89,7 @@ bool BlockTridiagonalSolver::factor(const SparseMatrix& A) {
         default: throw std::invalid_argument("BlockTridiagonalSolver: an entry outside the block tridiagonal band");
       }
     }
-  switch (b) {
-    case 1: factored_ = factor_blocks<1>(); break;
-    case 2: factored_ = factor_blocks<2>(); break;
-    case 3: factored_ = factor_blocks<3>(); break;
-    case 4: factored_ = factor_blocks<4>(); break;
-    case 5: factored_ = factor_blocks<5>(); break;
-    default: factored_ = factor_blocks<6>(); break;
-  }
+  factored_ = with_block_size(b, [this](auto size) { return factor_blocks<decltype(size)::value>(); });
   return factored_;
 }
 
@@ -122,14 +129,7 @@ bool BlockTridiagonalSolver::factor_blocks() {
 void BlockTridiagonalSolver::solve(Eigen::VectorXd& b) const {
   if (!factored_) throw std::logic_error("BlockTridiagonalSolver: solve without a factorisation");
   if (b.size() != n_) throw std::invalid_argument("BlockTridiagonalSolver: the right-hand side has the wrong size");
-  switch (block_size_) {
-    case 1: solve_blocks<1>(b.data()); break;
-    case 2: solve_blocks<2>(b.data()); break;
-    case 3: solve_blocks<3>(b.data()); break;
-    case 4: solve_blocks<4>(b.data()); break;
-    case 5: solve_blocks<5>(b.data()); break;
-    default: solve_blocks<6>(b.data()); break;
-  }
+  with_block_size(block_size_, [this, &b](auto size) { solve_blocks<decltype(size)::value>(b.data()); });
 }
 
 template <int B>
