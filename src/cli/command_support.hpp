@@ -47,6 +47,9 @@ int command_decay(Arguments& args);
 // floatdyn sweep SWEEP.yaml -o DIR (sweep_command.cpp).
 int command_sweep(Arguments& args);
 
+// floatdyn spectrum RESULT.h5 (spectrum_command.cpp).
+int command_spectrum(Arguments& args);
+
 // floatdyn import moordyn FILE (import_command.cpp).
 int command_import(Arguments& args);
 

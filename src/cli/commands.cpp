@@ -68,8 +68,9 @@ const char* usage_text =
     "  study convergence MODEL --integrators newmark,hht,ida,cvode,esdirk [--dt 0.4,0.2,...] [--rtol 1e-3,...]\n"
     "        [--reference ida:1e-11] [-o study.h5]\n"
     "      each setting against a reference run: errors, wall time, work (a work-precision table)\n"
-    "  spectrum RESULT.h5 [--from T0] [--segment S] [-o PSD.h5] [--json]\n"
-    "      Welch power spectral densities of the wave, the platform motions and the line tensions of a run\n"
+    "  spectrum RESULT.h5 [--from T0] [--segment S] [--band F1,F2] [-o PSD.h5] [--json]\n"
+    "      Welch power spectral densities of the wave, the platform motions and the line tensions of a run;\n"
+    "      --band (Hz): each signal's std dev, peak and response per unit wave sqrt(S / S_wave) in that band\n"
     "  catenary --span X --height Z --length L --ea EA --weight W [--cb CB] [--json]\n"
     "      one elastic catenary line (W: weight per unit length in water, N/m; CB: seabed friction)\n"
     "  import moordyn FILE [--model dynamic|quasi-static]\n"
@@ -577,113 +578,6 @@ int command_study(Arguments& args) {
         << std::setw(15) << r.tension_error << std::fixed << std::setprecision(2) << std::setw(11) << r.wall_time
         << std::setw(11) << r.cpu_time << std::setw(10) << r.statistics.steps << std::setw(11) << r.statistics.residual_evaluations << std::setw(11)
         << r.statistics.jacobian_evaluations << std::defaultfloat << "\n";
-  std::cout << out.str();
-  return exit_ok;
-}
-
-struct NamedSignal {
-  std::string name;
-  std::string units;  // of the signal
-  std::vector<double> values;
-};
-
-// The signals of a result file: wave elevation, the six platform coordinates, every line's fairlead tension.
-std::vector<NamedSignal> result_signals(const std::string& file) {
-  std::vector<NamedSignal> out;
-  out.push_back({"wave_elevation", "m", read_dataset(file, "waves/elevation")});
-  std::vector<hsize_t> dims;
-  const std::vector<double> position = read_dataset(file, "platform/position", &dims);
-  const size_t rows = dims.at(0);
-  for (int i = 0; i < body_dofs; ++i) {
-    NamedSignal s{CoupledSystem::coordinate_label(i), i < 3 ? "m" : "rad", {}};
-    for (size_t r = 0; r < rows; ++r) s.values.push_back(position[r * 6 + static_cast<size_t>(i)]);
-    out.push_back(std::move(s));
-  }
-  for (const std::string& line : group_members(file, "mooring"))
-    out.push_back({line + "_tension", "N", read_dataset(file, "mooring/" + line + "/fairlead_tension")});
-  return out;
-}
-
-int command_spectrum(Arguments& args) {
-  const bool from_given = args.has("--from"), segment_given = args.has("--segment");
-  const double from_option = from_given ? args.number("--from", "start of the analysed record, s") : 0.0;
-  const double segment_option = segment_given ? args.positive("--segment", "Welch segment length, s") : 0.0;
-  const std::string output = args.option("-o", "");
-  const bool json = args.flag("--json");
-  const std::string file = args.positional("RESULT.h5");
-  args.finish();
-  if (!output.empty()) check_output_path(output, {file});
-  std::vector<double> time;
-  try {
-    time = read_dataset(file, "time");
-  } catch (const std::exception& e) {
-    throw InputError(file, "time", std::string("expected a floatdyn result file: ") + e.what());
-  }
-  if (time.size() < 16) throw InputError(file, "time", "expected at least 16 output rows for a spectrum");
-  const double dt = time[1] - time[0];
-  const double from = from_given ? from_option : time.front() + 0.1 * (time.back() - time.front());
-  const size_t first = static_cast<size_t>(std::lower_bound(time.begin(), time.end(), from - 1e-9 * dt) - time.begin());
-  const size_t samples = time.size() - first;
-  if (samples < 8) {
-    std::ostringstream what;
-    what << "expected a start time that leaves at least 8 samples of the record (t = " << time.front() << " to "
-         << time.back() << " s), got " << from << " s";
-    throw InputError("command line", "--from", what.str());
-  }
-  const double segment_seconds = segment_given ? segment_option : (time.back() - time[first]) / 8.0;
-  if (!(segment_seconds / dt <= static_cast<double>(samples)))
-    throw InputError("command line", "--segment", "expected a segment shorter than the record after --from");
-  const size_t segment = std::max<size_t>(8, static_cast<size_t>(std::lround(segment_seconds / dt)));
-  if (samples < segment)
-    throw InputError("command line", "--segment", "expected a segment shorter than the record after --from");
-  std::vector<NamedSignal> signals = result_signals(file);
-  std::vector<PowerSpectrum> spectra;
-  for (NamedSignal& s : signals) {
-    s.values.erase(s.values.begin(), s.values.begin() + static_cast<std::ptrdiff_t>(first));
-    spectra.push_back(welch_psd(s.values, dt, segment));
-  }
-  if (!output.empty()) {
-    ResultFile psd(output);
-    psd.set_root_attribute("floatdyn_version", version_string);
-    psd.set_root_attribute("command_line", args.command_line());
-    psd.set_root_attribute("source", file);
-    std::vector<int> ids;
-    const int f = psd.declare({"psd/frequency", 1, "Hz", "frequency of each bin"});
-    for (const NamedSignal& s : signals)
-      ids.push_back(psd.declare({"psd/" + s.name, 1, "(" + s.units + ")^2/Hz",
-                                 "Welch PSD (Hann, 50 % overlap, " + std::to_string(spectra[0].segments) + " segments)"}));
-    psd.start();
-    for (size_t k = 0; k < spectra[0].frequency.size(); ++k) {
-      psd.append(f, &spectra[0].frequency[k]);
-      for (size_t i = 0; i < ids.size(); ++i) psd.append(ids[i], &spectra[i].density[k]);
-      psd.end_row();
-    }
-    psd.finish({}, {});
-  }
-  if (json) {
-    JsonWriter w;
-    w.begin_object().key("frequency").array(spectra[0].frequency);
-    for (size_t i = 0; i < signals.size(); ++i) {
-      const SpectralSummary m = summarise(spectra[i]);
-      w.key(signals[i].name).begin_object().key("density").array(spectra[i].density);
-      w.key("m0").number(m.m0).key("peak_period").number(m.peak_period).key("mean_period").number(m.mean_period);
-      w.end_object();
-    }
-    w.end_object();
-    std::cout << w.str() << "\n";
-    return exit_ok;
-  }
-  std::ostringstream out;
-  out << "spectra of " << file << " from t = " << time[first] << " s (" << samples << " samples, " << spectra[0].segments
-      << " Hann segments of " << segment * dt << " s, 50 % overlap)\n";
-  out << "signal              units        std dev   4 sqrt(m0)   Tp [s]   Tm01 [s]\n";
-  for (size_t i = 0; i < signals.size(); ++i) {
-    const SpectralSummary m = summarise(spectra[i]);
-    out << std::left << std::setw(20) << signals[i].name << std::setw(8) << signals[i].units << std::right
-        << std::setprecision(4) << std::setw(12) << std::sqrt(m.m0) << std::setw(13) << m.significant << std::fixed
-        << std::setprecision(2) << std::setw(9) << m.peak_period << std::setw(11) << m.mean_period << std::defaultfloat
-        << "\n";
-  }
   std::cout << out.str();
   return exit_ok;
 }

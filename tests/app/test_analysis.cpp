@@ -221,5 +221,38 @@ TEST(SpectralSummary, SineHasItsVarianceAndPeak) {
   EXPECT_NEAR(s.significant, 4 * std::sqrt(s.m0), 1e-12);
 }
 
+// Two sines, a strong one at 0.1 Hz and a weak one at 0.4 Hz: the whole spectrum peaks at 0.1 Hz, the band
+// 0.3-0.5 Hz at 0.4 Hz with the weak sine's variance alone; a band with fewer than two bins gives zeros.
+TEST(SpectralSummary, ABandHasItsOwnPeakAndVariance) {
+  const double A = 1.5, B = 0.3, fa = 0.1, fb = 0.4, dt = 0.25;
+  std::vector<double> x;
+  for (int k = 0; k < 8192; ++k) x.push_back(A * std::sin(2 * pi * fa * k * dt) + B * std::sin(2 * pi * fb * k * dt + 1.0));
+  const PowerSpectrum p = welch_psd(x, dt, 1024);
+  const double bin = 1.0 / (1024 * dt);
+  EXPECT_NEAR(summarise(p).peak_frequency, fa, bin / 2);
+  const SpectralSummary band = summarise(p, 0.3, 0.5);
+  EXPECT_NEAR(band.peak_frequency, fb, bin / 2);
+  EXPECT_NEAR(band.m0 / (B * B / 2), 1.0, 1e-2);
+  EXPECT_EQ(band.peak_density, p.density[band.peak_bin]);
+  EXPECT_NEAR(p.frequency[band.peak_bin], fb, bin);
+  EXPECT_EQ(summarise(p, 0.3001, 0.3002).m0, 0.0);
+}
+
+// A band on a nearly straight falling flank (S = 1 - f + f^2 / 100): the largest bin inside is the band's lower
+// edge, where the parabola through the edge and its neighbours would put the vertex far outside; the peak is
+// that bin.
+TEST(SpectralSummary, ABandOnAFlankPeaksAtItsEdge) {
+  PowerSpectrum p;
+  for (int k = 0; k <= 100; ++k) {
+    const double f = 0.01 * k;
+    p.frequency.push_back(f);
+    p.density.push_back(1.0 - f + f * f / 100);
+  }
+  const SpectralSummary flank = summarise(p, 0.5, 0.9);
+  EXPECT_EQ(flank.peak_bin, 50u);
+  EXPECT_DOUBLE_EQ(flank.peak_frequency, 0.5);
+  EXPECT_DOUBLE_EQ(flank.peak_density, p.density[50]);
+}
+
 }  // namespace
 }  // namespace floatdyn

@@ -264,8 +264,9 @@ TEST_F(Cli, RunWritesASelfDescribingFile) {
   EXPECT_NE(model.find("main_column"), std::string::npos);
 }
 
-// The spectrum of a regular-wave run: the wave's variance (H/2)^2 / 2 and its peak at the wave period.
-TEST_F(Cli, SpectrumOfARegularWaveRun) {
+// The spectrum of a regular-wave run: the wave's variance (H/2)^2 / 2 and its peak at the wave period; in a
+// band about it, the response per unit wave.
+TEST_F(Cli, SpectrumOfARegularWaveRunAndInABand) {
   const fs::path out = dir_ / "regular.h5";
   ASSERT_EQ(run("run " + cases + "oc4-semi-regular.yaml -o " + out.string() +
                 " --quiet --set simulation.duration=282 --set simulation.output_dt=0.5 --set simulation.dt=0.1")
@@ -279,6 +280,46 @@ TEST_F(Cli, SpectrumOfARegularWaveRun) {
   EXPECT_NEAR(json_number(part, "m0") / (1.5 * 1.5 / 2), 1.0, 3e-2);
   EXPECT_NEAR(json_number(part, "peak_period") / 14.1, 1.0, 3e-2);
   EXPECT_NE(r.out.find("\"line1_tension\""), std::string::npos);
+
+  // --band about the wave's frequency: the wave's own response per unit wave is 1, and surge's is its
+  // amplitude per unit wave amplitude, read here from the time series after t = 40 s by a least-squares fit of
+  // c0 + c1 cos(w t) + c2 sin(w t) (the record also holds the slow surge mode's transient, 109 s).
+  const Result b = run("spectrum " + out.string() + " --from 40 --segment 120 --band 0.05,0.1 --json");
+  ASSERT_EQ(b.status, 0) << b.err;
+  const std::string wave_band = b.out.substr(b.out.find("\"band\"", b.out.find("\"wave_elevation\"")));
+  EXPECT_NEAR(json_number(wave_band, "response_per_wave"), 1.0, 1e-12);
+  EXPECT_NEAR(json_number(wave_band, "peak_frequency") * 14.1, 1.0, 3e-2);
+  const std::vector<double> time = read_dataset(out.string(), "time");
+  const std::vector<double> position = read_dataset(out.string(), "platform/position");
+  auto amplitude_at_wave_period = [&](const std::vector<double>& x, size_t stride) {
+    double n[3][3] = {}, r[3] = {};
+    for (size_t k = 0; k < time.size(); ++k) {
+      if (time[k] < 40.0) continue;
+      const double row[3] = {1.0, std::cos(2 * std::numbers::pi * time[k] / 14.1), std::sin(2 * std::numbers::pi * time[k] / 14.1)};
+      for (int i = 0; i < 3; ++i) {
+        r[i] += row[i] * x[stride * k];
+        for (int j = 0; j < 3; ++j) n[i][j] += row[i] * row[j];
+      }
+    }
+    for (int i = 0; i < 3; ++i)  // Gaussian elimination of the 3 x 3 normal equations
+      for (int j = i + 1; j < 3; ++j) {
+        const double f = n[j][i] / n[i][i];
+        for (int c = 0; c < 3; ++c) n[j][c] -= f * n[i][c];
+        r[j] -= f * r[i];
+      }
+    const double c2 = r[2] / n[2][2], c1 = (r[1] - n[1][2] * c2) / n[1][1];
+    return std::hypot(c1, c2);
+  };
+  const double surge_per_wave =
+      amplitude_at_wave_period(position, 6) / amplitude_at_wave_period(read_dataset(out.string(), "waves/elevation"), 1);
+  const std::string surge_band = b.out.substr(b.out.find("\"band\"", b.out.find("\"surge\"")));
+  EXPECT_NEAR(json_number(surge_band, "response_per_wave") / surge_per_wave, 1.0, 3e-2);
+  // The whole spectrum's figures are the same with and without --band.
+  EXPECT_EQ(json_number(b.out.substr(b.out.find("\"wave_elevation\"")), "m0"), json_number(part, "m0"));
+  const Result bad = run("spectrum " + out.string() + " --band 0.1,0.05");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_NE(bad.err.find("--band"), std::string::npos) << bad.err;
 }
 
 // Runs that end early: a complete short run is the reference every row of an ended run must equal bit for bit
