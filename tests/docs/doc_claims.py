@@ -61,6 +61,16 @@ CONTROLLED_TABLE = [
     "| yaw | 5.525, 3.27 % | 5.724, 2.95 % | 5.725, 3.30 % | +0.32 | +0.35 | 39 % |",
 ]
 
+# Case 4 of docs/validation.md: the paper's model in three seas, each signal's figures and those in 0.15-0.40 Hz.
+CASE4 = "floatdyn run validation/cases/case4-jonswap.yaml"
+CASE4_PSD = " --from 20 --segment 60 --band 0.15,0.4"
+CASE4_TABLE = [
+    "| wave elevation | 0.05914 m | 1.168e-05 m | - | 0.05928 m | 0.0004777 m | - | 0.02957 m | 5.841e-06 m |",
+    "| surge | 0.022 m | 0.0007997 m | 0.1486, 2.673e-05 m^2/Hz | 0.02501 m | 0.002377 m | 0.1512, 0.0002091 m^2/Hz | 0.0108 m | 0.000271 m |",
+    "| heave | 0.007745 m | 0.0001512 m | (edge) | 0.008355 m | 0.0005743 m | (edge) | 0.003903 m | 4.25e-05 m |",
+    "| pitch | 0.0158 rad | 0.001244 rad | 0.2507, 3.064e-05 rad^2/Hz | 0.01664 rad | 0.001715 rad | 0.2508, 5.477e-05 rad^2/Hz | 0.00761 rad | 0.0004221 rad |",
+]
+
 # The stick-slip table of docs/validation.md (case 2's decays under both friction laws).
 STICK_SLIP_TABLE = [
     "| surge | 3.34 / 3.33 % | 3.51 / 3.39 % | 25 / 16 % | -3.79, -1.57 / none |",
@@ -207,11 +217,28 @@ CLAIMS = [
           context=STICK_SLIP_TABLE,
           percent=["3.33", "3.32", "3.39", "3.36", "3.30", "3.28", "3.39", "3.36", "3.42", "3.25", "3.29"],
           numbers=["16", "11", "12", "22", "-0.36"]),
-    Claim(VALIDATION, "floatdyn run validation/cases/case4-jonswap.yaml -o out/case4.h5 --quiet && "
-                      "floatdyn spectrum out/case4.h5 --from 20 --segment 60",
-          context=["| wave elevation | 0.05914 m |", "| surge | 0.022 m |", "| heave | 0.007745 m |",
-                   "| pitch | 0.0158 rad |"],
-          numbers=["0.05914", "0.022", "0.007745", "0.0158"], heavy=True),
+    Claim(VALIDATION, CASE4 + " -o out/case4-qs.h5 --quiet --set mooring.model=quasi-static --set simulation.duration=300 "
+                      "--set environment.waves.components=100 --set simulation.dt=0.01 && "
+                      "floatdyn spectrum out/case4-qs.h5" + CASE4_PSD,
+          context=["| wave elevation | 0.05912 m | 1.34 | 1.062e-05 m | - |", "| surge | 0.02299 m | 1.34 | 0.0007713 m | 0.1490 |",
+                   "| heave | 0.008373 m | 1.34 | 0.0001522 m | (the band's edge) |",
+                   "| pitch | 0.01551 rad | 1.34 | 0.001455 rad | 0.2586 |"],
+          numbers=["0.05912", "1.062e-05", "0.02299", "0.0007713", "0.1490", "0.008373", "0.0001522", "0.01551",
+                   "0.001455", "0.2586"]),
+    Claim(VALIDATION, CASE4 + " -o out/case4.h5 --quiet && floatdyn spectrum out/case4.h5" + CASE4_PSD,
+          context=[CASE4_TABLE[0][:CASE4_TABLE[0].index(" | 0.05928")], CASE4_TABLE[1][:CASE4_TABLE[1].index(" | 0.02501")],
+                   CASE4_TABLE[2][:CASE4_TABLE[2].index(" | 0.008355")], CASE4_TABLE[3][:CASE4_TABLE[3].index(" | 0.01664")]],
+          numbers=["0.05914", "1.168e-05", "0.022", "0.0007997", "0.1486", "2.673e-05", "0.007745", "0.0001512",
+                   "0.0158", "0.001244", "0.2507", "3.064e-05"], heavy=True),
+    Claim(VALIDATION, "floatdyn run validation/cases/case4-low-frequency.yaml -o out/case4-lf.h5 --quiet && "
+                      "floatdyn spectrum out/case4-lf.h5" + CASE4_PSD,
+          context=CASE4_TABLE + ["sqrt(S_pitch / S_wave), is 7.296 rad/m"],
+          numbers=["0.05928", "0.0004777", "0.02501", "0.002377", "0.1512", "0.0002091", "0.008355", "0.0005743",
+                   "0.01664", "0.001715", "0.2508", "5.477e-05", "7.296"], heavy=True),
+    Claim(VALIDATION, CASE4 + " -o out/case4-h3.h5 --quiet --set environment.waves.hs=0.03 && "
+                      "floatdyn spectrum out/case4-h3.h5" + CASE4_PSD,
+          context=CASE4_TABLE, numbers=["0.02957", "5.841e-06", "0.0108", "0.000271", "0.003903", "4.25e-05", "0.00761",
+                                        "0.0004221"], heavy=True),
     Claim(VALIDATION, "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json",
           context=["| 1.60 | 0.577 | 0.182 | 16.89 | -8 | 15.55 | 0.182 |", "| 1.80 | 0.697 | 0.138 | 15.47 | -32 | 13.90 | 0.139 |", "| 2.00 | 0.814 | 0.288 | 13.98 | -96 | 12.38 | 0.288 |", "| 2.20 | 0.926 | 0.861 | 16.24 | -81 | 15.53 | 0.860 |", "| 2.40 | 1.024 | 1.344 | 21.35 | -48 | 21.15 | 1.344 |", "| 2.60 | 1.149 | 1.407 | 19.93 | -23 | 19.55 | 1.407 |", "| 2.80 | 1.302 | 1.279 | 18.03 | -11 | 18.28 | 1.278 |", "| 3.00 | 1.468 | 1.175 | 21.17 | -7 | 22.85 | 1.173 |"],
           numbers=["0.577", "0.182", "16.89", "0.697", "0.138", "15.47", "0.814", "0.288", "13.98", "0.926", "0.861",
@@ -259,11 +286,16 @@ def is_synopsis(command):
 
 
 def decimals(s):
-    return len(s.split(".")[1]) if "." in s else 0
+    mantissa = re.split(r"[eE]", s)[0]
+    return len(mantissa.split(".")[1]) if "." in mantissa else 0
 
 
 def printed(value, output_numbers, scale):
+    """value (as the doc quotes it: 0.0158, or 3.064e-05 in exponent form) is some output number rounded to the
+    doc's digits."""
     d = decimals(value)
+    if re.search(r"[eE]", value):
+        return any(float(f"{x * scale:.{d}e}") == float(value) for x in output_numbers)
     return any(f"{x * scale:.{d}f}" == value for x in output_numbers)
 
 
