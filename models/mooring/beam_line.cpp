@@ -193,7 +193,7 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
     a.segment<3>(6 * n + 3) = rotation.acceleration;
   }
   Eigen::VectorXd r;
-  structure_.residual(q, v, a, r);
+  structure_.residual(q, v, a, r, &out.section_forces);  // the section forces from the same element pass
 
   out.hydrodynamic_force.assign(nodes_count, Vector3::Zero());
   out.seabed_force.assign(nodes_count, Vector3::Zero());
@@ -279,7 +279,7 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
   out.tension.resize(static_cast<size_t>(n));
   out.bending_moment.resize(static_cast<size_t>(n));
   for (int e = 0; e < n; ++e) {
-    const BeamResultants resultants = structure_.resultants(e, q, v);
+    const BeamResultants& resultants = out.section_forces[static_cast<size_t>(e)];
     out.tension[static_cast<size_t>(e)] = resultants.force[0];
     out.bending_moment[static_cast<size_t>(e)] = std::hypot(resultants.moment[1], resultants.moment[2]);
   }

@@ -80,6 +80,7 @@ struct BeamLineEvaluation {
   Vector3 fairlead_moment = Vector3::Zero(); // N m, world axes, by the line on a clamped fairlead (0 when pinned)
   std::vector<double> tension;               // N, axial section force at each element's midpoint
   std::vector<double> bending_moment;        // N m, |M_2, M_3| at each element's midpoint
+  std::vector<BeamResultants> section_forces;  // per element, at its midpoint (the two above are read from these)
   std::vector<Vector3> hydrodynamic_force;   // N, per node 0..N
   std::vector<Vector3> seabed_force;         // N, per node (0 for nodes 0 and N)
 

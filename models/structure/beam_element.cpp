@@ -31,8 +31,7 @@ BeamElement::BeamElement(const Vector3& position_a, const Matrix3& frame_a, cons
 
 BeamResultants BeamElement::resultants(const BeamNodeState<double>& a, const BeamNodeState<double>& b) const {
   BeamResultants r;
-  forces_and_resultants(a, b, r.force, r.moment);
-  r.frame = strains(a, b).midpoint_frame;
+  forces_and_resultants(a, b, r.force, r.moment, &r.frame);
   return r;
 }
 

@@ -120,10 +120,12 @@ class BeamElement {
 
   BeamResultants resultants(const BeamNodeState<double>& a, const BeamNodeState<double>& b) const;
 
-  // The map of the header, also returning the material resultants N, M (elastic plus damping).
+  // The map of the header, also returning the material resultants N, M (elastic plus damping) and, if asked,
+  // the midpoint section frame R_m they are in.
   template <class T>
   BeamElementForces<T> forces_and_resultants(const BeamNodeState<T>& a, const BeamNodeState<T>& b,
-                                             Vec3<T>& force_resultant, Vec3<T>& moment_resultant) const {
+                                             Vec3<T>& force_resultant, Vec3<T>& moment_resultant,
+                                             Mat3<T>* midpoint_frame = nullptr) const {
     const Mat3<T> s_a = a.rotation * q_a_.cast<T>();
     const Mat3<T> s_b = b.rotation * q_b_.cast<T>();
     const Vec3<T> phi = rotation_vector_of<T>(s_a.transpose() * s_b);
@@ -154,6 +156,7 @@ class BeamElement {
     f.force_a = -f.force_b;
     f.moment_b = s;
     f.moment_a = r_m * c - s;
+    if (midpoint_frame) *midpoint_frame = r_m;
     return f;
   }
 

@@ -135,14 +135,22 @@ BeamNodeState<double> BeamStructure::node_state(int i, const Eigen::Ref<const Ei
 
 template <class T>
 Eigen::Matrix<T, 12, 1> BeamStructure::element_rows(int e, const Vec12<T>& q, const Vec12<T>& v,
-                                                    const Vec12<T>& a) const {
+                                                    const Vec12<T>& a, BeamResultants* resultants) const {
   const BeamElementSpec& s = specs_[static_cast<size_t>(e)];
   const BeamElement& element = elements_[static_cast<size_t>(e)];
   const Vec6<T> q_a = q.template head<6>(), q_b = q.template tail<6>();
   const Vec6<T> v_a = v.template head<6>(), v_b = v.template tail<6>();
   const BeamNodeState<T> state_a = state<T>(s.node_a, q_a, v_a);
   const BeamNodeState<T> state_b = state<T>(s.node_b, q_b, v_b);
-  const BeamElementForces<T> f = element.internal_forces(state_a, state_b);
+  BeamElementForces<T> f;
+  if constexpr (std::is_same_v<T, double>) {
+    if (resultants)
+      f = element.forces_and_resultants(state_a, state_b, resultants->force, resultants->moment, &resultants->frame);
+    else
+      f = element.internal_forces(state_a, state_b);
+  } else {
+    f = element.internal_forces(state_a, state_b);
+  }
   Vec12<T> r;
   r.template segment<3>(0) = f.force_a;
   r.template segment<3>(3) = rotation_tangent<T>(Vec3<T>(q_a.template tail<3>())).transpose() * f.moment_a;
@@ -220,8 +228,10 @@ Vec6<T> BeamStructure::node_rows(int i, const Vec6<T>& q, const Vec6<T>& v, cons
 }
 
 void BeamStructure::residual(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
-                             const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::VectorXd& r) const {
+                             const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::VectorXd& r,
+                             std::vector<BeamResultants>* resultants) const {
   r.setZero(coordinates());
+  if (resultants) resultants->resize(static_cast<size_t>(elements()));
   for (int i = 0; i < nodes(); ++i) {
     r.segment<6>(6 * i) += node_rows<double>(i, q.segment<6>(6 * i), v.segment<6>(6 * i), a.segment<6>(6 * i));
   }
@@ -231,7 +241,8 @@ void BeamStructure::residual(const Eigen::Ref<const Eigen::VectorXd>& q, const E
     qe << q.segment<6>(6 * s.node_a), q.segment<6>(6 * s.node_b);
     ve << v.segment<6>(6 * s.node_a), v.segment<6>(6 * s.node_b);
     ae << a.segment<6>(6 * s.node_a), a.segment<6>(6 * s.node_b);
-    const Vec12d re = element_rows<double>(e, qe, ve, ae);
+    const Vec12d re =
+        element_rows<double>(e, qe, ve, ae, resultants ? &(*resultants)[static_cast<size_t>(e)] : nullptr);
     r.segment<6>(6 * s.node_a) += re.head<6>();
     r.segment<6>(6 * s.node_b) += re.tail<6>();
   }

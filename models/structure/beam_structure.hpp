@@ -119,8 +119,11 @@ class BeamStructure {
   BeamNodeState<double> node_state(int i, const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const Eigen::Ref<const Eigen::VectorXd>& v) const;
 
+  // With `resultants`, also every element's section forces (resultants(e, q, v), elements() of them) from the
+  // same evaluation of its internal forces.
   void residual(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
-                const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::VectorXd& r) const;
+                const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::VectorXd& r,
+                std::vector<BeamResultants>* resultants = nullptr) const;
   // J = c_q dR/dq + c_v dR/dv + c_a dR/da (coordinates() square).
   Eigen::SparseMatrix<double> jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
                                        const Eigen::Ref<const Eigen::VectorXd>& v,
@@ -152,9 +155,11 @@ class BeamStructure {
   template <class T>
   BeamNodeState<T> state(int i, const Vec6<T>& q, const Vec6<T>& v) const;
   // The 12 residual rows of element e's internal forces and consistent-mass terms.
+  // With `resultants` (double only), also the element's section forces.
   template <class T>
   Eigen::Matrix<T, 12, 1> element_rows(int e, const Eigen::Matrix<T, 12, 1>& q, const Eigen::Matrix<T, 12, 1>& v,
-                                       const Eigen::Matrix<T, 12, 1>& a) const;
+                                       const Eigen::Matrix<T, 12, 1>& a,
+                                       BeamResultants* resultants = nullptr) const;
   // The 12 rows of spring k's forces on (node_a, node_b); for a ground spring the first six are unused.
   template <class T>
   Eigen::Matrix<T, 12, 1> spring_rows(int k, const Eigen::Matrix<T, 12, 1>& q, const Eigen::Matrix<T, 12, 1>& v) const;

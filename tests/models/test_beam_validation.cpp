@@ -80,6 +80,15 @@ TEST(BeamValidation, SectionResultantsOfACantilever) {
     const Vector3 centre = 0.5 * (q.segment<3>(0) + q.segment<3>(6));
     const Vector3 moment = (tip_position(beam, q) - centre).cross(F) + T;
     errors.push_back((root.frame * root.moment - moment).norm() / moment.norm());
+    // The residual's pass gives every element's section forces too: the same numbers.
+    Eigen::VectorXd r;
+    std::vector<BeamResultants> all;
+    beam.residual(q, zero, zero, r, &all);
+    ASSERT_EQ(all.size(), static_cast<size_t>(n));
+    EXPECT_LT((all[0].frame * all[0].force - F).norm(), 1e-9 * F.norm());
+    EXPECT_EQ(all[0].moment, root.moment);
+    EXPECT_EQ(all[0].frame, root.frame);
+    EXPECT_EQ(all[n - 1].force, beam.resultants(n - 1, q, zero).force);
   }
   std::printf("root section moment: relative difference %.3e (h = L / 10), %.3e (L / 20)\n", errors[0], errors[1]);
   EXPECT_LT(errors[0], 1e-5);
