@@ -85,6 +85,7 @@ BeamLine::BeamLine(std::vector<LineSection> sections, const Vector3& anchor, con
                                     anchor_end == AnchorEnd::pinned && fairlead_end == FairleadEnd::pinned)) {
   require(truss_.seabed().contact() != SeabedContact::constraint,
           "the constraint seabed mode is not available for beam lines (use penalty)");
+  require(!truss_.free_end(), "a free end is not available for beam lines yet (a truss line may have one)");
   const int n = elements();
   for (int i = 0; i <= n; ++i)
     for (int j = std::max(0, i - 1); j <= std::min(n, i + 1); ++j)

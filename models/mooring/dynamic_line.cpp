@@ -141,13 +141,14 @@ DynamicLine::DynamicLine(std::vector<LineSection> sections, const Vector3& ancho
     friction_axial_[static_cast<size_t>(i)] /= tributary_[static_cast<size_t>(i)];
     friction_transverse_[static_cast<size_t>(i)] /= tributary_[static_cast<size_t>(i)];
   }
-  for (int i = 1; i < n; ++i)
-    for (int j = std::max(1, i - 1); j <= std::min(n - 1, i + 1); ++j)
+  const int first = first_free_node();
+  for (int i = first; i < n; ++i)
+    for (int j = std::max(first, i - 1); j <= std::min(n - 1, i + 1); ++j)
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) entries_.emplace_back(3 * (i - 1) + a, 3 * (j - 1) + b);
+        for (int b = 0; b < 3; ++b) entries_.emplace_back(node_coordinate(i) + a, node_coordinate(j) + b);
   // Stick-slip, per node: node rows x bristle columns, bristle rows x node columns, bristle rows x bristle columns.
-  for (int i = 1; i < n && has_bristles(); ++i) {
-    const int node = 3 * (i - 1), bristle = bristle_coordinate(i);
+  for (int i = first; i < n && has_bristles(); ++i) {
+    const int node = node_coordinate(i), bristle = bristle_coordinate(i);
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 2; ++b) entries_.emplace_back(node + a, bristle + b);
     for (int a = 0; a < 2; ++a)
@@ -166,15 +167,16 @@ double DynamicLine::mass_own() const { return settings_.mass == MassModel::lumpe
 double DynamicLine::mass_other() const { return settings_.mass == MassModel::lumped ? 0.0 : 1.0 / 6.0; }
 
 Vector3 DynamicLine::node_position(int i, const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const {
-  if (i == 0) return anchor_;
+  if (i == 0 && !free_end()) return anchor_;
   if (i == elements()) return fairlead;
-  return x.segment<3>(3 * (i - 1));
+  return x.segment<3>(node_coordinate(i));
 }
 
 Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double rho, double g) const {
   const int n = elements();
   const double length = unstretched_length();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(coordinates());  // bristles (stick-slip) unloaded
+  if (free_end()) return hanging_free_end(fairlead);
   const Vector3 d = fairlead - anchor_;
   const double span = std::hypot(d.x(), d.y());
   const Vector3 along = span > 1e-9 * length ? Vector3(d.x() / span, d.y() / span, 0.0) : Vector3::UnitX();
@@ -229,6 +231,34 @@ Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double r
     return place(points);
   }
   for (int i = 1; i < n; ++i) x.segment<3>(3 * (i - 1)) = anchor_ + (arclength(i) / length) * d;
+  return x;
+}
+
+// A free end's layout: straight down from the fairlead (the hanging line's equilibrium in still water) and, from
+// where it reaches the seabed (along -z), on the seabed towards the anchor point; every node at its unstretched
+// arclength from the fairlead, so that the elements start unstrained but the one round the touchdown corner.
+Eigen::VectorXd DynamicLine::hanging_free_end(const Vector3& fairlead) const {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(coordinates());
+  const double length = unstretched_length();
+  double drop = length;  // m, the vertical part
+  Vector3 along = -Vector3::UnitZ();
+  if (seabed_.contact() != SeabedContact::none) {
+    const SeabedPlane& plane = seabed_.plane();
+    const double height = plane.distance(fairlead) / plane.normal.z();  // m down to the plane along -z
+    if (height < length) {
+      drop = std::max(height, 0.0);
+      const Vector3 touchdown = fairlead - drop * Vector3::UnitZ();
+      const Vector3 towards = anchor_ - touchdown;
+      along = towards - plane.normal.dot(towards) * plane.normal;
+      along = along.norm() > 1e-9 * length ? Vector3(along.normalized()) : plane.tangent1();
+    }
+  }
+  const Vector3 touchdown = fairlead - drop * Vector3::UnitZ();
+  for (int i = 0; i < elements(); ++i) {
+    const double from_fairlead = length - arclength(i);
+    x.segment<3>(node_coordinate(i)) = from_fairlead <= drop ? Vector3(fairlead - from_fairlead * Vector3::UnitZ())
+                                                            : Vector3(touchdown + (from_fairlead - drop) * along);
+  }
   return x;
 }
 
@@ -287,11 +317,12 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
   X[0] = anchor_;
   V[0].setZero();
   A[0].setZero();
-  for (int i = 1; i < n; ++i) {
+  const int first = first_free_node();
+  for (int i = first; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
-    X[k] = x.segment<3>(3 * (i - 1));
-    V[k] = xd.segment<3>(3 * (i - 1));
-    A[k] = xdd.segment<3>(3 * (i - 1));
+    X[k] = x.segment<3>(node_coordinate(i));
+    V[k] = xd.segment<3>(node_coordinate(i));
+    A[k] = xdd.segment<3>(node_coordinate(i));
   }
   X[nodes_count - 1] = fairlead.position;
   V[nodes_count - 1] = fairlead.velocity;
@@ -392,7 +423,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
 
   if (ends_only) {
     out.fairlead_force = -out.r_[nodes_count - 1];
-    out.anchor_force = -out.r_[0];
+    out.anchor_force = free_end() ? Vector3::Zero() : Vector3(-out.r_[0]);
     return;
   }
 
@@ -412,11 +443,14 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
   const StickSlipFriction* stick_slip = seabed_.stick_slip();
   Eigen::Matrix<double, 3, 2> plane_basis;
   plane_basis << plane.tangent1(), plane.tangent2();
-  for (int i = 1; i < n && seabed_.contact() != SeabedContact::none; ++i) {
+  for (int i = first; i < n && seabed_.contact() != SeabedContact::none; ++i) {
     const auto k = static_cast<size_t>(i);
     const double mu_a = friction_axial_[k], mu_t = friction_transverse_[k];
     const bool friction = mu_a > 0.0 || mu_t > 0.0;
-    const Vector3 chord = X[k + 1] - X[k - 1];
+    // The line's direction at the node for the friction's axial part; one-sided at a free end (node 0), whose
+    // friction then depends on x_1 - x_0: the blocks below that take the chord's partials use b = i - 1 -> i.
+    const int behind = i > 0 ? i - 1 : i;
+    const Vector3 chord = X[k + 1] - X[static_cast<size_t>(behind)];
     if (stick_slip) {
       add_stick_slip_node(*stick_slip, plane_basis, i, chord, xd, xdd, jacobian, out);
       continue;
@@ -432,7 +466,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
       block(out.k_, i, i) -= load.d_position;
       block(out.c_, i, i) -= load.d_velocity;
       block(out.k_, i, i + 1) -= load.d_chord;
-      block(out.k_, i, i - 1) += load.d_chord;
+      block(out.k_, i, behind) += load.d_chord;
       continue;
     }
     if (!contacts_.held(i)) continue;
@@ -447,7 +481,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     out.normal_force[k] = lambda;
     out.r_[k] = Vector3(t1.dot(reduced), t2.dot(reduced), plane.distance(X[k]));
     if (!jacobian) continue;
-    for (int j = i - 1; j <= i + 1; ++j) {
+    for (int j = std::max(first, i - 1); j <= i + 1; ++j) {
       Matrix3* blocks[3] = {&block(out.k_, i, j), &block(out.c_, i, j), &block(out.m_, i, j)};
       for (int kind = 0; kind < 3; ++kind) {
         Matrix3& B = *blocks[kind];
@@ -456,7 +490,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
           reduced_b -= ff.d_normal_force * (nrm.transpose() * B);
           if (kind == 1 && j == i) reduced_b -= ff.d_velocity;
           if (kind == 0 && j == i + 1) reduced_b -= ff.d_chord;
-          if (kind == 0 && j == i - 1) reduced_b += ff.d_chord;
+          if (kind == 0 && j == behind) reduced_b += ff.d_chord;
         }
         B.row(0) = t1.transpose() * reduced_b;
         B.row(1) = t2.transpose() * reduced_b;
@@ -465,19 +499,19 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     }
   }
 
-  for (int i = 1; i < n; ++i) out.residual.segment<3>(3 * (i - 1)) = out.r_[static_cast<size_t>(i)];
+  for (int i = first; i < n; ++i) out.residual.segment<3>(node_coordinate(i)) = out.r_[static_cast<size_t>(i)];
   out.fairlead_force = -out.r_[nodes_count - 1];
-  out.anchor_force = -out.r_[0];
+  out.anchor_force = free_end() ? Vector3::Zero() : Vector3(-out.r_[0]);
   if (!jacobian) return;
   out.jacobian.resize(entries_.size());
   size_t entry = 0;
-  for (int i = 1; i < n; ++i)
-    for (int j = std::max(1, i - 1); j <= std::min(n - 1, i + 1); ++j) {
+  for (int i = first; i < n; ++i)
+    for (int j = std::max(first, i - 1); j <= std::min(n - 1, i + 1); ++j) {
       const Matrix3 combined = c_q * block(out.k_, i, j) + c_v * block(out.c_, i, j) + c_a * block(out.m_, i, j);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) out.jacobian[entry++] = combined(r, c);
     }
-  for (int i = 1; i < n && has_bristles(); ++i) {  // in the order of the constructor's entries
+  for (int i = first; i < n && has_bristles(); ++i) {  // in the order of the constructor's entries
     const auto k = static_cast<size_t>(i);
     const Eigen::Matrix<double, 3, 2> node_rows = c_v * out.node_d_bristle_[k];
     const Eigen::Matrix<double, 2, 3> bristle_rows = c_q * out.bristle_d_position_[k] + c_v * out.bristle_d_velocity_[k];
@@ -542,7 +576,7 @@ void DynamicLine::add_stick_slip_node(const StickSlipFriction& law, const Eigen:
   block(out.k_, i, i) -= d_position;
   block(out.c_, i, i) -= normal.d_velocity + ff.d_velocity;
   block(out.k_, i, i + 1) -= ff.d_chord;
-  block(out.k_, i, i - 1) += ff.d_chord;
+  block(out.k_, i, i > 0 ? i - 1 : i) += ff.d_chord;  // the chord behind is one-sided at a free end
   out.node_d_bristle_[k] = anchored ? Eigen::Matrix<double, 3, 2>::Zero() : Eigen::Matrix<double, 3, 2>(-ff.d_bristle);
   out.bristle_d_position_[k] = anchored ? Eigen::Matrix<double, 2, 3>(-ff.rate.d_bristle * z_d_position)
                                         : Eigen::Matrix<double, 2, 3>::Zero();
@@ -553,18 +587,20 @@ void DynamicLine::add_stick_slip_node(const StickSlipFriction& law, const Eigen:
 void DynamicLine::anchor_bristles(const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (!has_bristles()) return;
   bristle_anchors_.assign(static_cast<size_t>(nodes()), Vector3::Zero());
-  for (int i = 1; i < elements(); ++i) bristle_anchors_[static_cast<size_t>(i)] = x.segment<3>(3 * (i - 1));
+  for (int i = first_free_node(); i < elements(); ++i)
+    bristle_anchors_[static_cast<size_t>(i)] = x.segment<3>(node_coordinate(i));
 }
 
 Eigen::VectorXd DynamicLine::anchored_bristles(const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(has_bristles() ? 2 * (elements() - 1) : 0);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(has_bristles() ? 2 * free_nodes() : 0);
   if (!has_bristles() || !bristles_anchored()) return z;
   const StickSlipFriction& law = *seabed_.stick_slip();
   Eigen::Matrix<double, 3, 2> plane_basis;
   plane_basis << seabed_.plane().tangent1(), seabed_.plane().tangent2();
-  for (int i = 1; i < elements(); ++i) {
-    const Vector3 d = x.segment<3>(3 * (i - 1)) - bristle_anchors_[static_cast<size_t>(i)];
-    z.segment<2>(2 * (i - 1)) = static_bristle(law, plane_basis.transpose() * d / law.stick_displacement).bristle;
+  for (int i = first_free_node(); i < elements(); ++i) {
+    const Vector3 d = x.segment<3>(node_coordinate(i)) - bristle_anchors_[static_cast<size_t>(i)];
+    z.segment<2>(bristle_coordinate(i) - node_coordinates()) =
+        static_bristle(law, plane_basis.transpose() * d / law.stick_displacement).bristle;
   }
   return z;
 }
@@ -572,14 +608,14 @@ Eigen::VectorXd DynamicLine::anchored_bristles(const Eigen::Ref<const Eigen::Vec
 std::vector<bool> DynamicLine::algebraic_rows() const {
   std::vector<bool> rows(static_cast<size_t>(coordinates()), false);
   if (seabed_.contact() != SeabedContact::constraint) return rows;
-  for (int i = 1; i < elements(); ++i)
-    if (contacts_.held(i)) rows[static_cast<size_t>(3 * (i - 1) + 2)] = true;
+  for (int i = first_free_node(); i < elements(); ++i)
+    if (contacts_.held(i)) rows[static_cast<size_t>(node_coordinate(i) + 2)] = true;
   return rows;
 }
 
 void DynamicLine::hold_nodes_near_seabed(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead,
                                          double tolerance) {
-  for (int i = 1; i < elements(); ++i) {
+  for (int i = first_free_node(); i < elements(); ++i) {
     if (seabed_.contact() != SeabedContact::none &&
         seabed_.plane().distance(node_position(i, x, fairlead)) <= tolerance)
       contacts_.hold(i);
@@ -588,26 +624,26 @@ void DynamicLine::hold_nodes_near_seabed(const Eigen::Ref<const Eigen::VectorXd>
   }
 }
 
-int DynamicLine::num_events() const { return seabed_.contact() == SeabedContact::constraint ? elements() - 1 : 0; }
+int DynamicLine::num_events() const { return seabed_.contact() == SeabedContact::constraint ? free_nodes() : 0; }
 
 void DynamicLine::events(const LineEvaluation& evaluation, const Eigen::Ref<const Eigen::VectorXd>& x,
                          const Vector3& fairlead, Eigen::Ref<Eigen::VectorXd> g) const {
   if (num_events() == 0) return;
-  for (int i = 1; i < elements(); ++i)
-    g[i - 1] = contacts_.held(i) ? evaluation.normal_force[static_cast<size_t>(i)]
+  for (int i = first_free_node(); i < elements(); ++i)
+    g[i - first_free_node()] = contacts_.held(i) ? evaluation.normal_force[static_cast<size_t>(i)]
                                  : seabed_.plane().distance(node_position(i, x, fairlead));
 }
 
 bool DynamicLine::handle_event(int node, int direction, Eigen::Ref<Eigen::VectorXd> x,
                                Eigen::Ref<Eigen::VectorXd> xd) {
-  if (num_events() == 0 || node < 1 || node >= elements() || direction >= 0) return false;
+  if (num_events() == 0 || node < first_free_node() || node >= elements() || direction >= 0) return false;
   const Vector3& nrm = seabed_.plane().normal;
   if (contacts_.held(node)) {
     contacts_.release(node);
     return true;
   }
-  auto p = x.segment<3>(3 * (node - 1));
-  auto v = xd.segment<3>(3 * (node - 1));
+  auto p = x.segment<3>(node_coordinate(node));
+  auto v = xd.segment<3>(node_coordinate(node));
   p -= seabed_.plane().distance(p) * nrm;
   v -= nrm.dot(v) * nrm;
   contacts_.hold(node);
@@ -627,11 +663,13 @@ bool DynamicLine::in_contact(int node, const Vector3& position) const {
 
 int DynamicLine::nodes_in_contact(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const {
   int count = 0;
-  for (int i = 1; i < elements(); ++i) count += in_contact(i, node_position(i, x, fairlead)) ? 1 : 0;
+  for (int i = first_free_node(); i < elements(); ++i) count += in_contact(i, node_position(i, x, fairlead)) ? 1 : 0;
   return count;
 }
 
 double DynamicLine::seabed_length(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const {
+  // A free end counts from node 0 only if it lies on the seabed itself.
+  if (free_end() && !in_contact(0, node_position(0, x, fairlead))) return 0.0;
   int last = 0;
   while (last + 1 < elements() && in_contact(last + 1, node_position(last + 1, x, fairlead))) ++last;
   return arclength(last);
@@ -641,9 +679,9 @@ LineEnergy DynamicLine::energy(const SeaState& sea, const Eigen::Ref<const Eigen
                                const Eigen::Ref<const Eigen::VectorXd>& xd, const PointMotion<double>& fairlead) const {
   const int n = elements();
   const auto velocity = [&](int i) -> Vector3 {
-    if (i == 0) return Vector3::Zero();
+    if (i == 0 && !free_end()) return Vector3::Zero();
     if (i == n) return fairlead.velocity;
-    return xd.segment<3>(3 * (i - 1));
+    return xd.segment<3>(node_coordinate(i));
   };
   const double own = mass_own(), other = mass_other();
   LineEnergy energy;
@@ -661,7 +699,7 @@ LineEnergy DynamicLine::energy(const SeaState& sea, const Eigen::Ref<const Eigen
   for (int i = 1; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
     energy.kinetic += 0.5 * point_mass_[k] * velocity(i).squaredNorm();
-    energy.potential += (point_mass_[k] - sea.rho() * point_volume_[k]) * sea.g() * x[3 * (i - 1) + 2];
+    energy.potential += (point_mass_[k] - sea.rho() * point_volume_[k]) * sea.g() * x[node_coordinate(i) + 2];
   }
   return energy;
 }
@@ -672,8 +710,8 @@ LinePower DynamicLine::power(const LineEvaluation& evaluation, const Eigen::Ref<
   LinePower p;
   p.fairlead = -evaluation.fairlead_force.dot(fairlead.velocity);
   p.hydrodynamic = evaluation.hydrodynamic_force[static_cast<size_t>(n)].dot(fairlead.velocity);
-  for (int i = 1; i < n; ++i) {
-    const Vector3 v = xd.segment<3>(3 * (i - 1));
+  for (int i = first_free_node(); i < n; ++i) {
+    const Vector3 v = xd.segment<3>(node_coordinate(i));
     p.hydrodynamic += evaluation.hydrodynamic_force[static_cast<size_t>(i)].dot(v);
     p.seabed += evaluation.seabed_force[static_cast<size_t>(i)].dot(v);
   }

@@ -5,6 +5,11 @@
 // Nodes 0..N along the line: node 0 the anchor, node N the fairlead. The fairlead node IS the body's
 // point, given by the caller (PointMotion: position, velocity, acceleration); the unknowns are the
 // coordinates of the free nodes 1..N-1, x = [x_1; ...; x_{N-1}] (world frame, m), 3 (N - 1) of them.
+// With a free end (DynamicLineSettings::free_end: a cable hanging from the body, a trailing line) node 0 is no
+// anchor but a free node as the others: x = [x_0; ...; x_{N-1}], 3 N coordinates, no anchor force; the
+// `anchor` given at construction is then only the direction in which a part on the seabed is laid out at first
+// (initial_positions).
+// Below, "free nodes" are 1..N-1, or 0..N-1 with a free end; first_free_node() is 1 or 0.
 // The line is one or more sections in series, each of one LineType, an unstretched length and a number
 // of elements of equal length; a joint node between two sections may carry a point mass m_p (kg) and a
 // volume V_p (m^3), a clump weight or a buoy, with weight (m_p - rho V_p) g and no hydrodynamic load.
@@ -76,6 +81,7 @@ struct LineJoint {      // on the node between section k and section k + 1
 struct DynamicLineSettings {
   MassModel mass = MassModel::lumped;
   double slack_strain = 1e-6;  // -, e0 of the no-compression smoothing
+  bool free_end = false;       // node 0 is a free end, not an anchor (see above)
 };
 
 // Mechanical energy of the line (J): kinetic 1/2 x'^T M x' of all nodes (the fairlead's share moving
@@ -100,7 +106,7 @@ struct LinePower {
 // Everything one evaluation of a line computes. Reused between calls (allocates only on the first).
 class LineEvaluation {
  public:
-  Eigen::VectorXd residual;    // 3 (N - 1) rows of the free nodes (N, or m for algebraic rows)
+  Eigen::VectorXd residual;    // 3 rows per free node (N, or m for algebraic rows), then the bristles' rows
   std::vector<double> jacobian;  // values of J in DynamicLine::pattern_entries() order (if requested)
 
   // Force by the line on the fairlead point (N): tension of the last element plus the fairlead node's
@@ -115,7 +121,7 @@ class LineEvaluation {
   Matrix3 rows_d_fairlead_position, rows_d_fairlead_velocity, rows_d_fairlead_acceleration;
 
   // Force by the line on the anchor (N), -R_0: tension of the first element plus the anchor node's share
-  // of weight and Morison loads.
+  // of weight and Morison loads; zero for a free end.
   Vector3 anchor_force = Vector3::Zero();
   std::vector<double> tension;          // N, per element (elastic plus damping)
   std::vector<double> damping_tension;  // N, per element, BA e' g(e)
@@ -146,11 +152,15 @@ class DynamicLine {
 
   int elements() const { return static_cast<int>(element_length_.size()); }  // N
   int nodes() const { return elements() + 1; }                               // N + 1
-  // 3 (N - 1) node coordinates, then 2 (N - 1) bristle coordinates with stick-slip friction.
-  int coordinates() const { return node_coordinates() + (has_bristles() ? 2 * (elements() - 1) : 0); }
-  int node_coordinates() const { return 3 * (elements() - 1); }              // 3 (N - 1)
+  // 3 node coordinates per free node, then 2 bristle coordinates per free node with stick-slip friction.
+  int coordinates() const { return node_coordinates() + (has_bristles() ? 2 * free_nodes() : 0); }
+  int node_coordinates() const { return 3 * free_nodes(); }                  // 3 (N - 1), or 3 N with a free end
+  bool free_end() const { return settings_.free_end; }
+  int first_free_node() const { return free_end() ? 0 : 1; }
+  int free_nodes() const { return elements() - first_free_node(); }
+  int node_coordinate(int node) const { return 3 * (node - first_free_node()); }  // first of a free node's three
   bool has_bristles() const { return seabed_.stick_slip() != nullptr; }
-  int bristle_coordinate(int node) const { return node_coordinates() + 2 * (node - 1); }  // first of node's two
+  int bristle_coordinate(int node) const { return node_coordinates() + 2 * (node - first_free_node()); }
   const Vector3& anchor() const { return anchor_; }
   const Seabed& seabed() const { return seabed_; }
   const DynamicLineSettings& settings() const { return settings_; }
@@ -170,7 +180,9 @@ class DynamicLine {
   // World position of node i (0..N) for free-node coordinates x and the fairlead position.
   Vector3 node_position(int i, const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead) const;
 
-  // Free-node coordinates on the elastic catenary (catenary.hpp, no seabed friction) from the anchor to
+  // With a free end: the line hanging straight down from the fairlead and, where it reaches the seabed, lying on
+  // it towards the anchor point, every node at its unstretched arclength (statics then settles it). Otherwise:
+  // free-node coordinates on the elastic catenary (catenary.hpp, no seabed friction) from the anchor to
   // the fairlead, each node at its unstretched arclength: the part on the seabed straight, the
   // suspended part along the catenary. A line of several sections uses one equivalent catenary (mean
   // weight, series EA). Without a seabed, or where no seabed catenary exists (fairlead not above the
@@ -210,7 +222,7 @@ class DynamicLine {
   void hold_nodes_near_seabed(const Eigen::Ref<const Eigen::VectorXd>& x, const Vector3& fairlead,
                               double tolerance);
 
-  // Event functions (constraint mode, one per free node, g[i - 1] for node i): the height above the
+  // Event functions (constraint mode, one per free node, g[i - first_free_node()] for node i): the height above the
   // seabed (m) of a free node, touchdown when it falls through zero; the reaction lambda (N) of a held
   // node, lift-off when it falls through zero (the seabed would pull). None in the other modes.
   int num_events() const;
@@ -252,6 +264,7 @@ class DynamicLine {
                            const Vector3& chord, const Eigen::Ref<const Eigen::VectorXd>& xd,
                            const Eigen::Ref<const Eigen::VectorXd>& xdd, bool jacobian, LineEvaluation& out) const;
   bool in_contact(int node, const Vector3& position) const;
+  Eigen::VectorXd hanging_free_end(const Vector3& fairlead) const;
   double mass_own() const;
   double mass_other() const;
 

@@ -343,8 +343,12 @@ int command_check(Arguments& args) {
         << drag.mooring_cd << ", C_d^Q = " << drag.quasi_static_cd << "\n";
   for (const LineCheck& l : c.lines) {
     const ForceUnit unit = force_unit(l.fairlead_tension);
-    out << "line " << l.name << ": fairlead " << l.fairlead_tension / unit.scale << " " << unit.name << ", anchor "
-        << l.anchor_tension / unit.scale << " " << unit.name << ", " << l.seabed_length << " m on the seabed\n";
+    out << "line " << l.name << ": fairlead " << l.fairlead_tension / unit.scale << " " << unit.name;
+    if (l.anchor_end == "free")
+      out << ", free end (first element " << l.anchor_tension / unit.scale << " " << unit.name << ")";
+    else
+      out << ", anchor " << l.anchor_tension / unit.scale << " " << unit.name;
+    out << ", " << l.seabed_length << " m on the seabed\n";
     if (l.elements > 0)
       out << "  " << l.elements << " elements of " << l.element_length << " m; axial damping BA " << l.axial_damping
           << " N s = " << l.axial_damping_ratio << " of critical for the element's axial mode ("

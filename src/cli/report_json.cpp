@@ -90,6 +90,7 @@ std::string check_json(const ModelCheck& c, const EquivalentDrag* drag) {
   for (const LineCheck& l : c.lines) {
     w.begin_object().key("name").string(l.name).key("fairlead_tension").number(l.fairlead_tension);
     w.key("anchor_tension").number(l.anchor_tension).key("seabed_length").number(l.seabed_length);
+    if (l.anchor_end == "free") w.key("anchor_end").string("free");  // anchor_tension: the first element's
     if (l.elements > 0) {
       w.key("elements").number(l.elements).key("element_length").number(l.element_length);
       w.key("axial_damping").number(l.axial_damping).key("axial_damping_ratio").number(l.axial_damping_ratio);

@@ -105,7 +105,9 @@ struct MooringLineDescription {
   std::string anchor;              // point name
   std::string fairlead;            // point name
   int elements = 50;               // dynamic model: truss elements
-  std::string anchor_end = "pinned";    // pinned | clamped (a beam line's anchor holds its rotation: beam_line.hpp)
+  // pinned | clamped (a beam line's anchor holds its rotation: beam_line.hpp) | free (a dynamic truss line's node 0
+  // is a free end, laid out towards the anchor point at first: dynamic_line.hpp)
+  std::string anchor_end = "pinned";
   std::string fairlead_end = "pinned";  // pinned | clamped (a beam line's fairlead turns with the body)
   int line_type_index = -1;        // resolved by the reader
   int anchor_index = -1;

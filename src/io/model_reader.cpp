@@ -649,7 +649,7 @@ MooringDescription read_mooring(const InputNode& node, ModelDescription& model) 
         l.fail("elements", "expected 2 to 100000 truss elements, got " + std::to_string(line.elements));
     }
     if (l.has("segments")) line.segments = read_line_segments(l, m);
-    line.anchor_end = l.choice("anchor_end", {"pinned", "clamped"}, "pinned");
+    line.anchor_end = l.choice("anchor_end", {"pinned", "clamped", "free"}, "pinned");
     line.fairlead_end = l.choice("fairlead_end", {"pinned", "clamped"}, "pinned");
     l.reject_unknown_keys();
     line.line_type_index = find_by_name(m.line_types, line.type);
@@ -675,6 +675,11 @@ MooringDescription read_mooring(const InputNode& node, ModelDescription& model) 
       if ((std::string(end) == "anchor_end" ? line.anchor_end : line.fairlead_end) == "clamped" && !beam_line)
         l.fail(end, "expected pinned: only a dynamic beam line of one segment (a line type with EI > 0) can be "
                     "clamped; a truss or catenary line carries no moment");
+    if (line.anchor_end == "free" && (!dynamic || beam_line))
+      l.fail("anchor_end", !dynamic ? "expected pinned or clamped: a free end needs a dynamic line (mooring.model: "
+                                      "dynamic); a quasi-static catenary ends at its anchor"
+                                    : "expected pinned or clamped: a free end is available for truss lines (EI = 0) "
+                                      "only, not yet for a beam line");
     m.lines.push_back(line);
   }
   node.reject_unknown_keys();

@@ -183,7 +183,8 @@ bool LineAssembly::handle_events(const std::vector<int>& which, const std::vecto
     for (int k = count() - 1; k >= 0; --k) {
       const int first = event_offsets_[static_cast<size_t>(k)];
       if (which[m] < first) continue;
-      changed = line(k).handle_event(which[m] - first + 1, direction[m], part(q, k), part(v, k)) || changed;
+      const int node = which[m] - first + line(k).first_free_node();  // events are per free node
+      changed = line(k).handle_event(node, direction[m], part(q, k), part(v, k)) || changed;
       break;
     }
   return changed;
@@ -199,9 +200,11 @@ std::string LineAssembly::coordinate_name(int i) const {
       }
       if (!beam(k) && local >= line(k).node_coordinates()) {  // stick-slip bristles, 2 per free node
         const int b = local - line(k).node_coordinates();
-        return name(k) + ".node" + std::to_string(b / 2 + 1) + ".bristle_" + std::to_string(b % 2 + 1);
+        return name(k) + ".node" + std::to_string(b / 2 + line(k).first_free_node()) + ".bristle_" +
+               std::to_string(b % 2 + 1);
       }
-      return name(k) + ".node" + std::to_string(local / 3 + 1) + "." + axes[local % 3];
+      const int first = beam(k) ? 1 : line(k).first_free_node();  // node 0 is free only on a free-ended truss line
+      return name(k) + ".node" + std::to_string(local / 3 + first) + "." + axes[local % 3];
     }
   return {};
 }

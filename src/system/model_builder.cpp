@@ -246,15 +246,17 @@ std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
         joints.push_back({s.joint_mass, s.joint_volume});
       }
       const Vector3& fairlead = m.points[static_cast<size_t>(l.fairlead_index)].position;
+      DynamicLineSettings line_settings = settings;
+      line_settings.free_end = l.anchor_end == "free";
       if (!joints.empty()) {
-        out.push_back({{l.name, DynamicLine(sections, anchor, seabed_for(model, type), settings, joints)}, fairlead});
+        out.push_back({{l.name, DynamicLine(sections, anchor, seabed_for(model, type), line_settings, joints)}, fairlead});
       } else if (type.bending_stiffness > 0.0) {  // a beam line, straight reference towards the fairlead at rest
         BeamLine beam(sections, anchor, fairlead, seabed_for(model, type), settings, {},
                       l.anchor_end == "clamped" ? AnchorEnd::clamped : AnchorEnd::pinned,
                       l.fairlead_end == "clamped" ? FairleadEnd::clamped : FairleadEnd::pinned);
         out.push_back({{l.name, beam.truss(), std::move(beam)}, fairlead});
       } else {
-        out.push_back({{l.name, DynamicLine(sections, anchor, seabed_for(model, type), settings)}, fairlead});
+        out.push_back({{l.name, DynamicLine(sections, anchor, seabed_for(model, type), line_settings)}, fairlead});
       }
     } catch (const std::invalid_argument& e) {
       const std::string path = "mooring.lines[" + std::to_string(i) + "]";

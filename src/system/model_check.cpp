@@ -179,6 +179,7 @@ ModelCheck check_model(const ModelDescription& model) {
       l.axial_damping_ratio = axial_damping_ratio(type, l.element_length);
       l.axial_mode_frequency =
           2.0 / l.element_length * std::sqrt(type.axial_stiffness / type.mass_per_length) / (2.0 * std::numbers::pi);
+      if (line.free_end()) l.anchor_end = "free";
       if (const BeamLine* beam = dynamic.beam(k)) {
         l.bending_stiffness = type.bending_stiffness;
         l.anchor_end = beam->anchor_end() == AnchorEnd::clamped ? "clamped" : "pinned";

@@ -10,6 +10,7 @@
 
 #include "src/io/model_reader.hpp"
 #include "src/system/line_outputs.hpp"
+#include "src/system/model_check.hpp"
 #include "src/system/model_builder.hpp"
 #include "src/system/rao_study.hpp"
 #include "src/system/simulation.hpp"
@@ -114,27 +115,35 @@ TEST(DynamicMooring, StaticEquilibriumAgreesWithTheQuasiStaticModel) {
   }
 }
 
-// A jumper on the platform: a fourth dynamic line, 200 m of the chain from a fixed point 140 m above the seabed to
-// a platform point 120 m away and about 46 m higher, longer than span + height (the quasi-static catenary check
-// refused the model). The coupled statics hangs it on the elastic catenary through its ends at the equilibrium
-// pose (the closed form, to the truss's O(l^2) at 30 elements).
-TEST(DynamicMooring, CoupledStaticsHangsAJumperOnItsCatenary) {
+// The OC4 deck with dynamic lines of `elements` each and a fourth line: `points` (YAML flow items) added to the
+// deck's six, and `line` (one flow item) after the three OC4 lines.
+std::vector<std::string> oc4_with_a_fourth_line(int elements, const std::string& points, const std::string& line) {
   std::vector<std::string> sets = {"mooring.model=dynamic"};
   sets.push_back("mooring.points=[{name: anchor1, type: fixed, position: [-837.6, 0, -200]}, "
                  "{name: anchor2, type: fixed, position: [418.8, 725.383, -200]}, "
                  "{name: anchor3, type: fixed, position: [418.8, -725.383, -200]}, "
                  "{name: fairlead1, type: body, position: [-40.868, 0, -14]}, "
                  "{name: fairlead2, type: body, position: [20.434, 35.393, -14]}, "
-                 "{name: fairlead3, type: body, position: [20.434, -35.393, -14]}, "
-                 "{name: hang, type: fixed, position: [0, 140, -60]}, {name: top, type: body, position: [0, 20, -14]}]");
+                 "{name: fairlead3, type: body, position: [20.434, -35.393, -14]}, " + points + "]");
   std::string lines = "mooring.lines=[";
   for (int k = 1; k <= 3; ++k) {
     const std::string n = std::to_string(k);
     lines += "{name: line" + n + ", type: chain, length: 835.5, anchor: anchor" + n + ", fairlead: fairlead" + n +
-             ", elements: 30}, ";
+             ", elements: " + std::to_string(elements) + "}, ";
   }
-  sets.push_back(lines + "{name: jumper, type: chain, length: 200, anchor: hang, fairlead: top, elements: 30}]");
-  const ModelDescription m = validation_deck("oc4-semi.yaml", sets);
+  sets.push_back(lines + line + "]");
+  return sets;
+}
+
+// A jumper on the platform: a fourth dynamic line, 200 m of the chain from a fixed point 140 m above the seabed to
+// a platform point 120 m away and about 46 m higher, longer than span + height (the quasi-static catenary check
+// refused the model). The coupled statics hangs it on the elastic catenary through its ends at the equilibrium
+// pose (the closed form, to the truss's O(l^2) at 30 elements).
+TEST(DynamicMooring, CoupledStaticsHangsAJumperOnItsCatenary) {
+  const ModelDescription m = validation_deck(
+      "oc4-semi.yaml",
+      oc4_with_a_fourth_line(30, "{name: hang, type: fixed, position: [0, 140, -60]}, {name: top, type: body, position: [0, 20, -14]}",
+                             "{name: jumper, type: chain, length: 200, anchor: hang, fairlead: top, elements: 30}"));
   ASSERT_EQ(m.mooring.lines.size(), 4u);
   BuiltModel built = build_model(m, SeaCondition::still_water);
   const Eigen::VectorXd q = built.system->solve_equilibrium(Vector6::Zero());
@@ -152,6 +161,55 @@ TEST(DynamicMooring, CoupledStaticsHangsAJumperOnItsCatenary) {
   EXPECT_NEAR(-jumper.fairlead_force.z(), exact.v_fairlead, tolerance);
   EXPECT_NEAR(jumper.anchor_force.z(), exact.v_anchor, tolerance);
   EXPECT_EQ(jumper.seabed_length, 0.0);
+}
+
+// A cable hanging from the platform with its lower end free (anchor_end: free): 100 m of the chain from a body point
+// at (0, 20, -14) m, laid out at first towards a fixed point 80 m below and 60 m aside, clear of the seabed. The
+// coupled statics lets it hang straight down below its point, carrying its whole weight in water W = w L there,
+// and the platform settles by the linear prediction K^-1 dF of that load (K the model's stiffness without the
+// cable: heave -W / K_33 and the roll of its moment 20 m off the centre line).
+TEST(DynamicMooring, CoupledStaticsHangsAFreeEndedCableBelowItsBodyPoint) {
+  std::vector<std::string> sets = {"mooring.model=dynamic"};
+  for (int i = 0; i < 3; ++i) sets.push_back("mooring.lines[" + std::to_string(i) + "].elements=20");
+  const ModelDescription plain = validation_deck("oc4-semi.yaml", sets);
+  const ModelDescription hung = validation_deck(
+      "oc4-semi.yaml",
+      oc4_with_a_fourth_line(20, "{name: below, type: fixed, position: [60, 20, -94]}, {name: top, type: body, position: [0, 20, -14]}",
+                             "{name: cable, type: chain, length: 100, anchor: below, fairlead: top, elements: 20, "
+                             "anchor_end: free}"));
+  BuiltModel with = build_model(hung, SeaCondition::still_water);
+  BuiltModel without = build_model(plain, SeaCondition::still_water);
+  ASSERT_TRUE(with.system->lines().line(3).free_end());
+  EXPECT_EQ(with.system->coordinate_name(with.system->lines().offset(3)), "cable.node0.x");  // node 0 is free
+  EXPECT_EQ(with.system->coordinate_name(with.system->lines().offset(3) + 3 * 20 - 1), "cable.node19.z");
+  const Eigen::VectorXd q = with.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd q0 = without.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+  const LineOutput cable = line_outputs(with, 0.0, q, zero, zero).at(3);
+  const Vector3 top = BodyMotion<double>::from_coordinates(q.head<6>(), Vector6::Zero(), Vector6::Zero())
+                          .point_position(Vector3(0.0, 20.0, -14.0));
+  const LineTypeDescription& chain = hung.mooring.line_types.at(0);
+  const double W = submerged_weight(chain, hung.environment.rho, hung.environment.g) * 100.0;  // N
+  EXPECT_LT((cable.fairlead_force - Vector3(0.0, 0.0, -W)).norm(), 1e-6 * W);
+  EXPECT_EQ(cable.anchor_force, Vector3::Zero());
+  const DynamicLine& line = with.system->lines().line(3);
+  const Eigen::VectorXd x = with.system->lines().part(q, 3);
+  for (int i = 0; i < line.elements(); ++i) {  // straight down below the top
+    const Vector3 node = line.node_position(i, x, top);
+    EXPECT_LT(std::hypot(node.x() - top.x(), node.y() - top.y()), 1e-6) << "node " << i;
+    EXPECT_LT(node.z(), top.z());
+  }
+  EXPECT_NEAR(top.z() - line.node_position(0, x, top).z(), 100.0, 0.01);  // its length, stretched by ~1e-4 m
+  // The platform: the linear prediction of the cable's load, F_z = -W and M_x = 20 m x (-W) at the point.
+  Vector6 load = Vector6::Zero();
+  load[2] = -W;
+  load[3] = 20.0 * -W;
+  const Vector6 predicted = check_model(plain).total_stiffness.fullPivLu().solve(load);
+  const Vector6 settled = q.head<6>() - q0.head<6>();
+  std::printf("[ cable    ] heave %.5f m (predicted %.5f), roll %.6f rad (%.6f)\n", settled[2], predicted[2], settled[3],
+              predicted[3]);
+  EXPECT_NEAR(settled[2] / predicted[2], 1.0, 0.02);
+  EXPECT_NEAR(settled[3] / predicted[3], 1.0, 0.02);
 }
 
 // A free decay from an offset: the dynamic lines settle to the offset fairleads with the platform held there,

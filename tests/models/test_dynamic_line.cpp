@@ -85,15 +85,15 @@ State busy_state(const DynamicLine& line, double penetration_unit) {
     s.v[i] = 0.3 * std::sin(1.7 * i + 0.4);
     s.a[i] = 0.2 * std::cos(2.3 * i + 0.1);
   }
-  for (int node = 1; node < line.elements(); ++node) {
-    double& z = s.x[3 * (node - 1) + 2];
+  for (int node = line.first_free_node(); node < line.elements(); ++node) {
+    double& z = s.x[line.node_coordinate(node) + 2];
     if (z < -199.999) z = -200.0 - penetration_unit * (0.5 + 0.4 * (node % 6));
   }
   s.fairlead = {oc4_fairlead + Vector3(0.7, -0.4, 0.3), Vector3(0.8, -0.3, 0.25), Vector3(0.15, 0.05, -0.1)};
   return s;
 }
 
-DynamicLine two_section_line(Seabed seabed, MassModel mass) {
+DynamicLine two_section_line(Seabed seabed, MassModel mass, bool free_end = false) {
   LineType light = busy_type();
   light.mass_per_length = 60.0;
   light.diameter = 0.06;
@@ -101,8 +101,20 @@ DynamicLine two_section_line(Seabed seabed, MassModel mass) {
   light.added_mass_tangential = 0.0;
   DynamicLineSettings settings;
   settings.mass = mass;
+  settings.free_end = free_end;
   return DynamicLine({LineSection{busy_type(), 500.0, 5}, LineSection{light, 335.5, 4}}, oc4_anchor, seabed, settings,
                      {LineJoint{2000.0, 0.8}});
+}
+
+// A stiff penalty seabed (k 3e5 N/m^2, smoothing 1 cm, damping 5 s/m) and a stick-slip law whose bristles and
+// slip velocity are of the size of busy_state's velocities, so that every branch of both is met.
+SeabedPenalty busy_penalty() { return {3e5, 0.01, 5.0}; }
+StickSlipFriction busy_stick_slip() {
+  StickSlipFriction law;
+  law.stick_displacement = 0.35;
+  law.damping_time = 0.3;
+  law.slip_velocity = 0.2;
+  return law;
 }
 
 // Compares J = dR/dx, dR/dx', dR/dx'' and the fairlead partials with central differences.
@@ -210,11 +222,8 @@ TEST(DynamicLine, JacobiansMatchFiniteDifferencesWithPenaltySeabed) {
 // signs against them and a slip velocity that puts z . v_t on the ramp's bend; then the same with the bristles
 // anchored (statics), where z is a function of the node's displacement from its anchor.
 TEST(DynamicLine, JacobiansMatchFiniteDifferencesWithStickSlipFriction) {
-  const SeabedPenalty penalty{3e5, 0.01, 5.0};
-  StickSlipFriction law;
-  law.stick_displacement = 0.35;
-  law.damping_time = 0.3;
-  law.slip_velocity = 0.2;
+  const SeabedPenalty penalty = busy_penalty();
+  const StickSlipFriction law = busy_stick_slip();
   for (bool sloped : {false, true}) {
     SCOPED_TRACE(sloped ? "sloped seabed" : "flat seabed");
     const SeabedPlane plane = sloped ? SeabedPlane::sloped(Vector3(0.0, 0.0, -200.0), Vector3(0.03, -0.02, 1.0))
@@ -248,6 +257,110 @@ TEST(DynamicLine, JacobiansMatchFiniteDifferencesInConstraintMode) {
     const std::vector<bool> algebraic = line.algebraic_rows();
     EXPECT_EQ(std::count(algebraic.begin(), algebraic.end(), true), line.contacts().count());
     check_jacobians(line, waves_and_current(), s, 2e-7);
+  }
+}
+
+// A free end (node 0 no anchor, a coordinate as the others): hanging from the fairlead to the seabed and lying on it
+// towards the anchor point, so that its lying nodes, node 0 among them, carry the seabed's penalty and friction
+// (node 0's friction on the one-sided chord x_1 - x_0); every seabed mode and both masses.
+TEST(DynamicLine, FreeEndJacobiansMatchFiniteDifferences) {
+  const SeabedPenalty penalty = busy_penalty();
+  const StickSlipFriction law = busy_stick_slip();
+  const Seabed seabeds[] = {Seabed::penalty(SeabedPlane::flat(200.0), penalty, 0.05),
+                            Seabed::penalty(SeabedPlane::flat(200.0), penalty, 0.05).with_stick_slip(law),
+                            Seabed::constraint(SeabedPlane::flat(200.0), 0.05)};
+  const char* names[] = {"penalty", "stick-slip", "constraint"};
+  for (int k = 0; k < 3; ++k)
+    for (MassModel mass : {MassModel::lumped, MassModel::consistent}) {
+      SCOPED_TRACE(std::string(names[k]) + (mass == MassModel::lumped ? ", lumped" : ", consistent"));
+      DynamicLine line = two_section_line(seabeds[k], mass, true);
+      EXPECT_EQ(line.first_free_node(), 0);
+      EXPECT_EQ(line.node_coordinates(), 27);
+      EXPECT_EQ(line.pattern_entries().size(), static_cast<size_t>(9 * (3 * 9 - 2)) + (k == 1 ? 16u * 9u : 0u));
+      State s = busy_state(line, k == 2 ? 0.002 : penalty.smoothing);
+      // The layout (hanging from the fairlead, then lying towards the anchor point) leaves every element at its
+      // unstretched length, inside the no-compression smoothing (|e| < e0), whose tension bends too sharply for
+      // the finite differences' step: stretch the line by 1e-4 about the fairlead, the lying nodes (pushed into
+      // the seabed by busy_state) horizontally only.
+      for (int i = 0; i < line.elements(); ++i) {
+        auto p = s.x.segment<3>(line.node_coordinate(i));
+        const double z = p.z();
+        p = oc4_fairlead + (1.0 + 1e-4) * (p - oc4_fairlead);
+        if (z < -199.999) p.z() = z;
+      }
+      EXPECT_LT(s.x[2], -200.0);  // node 0 in the seabed
+      if (k == 2) {
+        line.hold_nodes_near_seabed(s.x, s.fairlead.position, 1.0);
+        EXPECT_TRUE(line.contacts().held(0));
+      }
+      check_jacobians(line, waves_and_current(), s, 2e-7);
+      LineEvaluation ev;
+      line.evaluate(0.0, waves_and_current(), s.x, s.v, s.a, s.fairlead, ev);
+      EXPECT_EQ(ev.anchor_force, Vector3::Zero());
+      EXPECT_NE(ev.seabed_force[0], Vector3::Zero());
+    }
+}
+
+// A chain hanging from a point, its lower end free, in still water with no seabed: the equilibrium is vertical
+// and known in closed form (element e from the free end carries the weight below it, w L_e (e + 1/2) with
+// lumped mass), and the lateral modes are the hanging chain's (Bernoulli; Rayleigh, Theory of Sound §2.2):
+// omega_n = (j_{0,n} / 2) sqrt(w / (m_a L)), j_{0,n} the zeros of J_0 (2.404826, 5.520078, 8.653728), w the
+// weight in water per length and m_a = m + C_a rho pi d^2 / 4 the mass with the normal added mass. Second order
+// in 1 / N; at N = 40 the first two within 0.5 %, the third within 1 %.
+TEST(DynamicLine, FreeHangingChainHasTheBesselModes) {
+  LineType t = oc4_type();
+  t.axial_stiffness = 1e9;  // nearly inextensible (stretch below 1e-4), every element strained beyond e0
+  t.added_mass_normal = 1.0;
+  const double L = 100.0;
+  const double w = t.weight_in_water(rho, g);
+  const double m_a = t.mass_per_length + rho * pi * t.diameter * t.diameter / 4;
+  const double zeros[3] = {2.404825557695773, 5.520078110286311, 8.653727912911013};
+  const Vector3 top(3.0, -2.0, -10.0);
+  std::vector<double> previous(3, 0.0);
+  for (int n : {10, 20, 40}) {
+    DynamicLineSettings settings;
+    settings.free_end = true;
+    const DynamicLine line({LineSection{t, L, n}}, top - Vector3(0.0, 0.0, 50.0), Seabed(), settings);
+    // The closed-form equilibrium, from the free end up.
+    Eigen::VectorXd x(line.coordinates());
+    double z = top.z();
+    std::vector<double> height(static_cast<size_t>(n + 1));
+    height[static_cast<size_t>(n)] = z;
+    for (int e = n - 1; e >= 0; --e) {
+      const double tension = w * (L / n) * (e + 0.5);
+      z -= (L / n) * (1.0 + tension / t.axial_stiffness);
+      height[static_cast<size_t>(e)] = z;
+    }
+    for (int i = 0; i < n; ++i) x.segment<3>(3 * i) = Vector3(top.x(), top.y(), height[static_cast<size_t>(i)]);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(line.coordinates());
+    const PointMotion<double> end{top, Vector3::Zero(), Vector3::Zero()};
+    LineEvaluation ev;
+    line.evaluate(0.0, still_water(), x, zero, zero, end, ev);
+    EXPECT_LT(ev.residual.cwiseAbs().maxCoeff(), 1e-9 * w * L) << "N " << n;
+    EXPECT_NEAR(ev.fairlead_force.z(), -w * L, 1e-9 * w * L);  // the whole weight hangs from the top
+    EXPECT_NEAR(ev.tension.front(), 0.5 * w * L / n, 1e-6 * w * L);
+    line.evaluate(0.0, still_water(), x, zero, zero, end, 1.0, 0.0, 0.0, ev);
+    const Eigen::MatrixXd K = dense(line, ev.jacobian);
+    line.evaluate(0.0, still_water(), x, zero, zero, end, 0.0, 0.0, 1.0, ev);
+    const Eigen::MatrixXd M = dense(line, ev.jacobian);
+    Eigen::MatrixXd k(n, n), m(n, n);  // the x (lateral) coordinates of nodes 0..N-1
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        k(i, j) = K(3 * i, 3 * j);
+        m(i, j) = M(3 * i, 3 * j);
+      }
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(k, m);
+    for (int mode = 0; mode < 3; ++mode) {
+      const double expected = zeros[mode] / 2 * std::sqrt(w / (m_a * L));
+      const double error = std::abs(std::sqrt(modes.eigenvalues()[mode]) / expected - 1.0);
+      std::printf("[ hanging  ] N %-3d mode %d omega %.6f rad/s, closed form %.6f, relative error %.2e\n", n, mode + 1,
+                  std::sqrt(modes.eigenvalues()[mode]), expected, error);
+      if (n == 40) {  // observed orders 1.84, 1.99, 1.95 from N = 20; errors 2.2e-4, 2.4e-3, 9.7e-3
+        EXPECT_NEAR(std::log2(previous[static_cast<size_t>(mode)] / error), 2.0, 0.2) << "mode " << mode + 1;
+        EXPECT_LT(error, mode < 2 ? 0.005 : 0.01) << "mode " << mode + 1;
+      }
+      previous[static_cast<size_t>(mode)] = error;
+    }
   }
 }
 
