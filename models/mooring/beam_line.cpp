@@ -18,11 +18,14 @@ void require(bool ok, const std::string& what) {
 
 constexpr double isotropic_torsion_ratio = 1.0 / 1.3;  // GJ / EI = 1 / (1 + nu), nu = 0.3
 
-// The horizontal unit direction from the anchor to the fairlead.
-Vector3 reference_axis(const Vector3& anchor, const Vector3& fairlead) {
+// The horizontal unit direction from the anchor to the fairlead; for a free end, whose anchor point only sets
+// the layout and may be right below the fairlead, +x when they are on one vertical.
+Vector3 reference_axis(const Vector3& anchor, const Vector3& fairlead, bool free_end) {
   Vector3 d = fairlead - anchor;
   d.z() = 0.0;
-  require(d.allFinite() && d.norm() > 1e-9 * (1.0 + (fairlead - anchor).norm()),
+  const bool vertical = !(d.norm() > 1e-9 * (1.0 + (fairlead - anchor).norm()));
+  if (free_end && d.allFinite() && vertical) return Vector3::UnitX();
+  require(d.allFinite() && !vertical,
           "the fairlead must not be on the anchor's vertical (the straight reference is horizontal)");
   return d.normalized();
 }
@@ -80,12 +83,13 @@ BeamLine::BeamLine(std::vector<LineSection> sections, const Vector3& anchor, con
     : truss_(std::move(sections), anchor, std::move(seabed), settings, std::move(joints)),
       anchor_end_(anchor_end),
       fairlead_end_(fairlead_end),
-      axis_(reference_axis(anchor, fairlead)),
+      axis_(reference_axis(anchor, fairlead, settings.free_end)),
       structure_(straight_structure(truss_, axis_,
                                     anchor_end == AnchorEnd::pinned && fairlead_end == FairleadEnd::pinned)) {
   require(truss_.seabed().contact() != SeabedContact::constraint,
           "the constraint seabed mode is not available for beam lines (use penalty)");
-  require(!truss_.free_end(), "a free end is not available for beam lines yet (a truss line may have one)");
+  require(!truss_.free_end() || (anchor_end == AnchorEnd::pinned && fairlead_end == FairleadEnd::clamped),
+          "a free-ended beam line needs its fairlead clamped (with both ends free to turn nothing holds its twist)");
   const int n = elements();
   for (int i = 0; i <= n; ++i)
     for (int j = std::max(0, i - 1); j <= std::min(n, i + 1); ++j)
@@ -115,8 +119,8 @@ int BeamLine::local(int s) const {
   if (c >= 3)
     return i < first_rotation_node() || i > last_rotation_node() ? -1
                                                                  : translations() + 3 * (i - first_rotation_node()) + (c - 3);
-  if (i == 0 || i == elements()) return -1;
-  return 3 * (i - 1) + c;
+  if ((i == 0 && !truss_.free_end()) || i == elements()) return -1;
+  return truss_.node_coordinate(i) + c;
 }
 
 int BeamLine::entry(int row, int column) const {
@@ -184,7 +188,7 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
     v[s] = l >= 0 ? xd[l] : 0.0;
     a[s] = l >= 0 ? xdd[l] : 0.0;
   }
-  q.head<3>() = anchor();
+  if (!truss_.free_end()) q.head<3>() = anchor();
   q.segment<3>(6 * n) = fairlead.position;
   v.segment<3>(6 * n) = fairlead.velocity;
   a.segment<3>(6 * n) = fairlead.acceleration;
@@ -206,14 +210,17 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
   // with respect to node j's position, velocity and acceleration) to the Jacobian, free rows and columns; the
   // blocks between the fairlead and node N-1 to the fairlead coupling.
   const auto add_block = [&](int i, int j, const Matrix3& k, const Matrix3& c, const Matrix3& m) {
-    if (i == 0 || j == 0) return;
+    const int first = truss_.first_free_node();
+    if (i < first || j < first) return;
     if (i == n || j == n) {
       add_fairlead_load_block(i == n, j == n, k, c, m, out);
       return;
     }
     const Matrix3 combined = c_q * k + c_v * c + c_a * m;
     for (int p = 0; p < 3; ++p)
-      for (int s = 0; s < 3; ++s) out.jacobian[static_cast<size_t>(entry(3 * (i - 1) + p, 3 * (j - 1) + s))] -= combined(p, s);
+      for (int s = 0; s < 3; ++s)
+        out.jacobian[static_cast<size_t>(entry(truss_.node_coordinate(i) + p, truss_.node_coordinate(j) + s))] -=
+            combined(p, s);
   };
   const auto position = [&](int i) -> Vector3 { return q.segment<3>(6 * i); };
   const auto velocity = [&](int i) -> Vector3 { return v.segment<3>(6 * i); };
@@ -250,25 +257,26 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
 
   // Seabed penalty and friction on the free nodes.
   const Seabed& seabed = truss_.seabed();
-  for (int i = 1; i < n && seabed.contact() == SeabedContact::penalty; ++i) {
+  for (int i = truss_.first_free_node(); i < n && seabed.contact() == SeabedContact::penalty; ++i) {
+    const int behind = i > 0 ? i - 1 : i;  // the chord is one-sided at a free end
     const PenaltyNodeLoad load = seabed_penalty_node_load(
         seabed.plane(), seabed.penalty_settings(), seabed.friction_velocity(), truss_.tributary_length(i),
         truss_.friction_axial(i), truss_.friction_transverse(i), position(i), velocity(i),
-        position(i + 1) - position(i - 1), jacobian);
+        position(i + 1) - position(behind), jacobian);
     r.segment<3>(6 * i) -= load.force;
     out.seabed_force[static_cast<size_t>(i)] = load.force;
     if (!jacobian) continue;
     const Matrix3 zero = Matrix3::Zero();
     add_block(i, i, load.d_position, load.d_velocity, zero);
     add_block(i, i + 1, load.d_chord, zero, zero);
-    add_block(i, i - 1, -load.d_chord, zero, zero);
+    add_block(i, behind, -load.d_chord, zero, zero);
   }
 
   out.residual.resize(coordinates());
   for (int s = 0; s < size; ++s)
     if (const int l = local(s); l >= 0) out.residual[l] = r[s];
   out.fairlead_force = -r.segment<3>(6 * n);
-  out.anchor_force = -r.head<3>();
+  out.anchor_force = truss_.free_end() ? Vector3::Zero() : Vector3(-r.head<3>());
   // A clamped anchor's rows T(psi_0)^T m with psi_0 = 0, T = I: the world moment the clamp supplies, -m on it;
   // a clamped fairlead's T(psi_N)^T m likewise.
   out.anchor_moment = anchor_end_ == AnchorEnd::clamped ? Vector3(-r.segment<3>(3)) : Vector3::Zero();

@@ -40,7 +40,11 @@
 // carrying the fairlead needs for an exact coupled Jacobian (BeamLineEvaluation, fairlead_neighbours). The
 // fairlead's prescribed coordinates E are its position (pinned) or its position and rotation vector (clamped).
 //
-// Not yet: the constraint seabed mode, free ends, rebasing of the rotations (the rotation vectors
+// Free end (DynamicLineSettings::free_end): node 0 is no anchor but a free node, its position a coordinate as
+// the others' (3 N translations) and its rotation vector psi_0 too; the fairlead must then be clamped (a free end
+// and a pinned fairlead leave the line's twist free). The anchor point only sets the layout (dynamic_line.hpp).
+//
+// Not yet: the constraint seabed mode, rebasing of the rotations (the rotation vectors
 // stay below 2 pi for a line that turns by less than that from its straight reference).
 #pragma once
 
@@ -111,7 +115,7 @@ class BeamLine {
 
   int elements() const { return truss_.elements(); }
   int nodes() const { return truss_.nodes(); }
-  int translations() const { return truss_.coordinates(); }       // 3 (N - 1)
+  int translations() const { return truss_.coordinates(); }       // 3 (N - 1), 3 N with a free end
   // 3 (N - 1) + 3 (N + 1), without psi_0 when the anchor is clamped and without psi_N when the fairlead is.
   int coordinates() const { return translations() + 3 * (last_rotation_node() + 1 - first_rotation_node()); }
   AnchorEnd anchor_end() const { return anchor_end_; }

@@ -675,11 +675,12 @@ MooringDescription read_mooring(const InputNode& node, ModelDescription& model) 
       if ((std::string(end) == "anchor_end" ? line.anchor_end : line.fairlead_end) == "clamped" && !beam_line)
         l.fail(end, "expected pinned: only a dynamic beam line of one segment (a line type with EI > 0) can be "
                     "clamped; a truss or catenary line carries no moment");
-    if (line.anchor_end == "free" && (!dynamic || beam_line))
-      l.fail("anchor_end", !dynamic ? "expected pinned or clamped: a free end needs a dynamic line (mooring.model: "
-                                      "dynamic); a quasi-static catenary ends at its anchor"
-                                    : "expected pinned or clamped: a free end is available for truss lines (EI = 0) "
-                                      "only, not yet for a beam line");
+    if (line.anchor_end == "free" && !dynamic)
+      l.fail("anchor_end", "expected pinned or clamped: a free end needs a dynamic line (mooring.model: dynamic); a "
+                           "quasi-static catenary ends at its anchor");
+    if (line.anchor_end == "free" && beam_line && line.fairlead_end != "clamped")
+      l.fail("anchor_end", "expected fairlead_end: clamped with a free end on a beam line (a line type with EI > 0): "
+                           "with both ends free to turn nothing holds its twist");
     m.lines.push_back(line);
   }
   node.reject_unknown_keys();

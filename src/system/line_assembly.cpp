@@ -203,7 +203,7 @@ std::string LineAssembly::coordinate_name(int i) const {
         return name(k) + ".node" + std::to_string(b / 2 + line(k).first_free_node()) + ".bristle_" +
                std::to_string(b % 2 + 1);
       }
-      const int first = beam(k) ? 1 : line(k).first_free_node();  // node 0 is free only on a free-ended truss line
+      const int first = line(k).first_free_node();  // node 0 is free only on a free-ended line
       return name(k) + ".node" + std::to_string(local / 3 + first) + "." + axes[local % 3];
     }
   return {};

@@ -251,7 +251,7 @@ std::vector<AttachedLine> build_dynamic_lines(const ModelDescription& model) {
       if (!joints.empty()) {
         out.push_back({{l.name, DynamicLine(sections, anchor, seabed_for(model, type), line_settings, joints)}, fairlead});
       } else if (type.bending_stiffness > 0.0) {  // a beam line, straight reference towards the fairlead at rest
-        BeamLine beam(sections, anchor, fairlead, seabed_for(model, type), settings, {},
+        BeamLine beam(sections, anchor, fairlead, seabed_for(model, type), line_settings, {},
                       l.anchor_end == "clamped" ? AnchorEnd::clamped : AnchorEnd::pinned,
                       l.fairlead_end == "clamped" ? FairleadEnd::clamped : FairleadEnd::pinned);
         out.push_back({{l.name, beam.truss(), std::move(beam)}, fairlead});

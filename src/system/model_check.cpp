@@ -182,7 +182,7 @@ ModelCheck check_model(const ModelDescription& model) {
       if (line.free_end()) l.anchor_end = "free";
       if (const BeamLine* beam = dynamic.beam(k)) {
         l.bending_stiffness = type.bending_stiffness;
-        l.anchor_end = beam->anchor_end() == AnchorEnd::clamped ? "clamped" : "pinned";
+        l.anchor_end = line.free_end() ? "free" : beam->anchor_end() == AnchorEnd::clamped ? "clamped" : "pinned";
         l.fairlead_end = beam->fairlead_end() == FairleadEnd::clamped ? "clamped" : "pinned";
       }
     }

@@ -192,11 +192,14 @@ TEST(BeamLineProblem, BadBendingStiffnessIsAnInputErrorNamingTheKey) {
   const std::string truss_fairlead = message({"mooring.lines[0].fairlead_end=clamped"});
   EXPECT_NE(truss_fairlead.find("mooring.lines[0].fairlead_end"), std::string::npos) << truss_fairlead;
   EXPECT_EQ(message({"mooring.lines[0].fairlead_end=clamped", "mooring.line_types[0].EI=1e4"}), "no error");
-  // anchor_end: free on a dynamic truss line only (not on a beam line yet, not on a quasi-static catenary).
+  // anchor_end: free on a dynamic line (a beam line with its fairlead clamped), not on a quasi-static catenary.
   EXPECT_EQ(message({"mooring.lines[0].anchor_end=free"}), "no error");
   const std::string free_beam = message({"mooring.lines[0].anchor_end=free", "mooring.line_types[0].EI=1e4"});
   EXPECT_NE(free_beam.find("mooring.lines[0].anchor_end"), std::string::npos) << free_beam;
-  EXPECT_NE(free_beam.find("beam line"), std::string::npos) << free_beam;
+  EXPECT_NE(free_beam.find("fairlead_end: clamped"), std::string::npos) << free_beam;
+  EXPECT_EQ(message({"mooring.lines[0].anchor_end=free", "mooring.lines[0].fairlead_end=clamped",
+                     "mooring.line_types[0].EI=1e4"}),
+            "no error");
   const std::string free_catenary = message({"mooring.lines[0].anchor_end=free"}, oc4);  // oc4-semi.yaml: quasi-static
   EXPECT_NE(free_catenary.find("mooring.lines[0].anchor_end"), std::string::npos) << free_catenary;
   EXPECT_NE(free_catenary.find("dynamic"), std::string::npos) << free_catenary;

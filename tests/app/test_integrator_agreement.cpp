@@ -145,49 +145,60 @@ TEST(IntegratorAgreement, BlockTridiagonalAndKluSolvesGiveTheSameLineRun) {
 
 // A free-ended line (issue 13): 100 m of the OC4 chain hanging from the fairlead, its lower end free, swung by a
 // prescribed surge of 5 m at 10 s (the chain's own first mode, the hanging chain's Bessel mode, is at 17 s), its
-// element axial modes damped at critical (BA = -1, as oc4-line-surge.yaml advises for the BDF integrators). Every
-// integrator runs it and follows the same fairlead tension, against IDA at rtol 1e-10: mean and swing of the
-// tension and the largest difference, relative to the swing.
+// element axial modes damped at critical (BA = -1, as oc4-line-surge.yaml advises for the BDF integrators); as a
+// truss line and as a beam line (EI 1e4 N m^2, clamped at the fairlead, as a free-ended beam line must be). Every
+// integrator runs it and follows the same fairlead tension, against IDA at rtol 1e-10 (the truss line, 30 s) or
+// ESDIRK at 1e-9 (the beam line, 15 s): mean and swing of the tension and the largest difference, relative to the
+// swing. IDA is left out on the beam line: there it takes 58k steps and 81 s of CPU at rtol 1e-6 for 30 s (CVODE
+// 5k steps at 1e-7), not yet understood.
 TEST(IntegratorAgreement, EveryIntegratorRunsAFreeHangingCable) {
-  const auto cable_run = [](const std::string& integrator, const std::string& setting) {
-    YamlReader reader = YamlReader::from_file(std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-line-surge.yaml");
-    for (const std::string& s :
-         {std::string("mooring.points=[{name: below, type: fixed, position: [-40.868, 0, -150]}, "
-                      "{name: fairlead1, type: body, position: [-40.868, 0, -14]}]"),
-          std::string("mooring.lines=[{name: cable, type: chain, length: 100, anchor: below, fairlead: fairlead1, "
-                      "elements: 20, anchor_end: free}]"),
-          std::string("simulation.prescribed_motion={type: harmonic, amplitude: [5, 0, 0], period: 10, ramp_time: 10}"),
-          std::string("simulation.duration=30"), std::string("simulation.output_dt=0.1"),
-          std::string("mooring.line_types[0].axial_damping=-1"), "simulation.integrator=" + integrator, setting})
-      reader.set(s);
-    RunOptions options;
-    options.keep_series = true;
-    return run_simulation(read_model(reader), options);
-  };
-  const RunSummary reference = cable_run("ida", "simulation.ida.rtol=1e-10");
-  const std::vector<double>& t_ref = reference.series.fairlead_tension[0];
-  const auto [low, high] = std::minmax_element(t_ref.begin(), t_ref.end());
-  const double swing = *high - *low;
-  const ModelDescription m = validation_deck("oc4-line-surge.yaml");
-  const double weight = submerged_weight(m.mooring.line_types.at(0), m.environment.rho, m.environment.g) * 100.0;
-  std::printf("[ cable    ] fairlead tension %.1f to %.1f N (its weight in water %.1f N)\n", *low, *high, weight);
-  EXPECT_LT(*low, weight);  // the swing loads and unloads the top
-  EXPECT_GT(*high, weight);
-  EXPECT_GT(swing, 0.01 * weight);
-  for (const auto& [integrator, setting, tolerance] :
-       {std::tuple<std::string, std::string, double>{"newmark", "simulation.dt=0.005", 1e-3},  // observed 1.1e-4
-        {"hht", "simulation.dt=0.005", 5e-3},                                                 // 1.7e-3 (alpha -0.05)
-        {"ida", "simulation.ida.rtol=1e-7", 1e-3},                                            // 1.7e-4
-        {"cvode", "simulation.cvode.rtol=1e-7", 1e-3},                                        // 3.4e-4
-        {"esdirk", "simulation.esdirk.rtol=1e-7", 5e-4}}) {                                   // 4.6e-5
-    const RunSummary r = cable_run(integrator, setting);
-    ASSERT_EQ(r.series.time.size(), reference.series.time.size()) << integrator;
-    double worst = 0.0;
-    for (size_t i = 0; i < t_ref.size(); ++i)
-      worst = std::max(worst, std::abs(r.series.fairlead_tension[0][i] - t_ref[i]));
-    std::printf("[ cable    ] %-7s %s: %ld steps, tension within %.2e of the swing\n", integrator.c_str(), setting.c_str(),
-                r.statistics.steps, worst / swing);
-    EXPECT_LT(worst / swing, tolerance) << integrator;
+  for (const bool beam : {false, true}) {
+    const auto cable_run = [beam](const std::string& integrator, const std::string& setting) {
+      YamlReader reader =
+          YamlReader::from_file(std::string(FLOATDYN_SOURCE_DIR) + "/validation/cases/oc4-line-surge.yaml");
+      for (const std::string& s :
+           {std::string("mooring.points=[{name: below, type: fixed, position: [-40.868, 0, -150]}, "
+                        "{name: fairlead1, type: body, position: [-40.868, 0, -14]}]"),
+            std::string("mooring.lines=[{name: cable, type: chain, length: 100, anchor: below, fairlead: fairlead1, "
+                        "elements: 20, anchor_end: free") + (beam ? ", fairlead_end: clamped}]" : "}]"),
+            std::string("mooring.line_types[0].EI=") + (beam ? "1e4" : "0"),
+            std::string("simulation.prescribed_motion={type: harmonic, amplitude: [5, 0, 0], period: 10, ramp_time: 10}"),
+            std::string("simulation.duration=") + (beam ? "15" : "30"), std::string("simulation.output_dt=0.1"),
+            std::string("mooring.line_types[0].axial_damping=-1"), "simulation.integrator=" + integrator, setting})
+        reader.set(s);
+      RunOptions options;
+      options.keep_series = true;
+      return run_simulation(read_model(reader), options);
+    };
+    const char* kind = beam ? "beam line" : "truss line";
+    const RunSummary reference =
+        beam ? cable_run("esdirk", "simulation.esdirk.rtol=1e-9") : cable_run("ida", "simulation.ida.rtol=1e-10");
+    const std::vector<double>& t_ref = reference.series.fairlead_tension[0];
+    const auto [low, high] = std::minmax_element(t_ref.begin(), t_ref.end());
+    const double swing = *high - *low;
+    const ModelDescription m = validation_deck("oc4-line-surge.yaml");
+    const double weight = submerged_weight(m.mooring.line_types.at(0), m.environment.rho, m.environment.g) * 100.0;
+    std::printf("[ cable    ] %s: fairlead tension %.1f to %.1f N (its weight in water %.1f N)\n", kind, *low, *high,
+                weight);
+    EXPECT_LT(*low, weight) << kind;  // the swing loads and unloads the top
+    EXPECT_GT(*high, weight) << kind;
+    EXPECT_GT(swing, 0.01 * weight) << kind;
+    for (const auto& [integrator, setting, tolerance] :
+         {std::tuple<std::string, std::string, double>{"newmark", "simulation.dt=0.005", 1e-3},
+          {"hht", "simulation.dt=0.005", 5e-3},
+          {"ida", "simulation.ida.rtol=1e-7", 1e-3},
+          {"cvode", "simulation.cvode.rtol=1e-7", 1e-3},
+          {"esdirk", "simulation.esdirk.rtol=1e-7", 5e-4}}) {
+      if (beam && integrator == "ida") continue;
+      const RunSummary r = cable_run(integrator, setting);
+      ASSERT_EQ(r.series.time.size(), reference.series.time.size()) << integrator;
+      double worst = 0.0;
+      for (size_t i = 0; i < t_ref.size(); ++i)
+        worst = std::max(worst, std::abs(r.series.fairlead_tension[0][i] - t_ref[i]));
+      std::printf("[ cable    ] %s, %-7s %s: %ld steps, tension within %.2e of the swing\n", kind, integrator.c_str(),
+                  setting.c_str(), r.statistics.steps, worst / swing);
+      EXPECT_LT(worst / swing, tolerance) << kind << ", " << integrator;
+    }
   }
 }
 

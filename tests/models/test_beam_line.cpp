@@ -114,6 +114,15 @@ TEST(BeamLine, CountsCoordinatesAndRejectsBadInput) {
   EXPECT_THROW(BeamLine({LineSection{chain(1e4), 835.5, 10}}, oc4_anchor, oc4_fairlead,
                         Seabed::constraint(SeabedPlane::flat(200.0))),
                std::invalid_argument);
+  // A free end: node 0's position and rotation vector are coordinates; its fairlead must be clamped.
+  DynamicLineSettings free_end;
+  free_end.free_end = true;
+  const BeamLine hanging({LineSection{chain(1e4), 835.5, 10}}, oc4_anchor, oc4_fairlead, {}, free_end, {},
+                         AnchorEnd::pinned, FairleadEnd::clamped);
+  EXPECT_EQ(hanging.translations(), 30);
+  EXPECT_EQ(hanging.coordinates(), 30 + 30);  // psi_0 .. psi_9
+  EXPECT_THROW(BeamLine({LineSection{chain(1e4), 835.5, 10}}, oc4_anchor, oc4_fairlead, {}, free_end),
+               std::invalid_argument);
 }
 
 // Every term active: waves and current, seabed penalty with friction on pushed-in nodes, a joint with a
@@ -129,6 +138,7 @@ struct LineVariant {
   MassModel mass;
   AnchorEnd anchor_end;
   FairleadEnd fairlead_end;
+  bool free_end = false;  // node 0 free (then anchor_end pinned, fairlead_end clamped)
 };
 
 LoadedLine loaded_line(const LineVariant& variant) {
@@ -145,6 +155,7 @@ LoadedLine loaded_line(const LineVariant& variant) {
   light.bending_stiffness = 5e4;
   DynamicLineSettings settings;
   settings.mass = variant.mass;
+  settings.free_end = variant.free_end;
   BeamLine line({LineSection{heavy, 500.0, 5}, LineSection{light, 335.5, 4}}, oc4_anchor, oc4_fairlead,
                 penalty_seabed(heavy), settings, {LineJoint{2000.0, 0.8}}, variant.anchor_end, variant.fairlead_end);
   Eigen::VectorXd x = line.initial_positions(oc4_fairlead, rho, g);
@@ -155,8 +166,16 @@ LoadedLine loaded_line(const LineVariant& variant) {
     a[i] = 0.2 * std::cos(2.3 * i + 0.1);
     if (i >= line.translations()) x[i] += 0.05 * std::sin(0.9 * i);
   }
-  for (int node = 1; node < line.elements(); ++node)
-    if (x[3 * (node - 1) + 2] < -199.999) x[3 * (node - 1) + 2] = -200.0 - 0.001 * (0.5 + 0.4 * (node % 6));
+  // A free end's layout (hanging, then lying) leaves its elements unstrained, inside the no-compression smoothing
+  // of the tension that the finite differences' step cannot resolve: stretched by 1e-4 about the fairlead.
+  for (int node = line.truss().first_free_node(); node < line.elements() && variant.free_end; ++node) {
+    auto p = x.segment<3>(line.truss().node_coordinate(node));
+    p = oc4_fairlead + (1.0 + 1e-4) * (p - oc4_fairlead);
+  }
+  for (int node = line.truss().first_free_node(); node < line.elements(); ++node) {
+    double& z = x[line.truss().node_coordinate(node) + 2];
+    if (z < -199.999) z = -200.0 - 0.001 * (0.5 + 0.4 * (node % 6));
+  }
   const PointMotion<double> fairlead{oc4_fairlead + Vector3(0.7, -0.4, 0.3), Vector3(0.8, -0.3, 0.25),
                                      Vector3(0.15, 0.05, -0.1)};
   const FairleadRotation rotation{line.fairlead_rotation_at_rest(oc4_fairlead, rho, g) + Vector3(0.02, -0.03, 0.01),
@@ -166,11 +185,14 @@ LoadedLine loaded_line(const LineVariant& variant) {
 
 // Both mass models, the anchor pinned or clamped (psi_0 = 0, no coordinate of its own) and the fairlead pinned or
 // clamped (psi_N given with its rates).
+// Both again with a free end (node 0 free, on the seabed; the fairlead clamped, as a free-ended beam line needs).
 const LineVariant line_variants[] = {{MassModel::lumped, AnchorEnd::pinned, FairleadEnd::pinned},
                                      {MassModel::consistent, AnchorEnd::pinned, FairleadEnd::pinned},
                                      {MassModel::lumped, AnchorEnd::clamped, FairleadEnd::pinned},
                                      {MassModel::consistent, AnchorEnd::pinned, FairleadEnd::clamped},
-                                     {MassModel::lumped, AnchorEnd::clamped, FairleadEnd::clamped}};
+                                     {MassModel::lumped, AnchorEnd::clamped, FairleadEnd::clamped},
+                                     {MassModel::lumped, AnchorEnd::pinned, FairleadEnd::clamped, true},
+                                     {MassModel::consistent, AnchorEnd::pinned, FairleadEnd::clamped, true}};
 
 TEST(BeamLine, JacobianMatchesCentralDifferences) {
   for (const LineVariant& variant : line_variants) {
@@ -279,6 +301,61 @@ TEST(BeamLine, FairleadPartialsMatchCentralDifferences) {
 
 // EI -> 0: the beam line of a chain with EI = 10 N m^2 (bending length sqrt(EI / T) ~ 4 mm against 42 m
 // elements) rests where the truss line of the same chain does, on the same penalty seabed.
+// A free-ended beam line clamped at its fairlead and neutrally buoyant (no weight, so no tension): a cantilever
+// hanging in still water. Its bending modes (Euler-Bernoulli, clamped-free) are omega_k = (beta_k L)^2
+// sqrt(EI / (m_a L^4)), beta L = 1.875104, 4.694091, 7.854757, with m_a = m + C_a rho pi d^2 / 4 the mass with the
+// normal added mass; each in two planes. Second order in 1 / N; within 0.5 % at N = 40.
+TEST(BeamLine, FreeEndedCableClampedAtItsFairleadHasTheCantileverModes) {
+  LineType t;
+  t.diameter = 0.2;
+  t.mass_per_length = rho * std::numbers::pi * t.diameter * t.diameter / 4;  // neutrally buoyant
+  t.axial_stiffness = 1e9;
+  t.bending_stiffness = 1e5;
+  t.added_mass_normal = 1.0;
+  const double L = 50.0, m_a = 2.0 * t.mass_per_length;
+  const double roots[3] = {1.875104068711961, 4.694091132974175, 7.854757438237613};
+  const Vector3 top(0.0, 0.0, -10.0);
+  std::vector<double> previous(3, 0.0);
+  for (int n : {10, 20, 40}) {
+    DynamicLineSettings settings;
+    settings.free_end = true;
+    const BeamLine line({LineSection{t, L, n}}, top + Vector3(30.0, 0.0, -50.0), top, Seabed(), settings, {},
+                        AnchorEnd::pinned, FairleadEnd::clamped);
+    const Eigen::VectorXd x = line.initial_positions(top, rho, g);
+    EXPECT_NEAR(line.node_position(0, x, top).z(), top.z() - L, 1e-9);  // hanging straight down
+    const FairleadRotation clamp{line.fairlead_rotation_at_rest(top, rho, g), Vector3::Zero(), Vector3::Zero()};
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(line.coordinates());
+    const PointMotion<double> end{top, Vector3::Zero(), Vector3::Zero()};
+    BeamLineEvaluation ev;
+    line.evaluate(0.0, sea(false), x, zero, zero, end, ev, clamp);
+    EXPECT_LT(ev.residual.cwiseAbs().maxCoeff(), 1e-6) << "N " << n;  // stress-free and weightless
+    EXPECT_EQ(ev.anchor_force, Vector3::Zero());
+    line.evaluate(0.0, sea(false), x, zero, zero, end, 1.0, 0.0, 0.0, ev, clamp);
+    const Eigen::MatrixXd K = dense(line, ev.jacobian);
+    line.evaluate(0.0, sea(false), x, zero, zero, end, 0.0, 0.0, 1.0, ev, clamp);
+    const Eigen::MatrixXd M = dense(line, ev.jacobian);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(0.5 * (K + K.transpose()), 0.5 * (M + M.transpose()));
+    for (int k = 0; k < 3; ++k) {
+      const double expected = roots[k] * roots[k] * std::sqrt(t.bending_stiffness / (m_a * std::pow(L, 4)));
+      for (int plane = 0; plane < 2; ++plane) {
+        const double omega = std::sqrt(modes.eigenvalues()[2 * k + plane]);
+        const double error = std::abs(omega / expected - 1.0);
+        if (plane == 0)
+          std::printf("[ cantilever] N %-3d mode %d omega %.6f rad/s, closed form %.6f, relative error %.2e\n", n,
+                      k + 1, omega, expected, error);
+        if (n == 40) {
+          EXPECT_LT(error, 0.005) << "mode " << k + 1 << ", plane " << plane;
+        }
+      }
+      const double error = std::abs(std::sqrt(modes.eigenvalues()[2 * k]) / expected - 1.0);
+      if (n == 40) {
+        EXPECT_NEAR(std::log2(previous[static_cast<size_t>(k)] / error), 2.0, 0.2) << "mode " << k + 1;
+      }
+      previous[static_cast<size_t>(k)] = error;
+    }
+  }
+}
+
 TEST(BeamLine, TinyBendingStiffnessAgreesWithTheTrussLineInStatics) {
   const LineType type = chain(10.0);
   const SeaState s = sea(false);
