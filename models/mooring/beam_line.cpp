@@ -258,7 +258,7 @@ void BeamLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<con
   // Seabed penalty and friction on the free nodes.
   const Seabed& seabed = truss_.seabed();
   for (int i = truss_.first_free_node(); i < n && seabed.contact() == SeabedContact::penalty; ++i) {
-    const int behind = i > 0 ? i - 1 : i;  // the chord is one-sided at a free end
+    const int behind = DynamicLine::behind_node(i);  // the chord is one-sided at a free end
     const PenaltyNodeLoad load = seabed_penalty_node_load(
         seabed.plane(), seabed.penalty_settings(), seabed.friction_velocity(), truss_.tributary_length(i),
         truss_.friction_axial(i), truss_.friction_transverse(i), position(i), velocity(i),

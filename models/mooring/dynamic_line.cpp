@@ -173,10 +173,10 @@ Vector3 DynamicLine::node_position(int i, const Eigen::Ref<const Eigen::VectorXd
 }
 
 Eigen::VectorXd DynamicLine::initial_positions(const Vector3& fairlead, double rho, double g) const {
+  if (free_end()) return hanging_free_end(fairlead);
   const int n = elements();
   const double length = unstretched_length();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(coordinates());  // bristles (stick-slip) unloaded
-  if (free_end()) return hanging_free_end(fairlead);
   const Vector3 d = fairlead - anchor_;
   const double span = std::hypot(d.x(), d.y());
   const Vector3 along = span > 1e-9 * length ? Vector3(d.x() / span, d.y() / span, 0.0) : Vector3::UnitX();
@@ -447,9 +447,7 @@ void DynamicLine::evaluate_impl(double t, const SeaState& sea, const Eigen::Ref<
     const auto k = static_cast<size_t>(i);
     const double mu_a = friction_axial_[k], mu_t = friction_transverse_[k];
     const bool friction = mu_a > 0.0 || mu_t > 0.0;
-    // The line's direction at the node for the friction's axial part; one-sided at a free end (node 0), whose
-    // friction then depends on x_1 - x_0: the blocks below that take the chord's partials use b = i - 1 -> i.
-    const int behind = i > 0 ? i - 1 : i;
+    const int behind = behind_node(i);
     const Vector3 chord = X[k + 1] - X[static_cast<size_t>(behind)];
     if (stick_slip) {
       add_stick_slip_node(*stick_slip, plane_basis, i, chord, xd, xdd, jacobian, out);
@@ -576,7 +574,7 @@ void DynamicLine::add_stick_slip_node(const StickSlipFriction& law, const Eigen:
   block(out.k_, i, i) -= d_position;
   block(out.c_, i, i) -= normal.d_velocity + ff.d_velocity;
   block(out.k_, i, i + 1) -= ff.d_chord;
-  block(out.k_, i, i > 0 ? i - 1 : i) += ff.d_chord;  // the chord behind is one-sided at a free end
+  block(out.k_, i, behind_node(i)) += ff.d_chord;
   out.node_d_bristle_[k] = anchored ? Eigen::Matrix<double, 3, 2>::Zero() : Eigen::Matrix<double, 3, 2>(-ff.d_bristle);
   out.bristle_d_position_[k] = anchored ? Eigen::Matrix<double, 2, 3>(-ff.rate.d_bristle * z_d_position)
                                         : Eigen::Matrix<double, 2, 3>::Zero();

@@ -159,6 +159,9 @@ class DynamicLine {
   int first_free_node() const { return free_end() ? 0 : 1; }
   int free_nodes() const { return elements() - first_free_node(); }
   int node_coordinate(int node) const { return 3 * (node - first_free_node()); }  // first of a free node's three
+  // The node behind node i in the chord x_{i+1} - x_behind that gives the seabed friction its axial direction:
+  // i - 1, or i itself at a free end (node 0), where the chord is one-sided.
+  static int behind_node(int i) { return i > 0 ? i - 1 : i; }
   bool has_bristles() const { return seabed_.stick_slip() != nullptr; }
   int bristle_coordinate(int node) const { return node_coordinates() + 2 * (node - first_free_node()); }
   const Vector3& anchor() const { return anchor_; }
