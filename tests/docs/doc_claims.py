@@ -5,12 +5,14 @@ Each claim below names a doc file, the command as the doc shows it (it must appe
 aside), the command run (the shown one unless the doc gives options elsewhere, e.g. in a table cell, which
 must then appear in the doc too), and the numbers the doc quotes from its output: each must appear in the
 doc and be printed by the command, to the digits the doc gives (4.958 matches a printed 4.9578; `percent`
-numbers are printed as fractions, 4.29 matches 0.04294). Then every command in the docs (inline code and
+numbers are printed as fractions, 4.29 matches 0.04294; `scaled` numbers are quoted in other units, each with its
+factor: 5.6 mm, factor 1000, matches a printed heave of 0.0056 m). Then every command in the docs (inline code and
 indented blocks that start with `floatdyn` or `build/floatdyn`) must be a claim's shown command or a synopsis
 (placeholders such as MODEL.yaml, [options], ...): a new command in the docs without a claim fails.
 
-Usage: doc_claims.py FLOATDYN_BINARY SOURCE_DIR [--heavy] [--only SUBSTRING]
-Claims marked heavy (RAO sweeps, long decays: minutes each) run only with --heavy (`scripts/bench docs`).
+Usage: doc_claims.py FLOATDYN_BINARY SOURCE_DIR [--heavy | --heavy-only] [--only SUBSTRING]
+Claims marked heavy (RAO sweeps, long runs of the paper's model: minutes each) run only with --heavy (all claims)
+or --heavy-only (those alone: the test doc_claims_heavy, which ctest runs beside the others).
 Commands run in a scratch directory holding `validation` (a link to the tree's), `out/` and `build/floatdyn`,
 with `floatdyn` on the PATH, so that they run exactly as printed.
 """
@@ -31,6 +33,7 @@ class Claim:
     context: list = field(default_factory=list)    # the doc's text (a table row, a sentence) holding the numbers
     numbers: list = field(default_factory=list)    # quoted as printed
     percent: list = field(default_factory=list)    # quoted in %, printed as fractions
+    scaled: list = field(default_factory=list)     # (value as quoted, factor from the printed unit to the quoted)
     heavy: bool = False
 
 
@@ -43,6 +46,16 @@ EA = "--set mooring.line_types[0].EA=7.65e5"
 YAW_DECAY = "floatdyn decay validation/cases/case2-decay.yaml --dof yaw --amplitude 5 --duration 30"
 STICK_SLIP = " --set 'mooring.seabed.friction={model: stick_slip, stick_displacement: 0.001}'"
 RAYLEIGH = "hydro.rayleigh_damping.modes=[{period: 2.307, ratio: 0.01}, {period: 3.911, ratio: 0.01}]"
+OC4_CHECK = "floatdyn check validation/cases/oc4-semi.yaml"
+OC4_DECAY = ("floatdyn decay validation/cases/oc4-semi.yaml --all --amplitude 10,10,1,3,3,5 --set simulation.dt=0.1 "
+             "--set simulation.output_dt=0.5")
+OC4_PERIODS = [
+    "| surge | 10 m | 109.4 s | 109.8 s | 109.5 s | 107 s | +2.3 % | 3.6 % |",
+    "| heave | 1 m | 17.13 s | 17.13 s | 17.13 s | 17.3 s | -1.0 % | 4.1 % |",
+    "| roll | 3 deg | 25.59 s | 25.59 s | 27.06 s | 26.7 s | -4.2 % | 3.8 % |",
+    "| pitch | 3 deg | 25.57 s | 25.57 s | 27.04 s | 26.8 s | -4.6 % | 3.7 % |",
+    "| yaw | 5 deg | 77.2 s | 77.3 s | 77.3 s | about 80 s | -3.5 % | 1.3 % |",
+]
 # The case 2 tables of docs/validation.md: decays by deck, and the controlled comparison.
 CASE2_TABLE = [
     "| surge | 6.559 | 3.34 | 6.529 | 3.11 |",
@@ -100,6 +113,78 @@ CLAIMS = [
     Claim(README, "build/floatdyn statics validation/cases/volturnus-s-windio.yaml"),
     Claim(README, "build/floatdyn sweep validation/sweeps/oc4-semi-sweep.yaml -o out/sweep", heavy=True),
     # docs/validation.md, OC4's own mooring against the MoorDyn deck, and the RAFT design's modes.
+    # docs/validation.md, OC4's statics and stiffness table (check prints K and the lines; the heave in m).
+    Claim(VALIDATION, "floatdyn check", run="floatdyn check validation/cases/oc4-semi.yaml",
+          context=["| C33 (waterplane) | 3.821e6 N/m |", "| C44 = C55 (waterplane + buoyancy) | -3.811e8 N m/rad |",
+                   "| fairlead tension, each line | 1098.6 kN |", "| line length on the seabed | 245.05 m |",
+                   "| mooring K11 = K22 | 7.013e4 N/m |", "| mooring K33 | 1.908e4 N/m |",
+                   "| mooring K55 | 8.67e7 N m/rad |", "| static heave | +5.6 mm |"],
+          numbers=["3.821e6", "-3.811e8", "1098.6", "245.05", "7.013e4", "1.908e4", "8.67e7"], scaled=[("5.6", 1000)]),
+    Claim(VALIDATION, "floatdyn check", run="floatdyn check validation/cases/oc4-semi.yaml --mooring dynamic",
+          fragments=["(`--mooring dynamic`, 50 elements per line)"],
+          context=["gives 1098.9 kN, heave 5.5 mm and a condensed K11 of 71.0 kN/m"],
+          numbers=["1098.9"], scaled=[("5.5", 1000), ("71.0", 1e-3)]),
+    # The RAFT and windIO designs' mass properties, as their tests print them.
+    Claim(VALIDATION, "test `RaftFile.*`", run="build/tests/test_app --gtest_filter='RaftFile.*'",
+          context=["| displaced volume (at rest) | 13,919 m^3 |",
+                   "| platform mass with ballast | 1.3443e7 kg (shells and caps 3.851e6, ballast 9.592e6) |",
+                   "| centre of gravity z | -13.48 m |", "| roll = pitch inertia about the CoG | 6.54e9 kg m^2 |",
+                   "| yaw inertia about the CoG | 1.169e10 kg m^2 |"],
+          numbers=["13,919", "1.3443e7", "3.851e6", "9.592e6", "-13.48", "6.54e9", "1.169e10"]),
+    Claim(VALIDATION, "tests `WindioFile.*`", run="build/tests/test_app --gtest_filter='WindioFile.*'",
+          context=["| displaced volume (at rest) | 20,205.9 m^3 |",
+                   "| platform mass with ballast | 1.7676e7 kg (shells, bulkheads and end caps 4.246e6, slurry 2.540e6,",
+                   "| centre of gravity z | -14.68 m |", "| roll = pitch inertia about the CoG | 1.294e10 kg m^2 |",
+                   "| yaw inertia about the CoG | 2.392e10 kg m^2 |"],
+          numbers=["20,205.9", "1.7676e7", "4.246e6", "2.540e6", "-14.68", "1.294e10", "2.392e10"]),
+    # OC4 with potential flow: the frequency-domain modes and the coupled time-domain model, as their tests print them.
+    Claim(VALIDATION, "`tests/app/test_potential_flow_oc4.cpp`", run="build/tests/test_app --gtest_filter='Oc4PotentialFlow.*'",
+          context=["| hydrostatics C_33 / C_44 = C_55 | 3.8207e6 N/m / -3.8109e8 N m/rad (wetted strips) | 3.8203e6 / -3.8072e8 (.hst) |",
+                   "| surge (M + A)_11, K_11 | 2.130e7 kg, 7.013e4 N/m | 2.282e7 kg",
+                   "| surge period | 109.8 s (+2.6 %) | 113.7 s (+6.3 %) |",
+                   "| heave (M + A)_33, K_33 | 2.853e7 kg, 3.840e6 N/m | 2.903e7 kg, 3.839e6 N/m |",
+                   "| heave period | 17.13 s (-1.0 %) | 17.28 s (-0.13 %) |",
+                   "| pitch (I + A)_55, K_55 | 1.980e10 kg m^2, 1.069e9 N m/rad | 2.041e10 kg m^2, 1.069e9 N m/rad |",
+                   "| pitch period (coupled mode) | 25.57 s (-4.6 %) | 25.49 s (-4.9 %) |",
+                   "surge 1.2e-5, heave 5.6e-4, pitch 5.9e-6"],
+          numbers=["3.8207e6", "-3.8109e8", "3.8203e6", "-3.8072e8", "2.130e7", "7.013e4", "2.282e7", "109.8",
+                   "113.7", "2.853e7", "3.840e6", "2.903e7", "3.839e6", "17.13", "17.28", "1.980e10", "1.069e9",
+                   "2.041e10", "25.57", "25.49"],
+          scaled=[("1.2e-5", 0.01), ("5.6e-4", 0.01), ("5.9e-6", 0.01)]),
+    Claim(VALIDATION, "`tests/app/test_potential_flow_oc4.cpp`",
+          run="build/tests/test_app --gtest_filter='Oc4PotentialFlow.LinearRadiationDecayHasTheDampingRatioOfB'",
+          context=["| heave, T 17.28 s | 5.628e-4 | 5.485e-4 (-2.5 %) | 4.826e-4 (-14 %) |",
+                   "| pitch, T 27.44 s | 4.183e-5 | 4.171e-5 (-0.3 %) | -5.4e-4"],
+          numbers=["17.28", "27.44"],
+          scaled=[("5.628e-4", 0.01), ("5.485e-4", 0.01), ("4.826e-4", 0.01), ("4.183e-5", 0.01), ("4.171e-5", 0.01),
+                  ("-5.4e-4", 0.01)]),
+    Claim(VALIDATION, "`tests/app/test_potential_flow_coupled.cpp`",
+          run="build/tests/test_app --gtest_filter='PotentialFlowCoupled.*'",
+          context=["| surge period | 109.8 s (+2.6 %) | 112.85 s (+5.5 %; state-space memory, dt 0.5 s) | 113.70 s (+6.3 %) |",
+                   "| heave period | 17.13 s (-1.0 %) | 17.280 s (-0.12 %; convolution, dt 0.1 s) | 17.278 s (-0.13 %) |",
+                   "| 25.494 s (-4.9 %; convolution, six periods) | 25.489 s (-4.9 %) |",
+                   "| 5.472e-4 | 5.628e-4 (B at the mode) |",
+                   "`hydrostatics: wamit` 3.8394e6 / 1.0692e9; `hydrostatics: members` 3.8398e6 / 1.0688e9",
+                   "the damping ratio of B at the mode within -2.8 %",
+                   "equals the platform's loss of energy within 0.05 %"],
+          numbers=["112.85", "113.70", "17.280", "17.278", "25.494", "25.489", "3.8394e6", "1.0692e9", "3.8398e6",
+                   "1.0688e9", "-2.8", "0.05"],
+          scaled=[("5.472e-4", 0.01), ("5.628e-4", 0.01)]),
+    # The MoorDyn deck's table: the heaves (statics prints m), the same length on oc4-semi.yaml, dynamic lines.
+    Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi.yaml",
+          context=["| oc4-semi.yaml (835.5 m), catenary | 1098.6 kN | 245.1 m | +5.6 mm |"], scaled=[("5.6", 1000)]),
+    Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi-moordyn.yaml",
+          context=["| the MoorDyn deck (835.35 m), catenary | 1105.4 kN | 242.9 m | +3.9 mm |"], scaled=[("3.9", 1000)]),
+    Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi.yaml",
+          run="floatdyn statics validation/cases/oc4-semi.yaml" +
+              "".join(f" --set mooring.lines[{k}].length=835.35" for k in range(3)),
+          context=["| oc4-semi.yaml with `length: 835.35`, catenary | 1105.4 kN (equal to 1e-6) | 242.9 m | +3.9 mm |"],
+          numbers=["1105.4", "242.9"], scaled=[("3.9", 1000)]),
+    Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi-moordyn.yaml",
+          run="floatdyn statics validation/cases/oc4-semi-moordyn.yaml --mooring dynamic",
+          fragments=["(`--mooring dynamic`)"],
+          context=["| the MoorDyn deck, dynamic lines of its 20 segments (`--mooring dynamic`) | 1104.3 kN (-0.10 %) | 250.6 m | +4.2 mm |"],
+          numbers=["1104.3", "250.6"], scaled=[("4.2", 1000)]),
     Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi.yaml",
           context=["| oc4-semi.yaml (835.5 m), catenary | 1098.6 kN | 245.1 m | +5.6 mm |"], numbers=["1098.6", "245.1"]),
     Claim(VALIDATION, "floatdyn statics validation/cases/oc4-semi-moordyn.yaml",
@@ -118,6 +203,24 @@ CLAIMS = [
                    "pitch 25.57, 0.0372; yaw 77.24, 0.0127; sway 109.53, 0.0363)"],
           numbers=["109.41", "0.0362", "17.13", "0.0408", "25.59", "0.0375", "25.57", "0.0372", "77.24", "0.0127",
                    "109.53", "0.0363"]),
+    # The OC4 periods table: the decay's periods and damping, check's coupled modes and uncoupled estimates.
+    Claim(VALIDATION, OC4_DECAY, context=OC4_PERIODS, numbers=["109.4", "17.13", "25.59", "25.57", "77.2"],
+          percent=["3.6", "4.1", "3.8", "3.7", "1.3"]),
+    Claim(VALIDATION, "floatdyn check", run="floatdyn check validation/cases/oc4-semi.yaml", context=OC4_PERIODS,
+          numbers=["109.8", "109.5", "17.13", "25.59", "27.06", "25.57", "27.04", "77.3"]),
+    Claim(VALIDATION, "floatdyn check", run="floatdyn check validation/cases/oc4-semi.yaml",
+          context=["The uncoupled estimate 2 pi sqrt((I + A)_55 / K_55) = 27.0 s", "(surge 10.2 m per rad:"],
+          numbers=["27.0", "10.2"]),
+    # The heave plates' two coefficients, each taken out.
+    Claim(VALIDATION, OC4_CHECK + ' --set "platform.members[1].Ca=[1,1,1,1]"',
+          context=["the coupled surge\n  mode is 126.4 s (+18 %) and yaw 89.1 s"], numbers=["126.4", "89.1"]),
+    Claim(VALIDATION, OC4_CHECK + ' --set "platform.members[1].CaEndRot=[0,0,0,0]"',
+          context=["the coupled pitch mode from 25.37 s (-5.3 %;"], numbers=["25.37"]),
+    # Froude scaling: the 1/50 deck's decays.
+    Claim(VALIDATION, "floatdyn decay validation/cases/oc4-semi-1to50.yaml --all --amplitude 0.2,0.2,0.02,3,3,5",
+          context=["| surge | 15.47 x 7.071", "| heave | 2.42 x 7.071", "| pitch | 3.62 x 7.071", "| yaw | 10.92 x 7.071",
+                   "the digits printed (3.62 / 4.08 / 3.72 / 1.27 %)"],
+          numbers=["15.47", "2.42", "3.62", "10.92"], percent=["3.62", "4.08", "3.72", "1.27"]),
     # Case 1: T1 by model and EA (fairlead, anchor, on the floor).
     Claim(VALIDATION, CASE1, run=CASE1 + " --json", context=["| dynamic, 50 elements (the deck) | 1.0e4 N (the deck) | none | 4.958 | 3.212 | 4.96 |"], numbers=["4.958", "3.212", "4.96"]),
     Claim(VALIDATION, CASE1, run=CASE1 + " --json --mooring quasi-static", fragments=["`--mooring quasi-static`"],
@@ -292,7 +395,8 @@ def decimals(s):
 
 def printed(value, output_numbers, scale):
     """value (as the doc quotes it: 0.0158, or 3.064e-05 in exponent form) is some output number rounded to the
-    doc's digits."""
+    doc's digits; thousands separators (13,919) are dropped."""
+    value = value.replace(",", "")
     d = decimals(value)
     if re.search(r"[eE]", value):
         return any(float(f"{x * scale:.{d}e}") == float(value) for x in output_numbers)
@@ -320,6 +424,9 @@ def run_claim(claim, binary, scratch):
     for value in claim.percent:
         if not printed(value, numbers, 100.0):
             problems.append(f"{value} % is not printed (as a fraction)")
+    for value, factor in claim.scaled:
+        if not printed(value, numbers, factor):
+            problems.append(f"{value} is not printed (as {value} / {factor:g})")
     return problems
 
 
@@ -328,7 +435,8 @@ def main(argv):
         print(__doc__)
         return 2
     binary, source = os.path.abspath(argv[1]), os.path.abspath(argv[2])
-    heavy = "--heavy" in argv
+    heavy_only = "--heavy-only" in argv
+    heavy = "--heavy" in argv or heavy_only
     only = argv[argv.index("--only") + 1] if "--only" in argv else None
     texts = {doc: open(os.path.join(source, doc)).read() for doc in DOCS}
     flat = {doc: normalise(text) for doc, text in texts.items()}
@@ -346,7 +454,7 @@ def main(argv):
             if normalise(text) not in flat[c.doc]:
                 failures.append(f"{c.doc}: `{text}` (claim `{c.shown}`) is not in the doc")
         where = [normalise(t) for t in c.context] or [flat[c.doc]]
-        for value in c.numbers + c.percent:
+        for value in c.numbers + c.percent + [v for v, _ in c.scaled]:
             token = re.compile(r"(?<![\d.])" + re.escape(value) + r"(?![\d])")
             if not any(token.search(w) for w in where):
                 failures.append(f"{c.doc}: {value} (claim `{c.shown}`) is not in its context in the doc")
@@ -357,10 +465,12 @@ def main(argv):
             os.mkdir(os.path.join(scratch, d))
         os.symlink(binary, os.path.join(scratch, "bin", "floatdyn"))
         os.symlink(binary, os.path.join(scratch, "build", "floatdyn"))
+        # the test binaries (a claim may quote what a test prints: build/tests/test_app --gtest_filter=...)
+        os.symlink(os.path.join(os.path.dirname(binary), "tests"), os.path.join(scratch, "build", "tests"))
         ran = skipped = 0
         for c in CLAIMS:
             command = c.run or c.shown
-            if (c.heavy and not heavy) or (only and only not in command):
+            if (c.heavy and not heavy) or (heavy_only and not c.heavy) or (only and only not in command):
                 skipped += 1
                 continue
             ran += 1

@@ -44,7 +44,7 @@ platform:
       # long cylinders, not for this squat disk. 0.174 is the closed-form potential-flow coefficient of an oblate
       # spheroid of the same aspect ratio (c/a = 6/24) moving edgewise, k = alpha0 / (2 - alpha0) with alpha0 =
       # a b c int_0^inf dl / ((a^2 + l) Delta(l)) (Lamb, Hydrodynamics, 1932, §373), applied to the column's own
-      # volume. With Ca = 1 there the surge period was 125.5 s against the reference 107 s [R14] (the base
+      # volume. With Ca = 1 there the coupled surge mode is 126.4 s against the reference 107 s [R14] (the base
       # columns alone then add 8.3e6 kg of surge added mass); with 0.174 it is 109.8 s (docs/validation.md).
       Ca: [0.174, 0.174, 1.0, 1.0]
       Cd: [0.68, 0.68, 0.61, 0.61]
