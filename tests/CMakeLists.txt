@@ -39,11 +39,17 @@ add_test(NAME notebook_paper_cases
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/paper_cases_notebook.sh $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
 set_tests_properties(notebook_paper_cases PROPERTIES TIMEOUT 900)
 
-# The docs' commands, run as printed, and the numbers the docs quote from them (tests/docs/doc_claims.py;
-# the heavy claims, RAO sweeps and long prescribed-motion runs, with `scripts/bench docs`).
+# The docs' commands, run as printed, and the numbers the docs quote from them (tests/docs/doc_claims.py).
 add_test(NAME doc_claims
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_claims.py $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR})
 set_tests_properties(doc_claims PROPERTIES TIMEOUT 900)
+# And the heavy claims apart (the RAO sweeps of case 3, the paper's model over case 4's 600 s records, the README's
+# sweep, the long prescribed-motion runs: about 7 minutes on one core), started first (COST) so that the other
+# tests run beside them.
+add_test(NAME doc_claims_heavy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_claims.py $<TARGET_FILE:floatdyn> ${CMAKE_SOURCE_DIR}
+                 --heavy-only)
+set_tests_properties(doc_claims_heavy PROPERTIES TIMEOUT 1800 COST 10000)
 
 # The Python module (built when pybind11 and the Python headers are found): tests/python/test_module.py with
 # the interpreter it was built for, against the CLI's outputs for the same decks.

@@ -133,21 +133,29 @@ int command_decay(Arguments& args) {
         << b.damping_ratio << "   " << b.linear_damping_ratio << ", " << std::scientific << std::setprecision(3)
         << b.quadratic_coefficient << "\n";
   }
-  out << "work over the record [J] of each damping source (negative: taken out), and its share of the total:\n"
-      << "dof      platform drag         radiation    linear/Rayleigh   lines (Morison, axial, seabed)\n";
+  out << "work over the record [J] of each damping source (negative: taken out), its share of the total, and the "
+         "total:\n"
+      << "dof      platform drag         radiation    linear/Rayleigh  lines (share: Morison + axial + seabed)"
+         "     total\n";
   for (const DecayResult& r : results) {
     const WorkBudget& b = r.work;
     const double lines = line_work(b);
     const double total = b.platform_drag + b.radiation + b.linear_damping + lines;
+    const auto share = [&](double x) { return (total != 0.0 ? 100.0 * x / total : 0.0) + 0.0; };  // + 0: no "-0"
     const auto cell = [&](double x) {
       std::ostringstream c;
-      c << std::scientific << std::setprecision(3) << x << " (" << std::fixed << std::setprecision(0)
-        << (total != 0.0 ? 100.0 * x / total : 0.0) + 0.0 << " %)";  // + 0: no "-0 %"
+      c << std::scientific << std::setprecision(3) << x << " (" << std::fixed << std::setprecision(0) << share(x)
+        << " %)";
       return c.str();
     };
+    std::ostringstream split;  // the lines' share, by source
+    split << std::scientific << std::setprecision(3) << lines << " (" << std::fixed << std::setprecision(0)
+          << share(lines) << " %: " << share(b.line_hydrodynamic) << " + " << share(b.line_axial_damping) << " + "
+          << share(b.line_seabed) << ")";
     out << std::left << std::setw(8) << CoupledSystem::coordinate_label(r.request.dof) << std::right << std::setw(18)
         << cell(b.platform_drag) << std::setw(18) << cell(b.radiation) << std::setw(18) << cell(b.linear_damping)
-        << std::setw(18) << cell(lines) << "\n";
+        << "  " << std::left << std::setw(32) << split.str() << std::right << std::scientific << std::setprecision(3)
+        << std::setw(12) << total + 0.0 << "\n";
   }
   out << "half cycles about the equilibrium: the centre of each three extrema after the release [m or deg], and the "
          "damping ratio of each half cycle [%]:\n";

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <sstream>
 
@@ -55,8 +56,10 @@ TEST(Damping, RadiationDampingRaisesTheSwayDecayDampingAsALinearDamperPredicts) 
   const double B = 0.04 * 2 * w * c.mass_matrix(1, 1);  // a damper worth 4 % of critical
   const ModelDescription damped = model_with({"simulation.dt=0.0175", "hydro.radiation_damping.sway=" + text(B)});
   EXPECT_NEAR(check_model(damped).radiation_damping[1], B, 1e-9 * B);
-    const double without = log_decrement_ratio(plain, 1, 0.005, 5);
+  const double without = log_decrement_ratio(plain, 1, 0.005, 5);
   const double with = log_decrement_ratio(damped, 1, 0.005, 5);
+  std::cout << "1/50 OC4 sway decay from 5 mm: damping ratio " << 100 * without << " %, with a damper of 4 % of critical "
+            << 100 * with << " %\n";  // docs/validation.md quotes these (tests/docs/doc_claims.py)
   EXPECT_NEAR(with - without, 0.04, 0.1 * 0.04) << "without " << without << ", with " << with;
 }
 

@@ -41,6 +41,7 @@ README = "README.md"
 VALIDATION = "docs/validation.md"
 QS_SWAY = "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --dof sway --amplitude 0.1"
 RAD_SWAY = "floatdyn decay validation/cases/case2-2-radiation.yaml --dof sway --amplitude 0.1"
+QS_SWAY_5MM = "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --dof sway --amplitude 0.005 --duration 100"
 CASE1 = "floatdyn statics validation/cases/case1-statics.yaml"
 EA = "--set mooring.line_types[0].EA=7.65e5"
 YAW_DECAY = "floatdyn decay validation/cases/case2-decay.yaml --dof yaw --amplitude 5 --duration 30"
@@ -56,6 +57,47 @@ OC4_PERIODS = [
     "| pitch | 3 deg | 25.57 s | 25.57 s | 27.04 s | 26.8 s | -4.6 % | 3.7 % |",
     "| yaw | 5 deg | 77.2 s | 77.3 s | 77.3 s | about 80 s | -3.5 % | 1.3 % |",
 ]
+CASE2_DECAY = "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5"
+CASE2_QS_DECAY = "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --all --amplitude 0.05,0.05,0.02,3,3,5"
+ENERGY_TABLE = [
+    "| surge | 75 % | 25 % (13 + 12) | 100 % | 62.9 / 64.4 |",
+    "| sway | 75 % | 25 % (13 + 12) | 100 % | 60.7 / 62.1 |",
+    "| heave | 89 % | 11 % (9 + 2) | 100 % | 104.5 / 103.1 |",
+    "| roll | 87 % | 13 % (11 + 2) | 100 % | 46.9 / 46.5 |",
+    "| pitch | 87 % | 13 % (11 + 2) | 100 % | 46.9 / 46.5 |",
+    "| yaw | 61 % | 39 % (17 + 23) | 100 % | 56.4 / 56.9 |",
+]
+DEG = 180.0 / 3.141592653589793  # deg per rad: the RAO command prints rad
+# Case 3's RAO table.
+CASE3_TABLE = ["| 1.60 | 0.577 | 0.182 | 16.89 | -8 | 15.55 | 0.182 |", "| 1.80 | 0.697 | 0.138 | 15.47 | -32 | 13.90 | 0.139 |", "| 2.00 | 0.814 | 0.288 | 13.98 | -96 | 12.38 | 0.288 |", "| 2.20 | 0.926 | 0.861 | 16.24 | -81 | 15.53 | 0.860 |", "| 2.40 | 1.024 | 1.344 | 21.35 | -48 | 21.15 | 1.344 |", "| 2.60 | 1.149 | 1.407 | 19.93 | -23 | 19.55 | 1.407 |", "| 2.80 | 1.302 | 1.279 | 18.03 | -11 | 18.28 | 1.278 |", "| 3.00 | 1.468 | 1.175 | 21.17 | -7 | 22.85 | 1.173 |"]
+CASE3_RAO = "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06"
+RHO_G_A = 1000.0 * 9.80665 * 0.03  # N/m^2: the tank deck's rho g (environment) times the wave amplitude A = H / 2
+TENSION_TABLE = [
+    "| 1.60 | 0.0133 | 0.0241 | 1.80 | 0.0052 | 0.0089 | 1.72 | 0.0124 | 0.0324 | 2.62 |",
+    "| 1.80 | 0.0160 | 0.0269 | 1.68 | 0.0050 | 0.0080 | 1.60 | 0.0194 | 0.0408 | 2.10 |",
+    "| 2.00 | 0.0177 | 0.0233 | 1.31 | 0.0046 | 0.0013 | 0.29 | 0.0292 | 0.0555 | 1.90 |",
+    "| 2.20 | 0.0160 | 0.0137 | 0.85 | 0.0044 | 0.0174 | 3.93 | 0.0454 | 0.0812 | 1.79 |",
+    "| 2.40 | 0.0243 | 0.0385 | 1.59 | 0.0164 | 0.0344 | 2.10 | 0.0573 | 0.0906 | 1.58 |",
+    "| 2.60 | 0.0388 | 0.0549 | 1.41 | 0.0235 | 0.0385 | 1.64 | 0.0577 | 0.0862 | 1.49 |",
+    "| 2.80 | 0.0467 | 0.0621 | 1.33 | 0.0256 | 0.0381 | 1.49 | 0.0609 | 0.0885 | 1.45 |",
+    "| 3.00 | 0.0525 | 0.0683 | 1.30 | 0.0267 | 0.0383 | 1.44 | 0.0683 | 0.0965 | 1.41 |",
+]
+TENSION_DYNAMIC = ["0.0133", "0.0052", "0.0124", "0.0160", "0.0050", "0.0194", "0.0177", "0.0046", "0.0292", "0.0160",
+                   "0.0044", "0.0454", "0.0243", "0.0164", "0.0573", "0.0388", "0.0235", "0.0577", "0.0467", "0.0256",
+                   "0.0609", "0.0525", "0.0267", "0.0683"]
+TENSION_QUASI_STATIC = ["0.0241", "0.0089", "0.0324", "0.0269", "0.0080", "0.0408", "0.0233", "0.0013", "0.0555",
+                        "0.0137", "0.0174", "0.0812", "0.0385", "0.0344", "0.0906", "0.0549", "0.0385", "0.0862",
+                        "0.0621", "0.0381", "0.0885", "0.0683", "0.0383", "0.0965"]
+PM24 = ("floatdyn run validation/cases/case3-regular.yaml -o pm24.h5 --set simulation.duration=28.8 --set "
+        "simulation.output_dt=0.05 --set \"simulation.prescribed_motion={type: harmonic, amplitude: [0.0307, 0, 0], "
+        "period: 2.4, ramp_time: 4.8}\"")
+PM48 = ("floatdyn run validation/cases/case3-regular.yaml -o pm48.h5 --set simulation.duration=576 --set "
+        "simulation.output_dt=1 --set \"simulation.prescribed_motion={type: harmonic, amplitude: [0.0307, 0, 0], "
+        "period: 48, ramp_time: 96}\"")
+PM_SCRIPT = """/usr/bin/python3 -c 'import h5py, numpy as np
+for name, T in (("pm24.h5", 2.4), ("pm48.h5", 48)):
+    f = h5py.File(name); t = f["time"][()]; m = t >= t[-1] - 4 * T
+    print(name, [round(float(np.ptp(f["mooring/%s/fairlead_tension" % l][()][m]) / 2), 4) for l in ("T1", "T2", "T3")])'"""
 # The case 2 tables of docs/validation.md: decays by deck, and the controlled comparison.
 CASE2_TABLE = [
     "| surge | 6.559 | 3.34 | 6.529 | 3.11 |",
@@ -221,6 +263,34 @@ CLAIMS = [
           context=["| surge | 15.47 x 7.071", "| heave | 2.42 x 7.071", "| pitch | 3.62 x 7.071", "| yaw | 10.92 x 7.071",
                    "the digits printed (3.62 / 4.08 / 3.72 / 1.27 %)"],
           numbers=["15.47", "2.42", "3.62", "10.92"], percent=["3.62", "4.08", "3.72", "1.27"]),
+    # Case 2's yaw decay and its seabed friction: as the deck, with a slower regularisation, without friction.
+    Claim(VALIDATION, YAW_DECAY, context=["gives 3.27 % with\nfriction 0.5", "instead of 5.52 s"],
+          numbers=["5.52"], percent=["3.27"]),
+    Claim(VALIDATION, YAW_DECAY, run=YAW_DECAY + ' --set "mooring.seabed={contact: penalty, friction_velocity: 0.001}"',
+          fragments=['`--set "mooring.seabed={contact: penalty, friction_velocity: 0.001}"`'],
+          context=["2.75 % with 1 mm/s"], percent=["2.75"]),
+    Claim(VALIDATION, YAW_DECAY, run=YAW_DECAY + " --set mooring.line_types[0].seabed_friction=0",
+          fragments=["`--set mooring.line_types[0].seabed_friction=0`"],
+          context=["and 3.94 % without friction", "period 6.06 s instead of 5.52 s"], numbers=["6.06"], percent=["3.94"]),
+    # Case 2's energy budget (decay prints each source's share and the total, J; the table has mJ taken out).
+    Claim(VALIDATION, CASE2_DECAY, context=ENERGY_TABLE,
+          numbers=["75", "25", "13", "12", "89", "11", "9", "2", "87", "61", "39", "17", "23"],
+          scaled=[("62.9", -1000), ("60.7", -1000), ("104.5", -1000), ("46.9", -1000), ("56.4", -1000)]),
+    Claim(VALIDATION, CASE2_QS_DECAY, context=ENERGY_TABLE, numbers=["100"],
+          scaled=[("64.4", -1000), ("62.1", -1000), ("103.1", -1000), ("46.5", -1000), ("56.9", -1000)]),
+    # Case 2.2: the text decay's periods; the 5 mm releases (OC4 1/50 in its test, the tank deck by the command).
+    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --dof sway --amplitude 0.1 --duration 40 --json",
+          run=QS_SWAY + " --duration 40", context=["without `--json` it prints 6.51 / 6.50 s"], numbers=["6.51"]),
+    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay-quasi-static.yaml --dof sway --amplitude 0.1 --duration 40 --json",
+          run=RAD_SWAY + " --duration 40", context=["without `--json` it prints 6.51 / 6.50 s"], numbers=["6.50"]),
+    Claim(VALIDATION, "test\n`Damping.RadiationDampingRaisesTheSwayDecayDampingAsALinearDamperPredicts`",
+          run="build/tests/test_app --gtest_filter='Damping.RadiationDampingRaisesTheSwayDecayDampingAsALinearDamperPredicts'",
+          context=["of the 1/50 OC4 deck from 0.17 to 4.02 %"], numbers=["0.17", "4.02"]),
+    Claim(VALIDATION, QS_SWAY_5MM, context=["goes from 0.34 to 3.39 %", "drops from 6.52 to 6.18 s"],
+          numbers=["6.52"], percent=["0.34"]),
+    Claim(VALIDATION, QS_SWAY_5MM, run=QS_SWAY_5MM.replace("case2-decay-quasi-static", "case2-2-radiation"),
+          fragments=["the same with `case2-2-radiation.yaml`) goes from"],
+          context=["goes from 0.34 to 3.39 %", "drops from 6.52 to 6.18 s"], numbers=["6.18"], percent=["3.39"]),
     # Case 1: T1 by model and EA (fairlead, anchor, on the floor).
     Claim(VALIDATION, CASE1, run=CASE1 + " --json", context=["| dynamic, 50 elements (the deck) | 1.0e4 N (the deck) | none | 4.958 | 3.212 | 4.96 |"], numbers=["4.958", "3.212", "4.96"]),
     Claim(VALIDATION, CASE1, run=CASE1 + " --json --mooring quasi-static", fragments=["`--mooring quasi-static`"],
@@ -257,13 +327,11 @@ CLAIMS = [
                    "8.35", "6.73", "5.62", "5.10", "4.71", "4.42", "4.22", "4.08",
                    "14.16", "6.24", "6.90", "3.69"]),
     # Cases 2.1-2.6 and the energy budget: the dynamic deck's decays.
-    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
+    Claim(VALIDATION, CASE2_DECAY, run=CASE2_DECAY + " --json", fragments=["`--json` has them"],
           context=CASE2_TABLE,
           numbers=["6.559", "6.580", "2.307", "3.914", "3.911", "5.525"],
           percent=["3.34", "3.33", "3.39", "3.29", "3.22", "3.27"]),
-    Claim(VALIDATION, "floatdyn decay validation/cases/case2-decay.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
-          run="floatdyn decay validation/cases/case2-decay-quasi-static.yaml --all --amplitude 0.05,0.05,0.02,3,3,5 --json",
-          fragments=["(and the same with `case2-decay-quasi-static.yaml`)"],
+    Claim(VALIDATION, CASE2_QS_DECAY, run=CASE2_QS_DECAY + " --json", fragments=["`--json` has them"],
           context=CASE2_TABLE,
           numbers=["6.529", "6.533", "2.249", "3.830", "3.825", "5.689"],
           percent=["3.11", "3.11", "3.36", "2.94", "2.88", "3.30"]),
@@ -343,16 +411,31 @@ CLAIMS = [
           context=CASE4_TABLE, numbers=["0.02957", "5.841e-06", "0.0108", "0.000271", "0.003903", "4.25e-05", "0.00761",
                                         "0.0004221"], heavy=True),
     Claim(VALIDATION, "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json",
-          context=["| 1.60 | 0.577 | 0.182 | 16.89 | -8 | 15.55 | 0.182 |", "| 1.80 | 0.697 | 0.138 | 15.47 | -32 | 13.90 | 0.139 |", "| 2.00 | 0.814 | 0.288 | 13.98 | -96 | 12.38 | 0.288 |", "| 2.20 | 0.926 | 0.861 | 16.24 | -81 | 15.53 | 0.860 |", "| 2.40 | 1.024 | 1.344 | 21.35 | -48 | 21.15 | 1.344 |", "| 2.60 | 1.149 | 1.407 | 19.93 | -23 | 19.55 | 1.407 |", "| 2.80 | 1.302 | 1.279 | 18.03 | -11 | 18.28 | 1.278 |", "| 3.00 | 1.468 | 1.175 | 21.17 | -7 | 22.85 | 1.173 |"],
-          numbers=["0.577", "0.182", "16.89", "0.697", "0.138", "15.47", "0.814", "0.288", "13.98", "0.926", "0.861",
-                   "16.24", "1.024", "1.344", "21.35", "1.149", "1.407", "19.93", "1.302", "1.279", "18.03",
-                   "1.468", "1.175", "21.17"], heavy=True),
-    Claim(VALIDATION, "floatdyn run validation/cases/case3-regular.yaml -o pm24.h5 --set simulation.duration=28.8 "
-                      "--set simulation.output_dt=0.05 --set \"simulation.prescribed_motion={type: harmonic, "
-                      "amplitude: [0.0307, 0, 0], period: 2.4, ramp_time: 4.8}\"", heavy=True),
-    Claim(VALIDATION, "floatdyn run validation/cases/case3-regular.yaml -o pm48.h5 --set simulation.duration=576 "
-                      "--set simulation.output_dt=1 --set \"simulation.prescribed_motion={type: harmonic, "
-                      "amplitude: [0.0307, 0, 0], period: 48, ramp_time: 96}\"", heavy=True),
+          context=CASE3_TABLE,
+          numbers=["0.577", "0.182", "0.697", "0.138", "0.814", "0.288", "0.926", "0.861", "1.024", "1.344", "1.149",
+                   "1.407", "1.302", "1.279", "1.468", "1.175"],
+          scaled=[(v, DEG) for v in ["16.89", "15.47", "13.98", "16.24", "21.35", "19.93", "18.03", "21.17",
+                                     "-8", "-32", "-96", "-81", "-48", "-23", "-11", "-7"]], heavy=True),
+    Claim(VALIDATION, "floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json",
+          run="floatdyn rao validation/cases/case3-regular.yaml --periods 1.6:0.2:3.0 --height 0.06 --json --dynpre off",
+          fragments=["[--dynpre off]"], context=CASE3_TABLE,
+          numbers=["0.182", "0.139", "0.288", "0.860", "1.344", "1.407", "1.278", "1.173"],
+          scaled=[(v, DEG) for v in ["15.55", "13.90", "12.38", "15.53", "21.15", "19.55", "18.28", "22.85"]],
+          heavy=True),
+    # Case 3's tension RAOs (the rao command prints N/m per m of wave amplitude; the table divides by rho g A).
+    Claim(VALIDATION, CASE3_RAO, run=CASE3_RAO + " --json", context=TENSION_TABLE,
+          scaled=[(v, 1.0 / RHO_G_A) for v in TENSION_DYNAMIC], heavy=True),
+    Claim(VALIDATION, CASE3_RAO, run=CASE3_RAO + " --json --set mooring.model=quasi-static",
+          fragments=["without `--set mooring.model=quasi-static`"], context=TENSION_TABLE,
+          scaled=[(v, 1.0 / RHO_G_A) for v in TENSION_QUASI_STATIC], heavy=True),
+    # The lines alone in the same fairlead motion: the two runs and the doc's script, which prints the amplitudes.
+    Claim(VALIDATION, PM24, run=PM24 + " && " + PM48 + " && " + PM_SCRIPT,
+          context=["T1 0.2626 / 0.3553 N, T2 0.0964 / 0.1287 N, T3 0.3574 / 0.4816 N"],
+          numbers=["0.2626", "0.3553", "0.0964", "0.1287", "0.3574", "0.4816"], heavy=True),
+    Claim(VALIDATION, PM48, run=PM48.replace("pm48.h5", "pmqs48.h5") + " --mooring quasi-static && " +
+                                PM_SCRIPT.replace('("pm24.h5", 2.4), ("pm48.h5", 48)', '("pmqs48.h5", 48),'),
+          fragments=["quasi-static`, `-o pmqs48.h5`"], context=["gives 0.3518, 0.1283 and 0.4825 N"],
+          numbers=["0.3518", "0.1283", "0.4825"], heavy=True),
 ]
 
 DOCS = [README, VALIDATION]
