@@ -98,6 +98,13 @@ PM_SCRIPT = """/usr/bin/python3 -c 'import h5py, numpy as np
 for name, T in (("pm24.h5", 2.4), ("pm48.h5", 48)):
     f = h5py.File(name); t = f["time"][()]; m = t >= t[-1] - 4 * T
     print(name, [round(float(np.ptp(f["mooring/%s/fairlead_tension" % l][()][m]) / 2), 4) for l in ("T1", "T2", "T3")])'"""
+EA_TABLE = [
+    "| dynamic decay periods surge / sway / heave / roll / pitch / yaw [s] | 6.56 / 6.58 / 2.31 / 3.91 / 3.91 / 5.53 | "
+    "6.47 / 6.49 / 2.31 / 3.91 / 3.90 / 5.49 |",
+    "| dynamic decay damping, same order [%] | 3.34 / 3.33 / 3.39 / 3.29 / 3.22 / 3.27 | 3.48 / 3.47 / 3.39 / 3.36 / "
+    "3.29 / 3.28 |",
+    "| T1 tension amplitude / (rho g A^2) [m], dynamic, T 2.0 / 3.0 s | 0.0177 / 0.0525 | 0.0181 / 0.0542 |",
+]
 # The case 2 tables of docs/validation.md: decays by deck, and the controlled comparison.
 CASE2_TABLE = [
     "| surge | 6.559 | 3.34 | 6.529 | 3.11 |",
@@ -291,6 +298,15 @@ CLAIMS = [
     Claim(VALIDATION, QS_SWAY_5MM, run=QS_SWAY_5MM.replace("case2-decay-quasi-static", "case2-2-radiation"),
           fragments=["the same with `case2-2-radiation.yaml`) goes from"],
           context=["goes from 0.34 to 3.39 %", "drops from 6.52 to 6.18 s"], numbers=["6.18"], percent=["3.39"]),
+    # The chain's physical EA: case 2's decays (the text output's digits) and case 3's T1 at 2.0 and 3.0 s.
+    Claim(VALIDATION, CASE2_DECAY, context=EA_TABLE, numbers=["6.56", "6.58", "2.31", "3.91", "5.53"]),
+    Claim(VALIDATION, CASE2_DECAY, run=CASE2_DECAY + " " + EA, fragments=["(`" + EA + "`, which"], context=EA_TABLE,
+          numbers=["6.47", "6.49", "2.31", "3.91", "3.90", "5.49"],
+          percent=["3.48", "3.47", "3.39", "3.36", "3.29", "3.28"], heavy=True),
+    Claim(VALIDATION, CASE3_RAO, run="floatdyn rao validation/cases/case3-regular.yaml --periods 2.0,3.0 --height 0.06 "
+                                     "--json " + EA,
+          fragments=["(`" + EA + "`, which"], context=EA_TABLE,
+          scaled=[("0.0181", 1.0 / RHO_G_A), ("0.0542", 1.0 / RHO_G_A)], heavy=True),
     # Case 1: T1 by model and EA (fairlead, anchor, on the floor).
     Claim(VALIDATION, CASE1, run=CASE1 + " --json", context=["| dynamic, 50 elements (the deck) | 1.0e4 N (the deck) | none | 4.958 | 3.212 | 4.96 |"], numbers=["4.958", "3.212", "4.96"]),
     Claim(VALIDATION, CASE1, run=CASE1 + " --json --mooring quasi-static", fragments=["`--mooring quasi-static`"],
@@ -486,11 +502,16 @@ def printed(value, output_numbers, scale):
     return any(f"{x * scale:.{d}f}" == value for x in output_numbers)
 
 
+RESULTS = {}  # command -> its completed process: claims that quote the same command run it once
+
+
 def run_claim(claim, binary, scratch):
     command = claim.run or claim.shown
-    env = dict(os.environ, PATH=os.path.join(scratch, "bin") + os.pathsep + os.environ["PATH"])
-    result = subprocess.run(["bash", "-c", command], cwd=scratch, env=env, capture_output=True, text=True,
-                            timeout=1800)
+    if command not in RESULTS:
+        env = dict(os.environ, PATH=os.path.join(scratch, "bin") + os.pathsep + os.environ["PATH"])
+        RESULTS[command] = subprocess.run(["bash", "-c", command], cwd=scratch, env=env, capture_output=True,
+                                          text=True, timeout=1800)
+    result = RESULTS[command]
     problems = []
     if result.returncode != 0:
         problems.append(f"exit status {result.returncode}: {result.stderr.strip()[-300:]}")
