@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "models/hydro/member.hpp"
+#include "models/hydro/surface_crossing.hpp"
 #include "models/structure/body_load.hpp"
 #include "models/waves/sea_state.hpp"
 
@@ -190,10 +191,10 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     T crossing = T(0.0);   // where the axis meets the surface, as a fraction of the way from a to b
   };
 
-  // h(p) = z - eta(x, y, t): height of a point above the incident surface (m).
+  // h(p) = z - eta(x, y, t): height of a point above the incident surface (m; surface_crossing.hpp).
   template <class T>
   T height_above_surface(const Vec3<T>& p, double t) const {
-    return p.z() - sea_->elevation(p.x(), p.y(), t);
+    return floatdyn::height_above_surface(*sea_, p, t);
   }
 
   // Wet, dry or cut: each end's height is taken above the surface at that end's own (x, y), so neighbouring
@@ -228,33 +229,10 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
     return w;
   }
 
-  // The root s of h(a + s (b - a)) = 0 between ends of heights ha, hb of opposite sign: Illinois regula falsi
-  // in double to rounding, then one Newton step in T, s - h_T(s) / h_s(s), which gives the value unchanged and
-  // the exact derivative of the root by the implicit-function theorem.
+  // The root s of h(a + s (b - a)) = 0 between ends of heights ha, hb of opposite sign (surface_crossing.hpp).
   template <class T>
   T surface_crossing(const Vec3<T>& a, const Vec3<T>& b, double ha, double hb, double t) const {
-    const Vector3 av = values_of(a), bv = values_of(b);
-    const auto h = [&](double s) { return height_above_surface<double>(av + (bv - av) * s, t); };
-    double s0 = 0.0, s1 = 1.0, h0 = ha, h1 = hb, s = ha / (ha - hb);
-    for (int k = 0; k < 60; ++k) {
-      const double hs = h(s);
-      if (std::abs(hs) <= 1e-14 * (1.0 + (bv - av).norm()) || s1 - s0 <= 1e-15) break;
-      if ((hs > 0.0) == (h0 > 0.0)) {
-        s0 = s;
-        h0 = hs;
-        h1 *= 0.5;  // Illinois: halve the retained end's value so the bracket shrinks from both sides
-      } else {
-        s1 = s;
-        h1 = hs;
-        h0 *= 0.5;
-      }
-      s = s0 - h0 * (s1 - s0) / (h1 - h0);
-    }
-    using D1 = Dual<1>;
-    const Vec3<D1> along = av.cast<D1>() + (bv - av).cast<D1>() * D1::variable(s, 0);
-    const double slope = height_above_surface<D1>(along, t).d[0];
-    const Vec3<T> point = a + (b - a) * s;
-    return T(s) - height_above_surface<T>(point, t) / slope;
+    return floatdyn::surface_crossing(*sea_, a, b, ha, hb, t);
   }
 
   // The generalised force split by term (the paper's Fig. 9 in kind), at time t for the body motion m.

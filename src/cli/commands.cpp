@@ -320,9 +320,11 @@ int command_check(Arguments& args) {
   }
   if (!c.structure_modes.empty()) {
     out << "structure: " << c.structure_mass << " kg";
-    if (c.structure_submerged_elements > 0)
-      out << ", " << c.structure_submerged_elements << " submerged elements displacing " << c.structure_displaced_volume
-          << " m^3";
+    if (c.structure_submerged_elements > 0) {
+      out << ", " << c.structure_submerged_elements << " submerged elements";
+      if (c.structure_piercing_elements > 0) out << " (" << c.structure_piercing_elements << " surface-piercing)";
+      out << " displacing " << c.structure_displaced_volume << " m^3";
+    }
     out << "; coupled modes of the platform with the structure (K phi = w^2 M phi, lines condensed statically):\n";
     for (const StructureMode& m : c.structure_modes)
       out << "  " << std::setw(12) << m.frequency << " Hz  platform share " << std::setw(10) << m.platform_share

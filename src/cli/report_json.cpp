@@ -71,6 +71,7 @@ std::string check_json(const ModelCheck& c, const EquivalentDrag* drag) {
   if (!c.structure_modes.empty()) {
     w.key("structure_mass").number(c.structure_mass);
     w.key("structure_submerged_elements").number(c.structure_submerged_elements);
+    w.key("structure_surface_piercing_elements").number(c.structure_piercing_elements);
     w.key("structure_displaced_volume").number(c.structure_displaced_volume);
     w.key("structure_modes").begin_array();
     for (const StructureMode& m : c.structure_modes)

@@ -282,6 +282,9 @@ struct StructureElementDescription {
   bool submerged = false;
   double Cd = 0.0, Ca = 0.0, CdAx = 0.0, CaAx = 0.0;  // normal and axial drag and added-mass coefficients
   double D = 0.0;  // m, the hydrodynamic diameter of a resultant section (a tube's is its own outer diameter)
+  // Set by the reader for a submerged element that comes within its radius of the still-water level (or above):
+  // it is cut at the instantaneous surface (models/structure/surface_piercing_element.hpp).
+  bool surface_piercing = false;
 };
 
 struct StructurePointMassDescription {

@@ -57,9 +57,9 @@ void read_submerged(const InputNode& n, StructureElementDescription& d) {
   if (n.has("D")) d.D = n.positive("D", "hydrodynamic diameter, m");
 }
 
-// A submerged element: its hydrodynamic diameter (a resultant section's D, a tube's own), both nodes below the
-// still-water level by at least its radius (it is taken as fully submerged: a surface-piercing element would need
-// its strips cut at the surface, as the platform's members have).
+// A submerged element: its hydrodynamic diameter (a resultant section's D, a tube's own). One with both nodes below
+// the still-water level by at least its radius is taken as fully submerged; any other (across the surface, near it,
+// or above it in a crest's reach) is surface-piercing: cut at the instantaneous surface, as the platform's strips.
 void require_submerged_geometry(const InputNode& n, StructureElementDescription& d, const StructureDescription& s) {
   if (!d.submerged) return;
   const StructureSectionDescription& section = s.sections[static_cast<size_t>(d.section_index)];
@@ -70,10 +70,7 @@ void require_submerged_geometry(const InputNode& n, StructureElementDescription&
   const double radius_a = 0.5 * (section.tube ? section.D_a : d.D), radius_b = 0.5 * (section.tube ? section.D_b : d.D);
   const double z_a = s.nodes[static_cast<size_t>(d.node_a_index)].position.z();
   const double z_b = s.nodes[static_cast<size_t>(d.node_b_index)].position.z();
-  if (z_a > -radius_a || z_b > -radius_b)
-    n.fail("nodes", "expected a submerged element below the still-water level by at least its radius at both nodes "
-                    "(z <= -D / 2, got z = " + number_text(z_a) + " and " + number_text(z_b) +
-                        " m): surface-piercing structure elements are not modelled yet");
+  d.surface_piercing = z_a > -radius_a || z_b > -radius_b;
 }
 
 // A node below the still-water level carries only submerged elements: the others have no hydrodynamic loads.

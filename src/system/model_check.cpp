@@ -152,7 +152,8 @@ ModelCheck check_model(const ModelDescription& model) {
   c.rayleigh_damping = rayleigh_damping_matrix(model, state);
   if (const StructureAssembly& s = built.system->structure(); s.present()) {
     for (int i = 0; i < s.structure().nodes(); ++i) c.structure_mass += s.structure().node_mass(i);
-    c.structure_displaced_volume = s.hydrodynamics().displaced_volume();
+    c.structure_displaced_volume = s.hydrodynamics().displaced_volume(s.structure());
+    for (const SubmergedElement& e : s.hydrodynamics().elements()) c.structure_piercing_elements += e.surface_piercing;
     c.structure_submerged_elements = static_cast<int>(s.hydrodynamics().elements().size());
     c.structure_modes = structure_modes(*built.system, state, 12);
   }

@@ -65,8 +65,9 @@ struct ModelCheck {
   // With a flexible structure: its mass (kg; `mass` is the rigid body's) and the first modes of the platform with
   // the structure (structure_modes.hpp), rigid-body modes included.
   double structure_mass = 0.0;
-  double structure_displaced_volume = 0.0;  // m^3, of its submerged elements (structure_hydrodynamics.hpp)
-  int structure_submerged_elements = 0;
+  double structure_displaced_volume = 0.0;  // m^3, of its hydrodynamic elements in still water (structure_hydrodynamics.hpp)
+  int structure_submerged_elements = 0;     // its elements with hydrodynamic loads (Cd or Ca), surface-piercing included
+  int structure_piercing_elements = 0;      // of those, the ones cut at the surface
   std::vector<StructureMode> structure_modes;
 };
 

@@ -64,7 +64,8 @@ ClampedStructure build_structure(const ModelDescription& model) {
       spec.section = section_of(d.sections[static_cast<size_t>(el.section_index)], k, el.divisions);
       spec.section_axis_2 = axis_2;
       spec.damping = {d.alpha, d.beta};
-      if (el.submerged) submerged.push_back({static_cast<int>(specs.size()), submerged_coefficients(el, section, k)});
+      if (el.submerged)
+        submerged.push_back({static_cast<int>(specs.size()), submerged_coefficients(el, section, k), el.surface_piercing});
       specs.push_back(spec);
       element_of.push_back(e);
       previous = next;

@@ -215,13 +215,38 @@ TEST(StructureCoupled, CantileverWithATipMassOnAHeldPlatformMatchesTheFrequencyE
 // structure_hydrodynamics.hpp): a uniform tube (D 1 m, t 0.02 m) from (0, 0, -21) to (0, 30, -21), clamped at its
 // root, in 20 elements with the coefficients Ca and Cd (axial CaAx 0.2, CdAx 0.1), a 1 t mass at its tip (no
 // offset, no rotary inertia), no structural damping.
-std::vector<std::string> submerged_fin(double Ca, double Cd) {
-  return {"structure.nodes=[{name: tower_base, position: [0, 0, -21]}, {name: tower_top, position: [0, 30, -21]}]",
-          "structure.sections[0].D=1", "structure.sections[0].t=0.02", "structure.elements[0].divisions=20",
+// The tower deck's structure made one hydrodynamic tube (D m, wall 0.02 m, `divisions` elements, Ca, Cd, CaAx 0.2,
+// CdAx 0.1, undamped) between `nodes` (the model file's list: tower_base, clamped, and tower_top), with 1 t at
+// tower_top in place of the RNA.
+std::vector<std::string> hydrodynamic_tube(const std::string& nodes, double D, int divisions, double Ca, double Cd) {
+  return {"structure.nodes=" + nodes, "structure.sections[0].D=" + std::to_string(D), "structure.sections[0].t=0.02",
+          "structure.elements[0].divisions=" + std::to_string(divisions),
           "structure.elements[0].Ca=" + std::to_string(Ca), "structure.elements[0].Cd=" + std::to_string(Cd),
           "structure.elements[0].CaAx=0.2", "structure.elements[0].CdAx=0.1", "structure.damping.beta=0",
           "structure.point_masses[0].offset=[0,0,0]", "structure.point_masses[0].inertia=[0,0,0]",
           "structure.point_masses[0].mass=1000"};
+}
+
+std::vector<std::string> submerged_fin(double Ca, double Cd) {
+  return hydrodynamic_tube("[{name: tower_base, position: [0, 0, -21]}, {name: tower_top, position: [0, 30, -21]}]",
+                           1.0, 20, Ca, Cd);
+}
+
+// A model's structure at its still-water equilibrium: the state, the structure's own coordinates and its outputs.
+struct StructureAtRest {
+  BuiltModel model;
+  Eigen::VectorXd q, qs;
+  StructureOutput out;
+};
+
+StructureAtRest structure_at_rest(const std::vector<std::string>& sets) {
+  StructureAtRest r{build_model(validation_deck(tower_deck, sets), SeaCondition::still_water), {}, {}, {}};
+  r.q = r.model.system->solve_equilibrium(Vector6::Zero());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(r.q.size());
+  r.out = structure_output(*r.model.system, 0.0, r.q, zero, zero);
+  Eigen::VectorXd vs, as;
+  r.model.system->structure().structure_state(r.q, zero, zero, r.qs, vs, as);
+  return r;
 }
 
 // The fin's first bending frequency on a held platform against the Euler-Bernoulli tip-mass equation with the mass
@@ -262,13 +287,10 @@ TEST(StructureCoupled, CoupledJacobianWithASubmergedFinMatchesFiniteDifferences)
 // moments about the clamp point (each element's buoyancy rho g pi D^2 / 4 L, half on each node, at the deflected
 // nodes), as the clamp load written to the file (structure_output) says.
 TEST(StructureCoupled, ASubmergedFinsClampCarriesItsWeightLessItsBuoyancy) {
-  BuiltModel model = build_model(validation_deck(tower_deck, submerged_fin(1.0, 1.0)), SeaCondition::still_water);
-  const Eigen::VectorXd q = model.system->solve_equilibrium(Vector6::Zero());
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
-  const StructureOutput out = structure_output(*model.system, 0.0, q, zero, zero);
-  const StructureAssembly& s = model.system->structure();
-  Eigen::VectorXd qs, vs, as;
-  s.structure_state(q, zero, zero, qs, vs, as);
+  const StructureAtRest rest = structure_at_rest(submerged_fin(1.0, 1.0));
+  const Eigen::VectorXd &q = rest.q, &qs = rest.qs;
+  const StructureOutput& out = rest.out;
+  const StructureAssembly& s = rest.model.system->structure();
   const double g = 9.80665, rho = validation_deck("oc4-semi.yaml").environment.rho, L = 30.0 / 20.0;
   const double half_buoyancy = 0.5 * rho * g * std::numbers::pi / 4.0 * L;  // N, per node of each element (D 1 m)
   const Vector3 x_c = qs.segment<3>(6 * s.clamp_node());
@@ -290,6 +312,55 @@ TEST(StructureCoupled, ASubmergedFinsClampCarriesItsWeightLessItsBuoyancy) {
   const ModelCheck check = check_model(validation_deck(tower_deck, submerged_fin(1.0, 1.0)));
   EXPECT_EQ(check.structure_submerged_elements, 20);
   EXPECT_NEAR(check.structure_displaced_volume, std::numbers::pi / 4.0 * 30.0, 1e-12 * 30.0);
+}
+
+// A vertical leg through the surface instead of the tower (issue 13: surface-piercing structure elements): a tube D 2 m
+// from the clamp at z = 10 m down to z = -10 m in 8 elements, every one cut at the instantaneous surface
+// (surface_piercing_element.hpp), with a 1 t mass at its foot.
+std::vector<std::string> piercing_leg(double Ca, double Cd) {
+  return hydrodynamic_tube("[{name: tower_base, position: [0, 0, 10]}, {name: tower_top, position: [0, 0, -10]}]",
+                           2.0, 8, Ca, Cd);
+}
+
+TEST(StructureCoupled, CoupledJacobianWithASurfacePiercingLegMatchesFiniteDifferences) {
+  expect_tower_jacobian_matches("lumped", piercing_leg(1.0, 1.2), "surface-piercing leg");
+}
+
+// The leg at its still-water equilibrium: the platform carries the structure's weight less the buoyancy of the leg's
+// wetted part, rho g pi D^2 / 4 times the depth of its foot (the surface cuts it between two nodes), with no moment
+// (the leg is on the axis), as the clamp load says; `check` counts its 8 elements as surface-piercing and their
+// still-water displaced volume, pi D^2 / 4 x 10 m.
+TEST(StructureCoupled, ASurfacePiercingLegsClampCarriesItsWeightLessItsWettedBuoyancy) {
+  const StructureAtRest rest = structure_at_rest(piercing_leg(1.0, 1.0));
+  const Eigen::VectorXd &q = rest.q, &qs = rest.qs;
+  const StructureOutput& out = rest.out;
+  const StructureAssembly& s = rest.model.system->structure();
+  const double g = 9.80665, rho = validation_deck("oc4-semi.yaml").environment.rho;
+  double weight = 0.0, foot = 0.0, buoyancy = 0.0;
+  for (int i = 0; i < s.structure().nodes(); ++i) {
+    weight += s.structure().node_mass(i) * g;
+    foot = std::min(foot, qs[6 * i + 2]);
+  }
+  // Each element's wetted fraction of its chord below z = 0 times its volume at the reference length 2.5 m (the
+  // volumes are taken at the reference length, as the lines' are: the leg's axial strain, ~2e-6, is left out).
+  for (int e = 0; e < s.structure().elements(); ++e) {
+    const BeamElementSpec& spec = s.structure().element_spec(e);
+    const double za = qs[6 * spec.node_a + 2], zb = qs[6 * spec.node_b + 2];
+    const double below = std::clamp(-std::min(za, zb) / std::abs(za - zb), 0.0, 1.0);
+    buoyancy += rho * g * std::numbers::pi * 2.5 * below;  // D 2 m: pi D^2 / 4 = pi m^2
+  }
+  const Matrix3 R = rotation_matrix<double>(Vector3(q.segment<3>(3)));
+  const Vector3 F = R * out.clamp_load.head<3>(), M = R * out.clamp_load.tail<3>();
+  std::printf("[ structure ] surface-piercing leg at rest: foot z %.4f m, clamp force %.1f N (weight less buoyancy "
+              "%.1f N)\n", foot, F.z(), weight - buoyancy);
+  EXPECT_LT(foot, -8.0);  // the platform, without its tower and RNA, floats higher
+  EXPECT_NEAR(buoyancy, rho * g * std::numbers::pi * (-foot), 1e-5 * buoyancy);
+  EXPECT_NEAR(F.z(), weight - buoyancy, 1e-6 * buoyancy);
+  EXPECT_LT(F.head<2>().norm() + M.norm() / 10.0, 1e-6 * buoyancy);
+  const ModelCheck check = check_model(validation_deck(tower_deck, piercing_leg(1.0, 1.0)));
+  EXPECT_EQ(check.structure_submerged_elements, 8);
+  EXPECT_EQ(check.structure_piercing_elements, 8);
+  EXPECT_NEAR(check.structure_displaced_volume, std::numbers::pi * 10.0, 1e-12 * 10.0);
 }
 
 // The tower deck with its base joined to the platform by a 6-DOF spring instead of the clamp (issue 13: the paper's
@@ -605,16 +676,11 @@ TEST_F(StructureInput, AClampOnAnUnknownNodeIsRefused) {
   expect_refused(deck("clamp: {node: tower_base", "clamp: {node: tower_bottom"), {"structure.clamp.node", "tower_bottom"});
 }
 
-// Submerged elements (structure_hydrodynamics.hpp): a node in the water under an element without Cd or Ca, an element
-// that pierces the surface, CdAx without Cd or Ca, a D on a tube's element.
+// Submerged elements (structure_hydrodynamics.hpp): a node in the water under an element without Cd or Ca, CdAx
+// without Cd or Ca, a D on a tube's element. (An element that pierces the surface is cut there: the tests above.)
 TEST_F(StructureInput, ADryElementOnAWetNodeIsRefused) {
   expect_refused(deck("{name: tower_base, position: [0, 0, 10]}", "{name: tower_base, position: [0, 0, -30]}"),
                  {"structure.nodes[0].position", "only submerged elements", "\"tower\""});
-}
-
-TEST_F(StructureInput, ASurfacePiercingSubmergedElementIsRefused) {  // the tower above water, given a Cd
-  expect_refused(deck("section: tower_tube, divisions: 10}", "section: tower_tube, divisions: 10, Cd: 1}"),
-                 {"structure.elements[0].nodes", "surface-piercing", "z = 10 and 87.6"});
 }
 
 TEST_F(StructureInput, AxialCoefficientsWithoutCdOrCaAreRefused) {

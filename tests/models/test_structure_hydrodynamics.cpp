@@ -9,6 +9,7 @@
 
 #include "models/structure/structure_hydrodynamics.hpp"
 #include "tests/support/sea_states.hpp"
+#include "tests/support/structure_loads_jacobian.hpp"
 
 namespace floatdyn {
 namespace {
@@ -54,36 +55,9 @@ using testing::waves_and_current;
 TEST(StructureHydrodynamics, JacobianMatchesCentralDifferences) {
   for (const BeamMassModel mass : {BeamMassModel::lumped, BeamMassModel::consistent}) {
     const BeamStructure s = three_elements(mass);
-    const StructureHydrodynamics h = submerged_tube(s);
-    const SeaState sea = waves_and_current();
-    const double t = 3.7;
-    const Eigen::Index n = s.coordinates();
-    Eigen::VectorXd q = s.reference_coordinates(), v(n), a(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      q[i] += 0.05 * std::sin(1.3 * static_cast<double>(i));
-      v[i] = 0.4 * std::cos(0.7 * static_cast<double>(i));
-      a[i] = 0.2 * std::sin(0.4 * static_cast<double>(i) + 1.0);
-    }
-    const auto rows = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv, const Eigen::VectorXd& aa) {
-      Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
-      h.add_residual(s, sea, t, qq, vv, aa, r);
-      return r;
-    };
-    for (int kind = 0; kind < 3; ++kind) {
-      const Eigen::MatrixXd J(h.jacobian(s, sea, t, q, v, a, kind == 0, kind == 1, kind == 2));
-      Eigen::MatrixXd fd(n, n);
-      const double step = 1e-6;
-      for (Eigen::Index j = 0; j < n; ++j) {
-        Eigen::VectorXd plus[3] = {q, v, a}, minus[3] = {q, v, a};
-        plus[kind][j] += step;
-        minus[kind][j] -= step;
-        fd.col(j) = (rows(plus[0], plus[1], plus[2]) - rows(minus[0], minus[1], minus[2])) / (2.0 * step);
-      }
-      const double scale = fd.cwiseAbs().maxCoeff();
-      ASSERT_GT(scale, 1.0);
-      EXPECT_LT((J - fd).cwiseAbs().maxCoeff(), 1e-6 * scale)
-          << "d/d" << "qva"[kind] << ", " << (mass == BeamMassModel::lumped ? "lumped" : "consistent");
-    }
+    testing::expect_hydrodynamic_jacobian_matches(submerged_tube(s), s, waves_and_current(), 3.7,
+                                                  testing::moving_state(s),
+                                                  mass == BeamMassModel::lumped ? "lumped" : "consistent");
   }
 }
 
