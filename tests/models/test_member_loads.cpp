@@ -8,6 +8,7 @@
 #include "models/waves/dispersion.hpp"
 #include "tests/support/finite_difference.hpp"
 #include "tests/support/test_names.hpp"
+#include "tests/support/cylinder_member.hpp"
 
 namespace floatdyn {
 namespace {
@@ -15,20 +16,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double g = 9.80665;
 
-Member cylinder(const std::string& name, Vector3 a, Vector3 b, double d, double ca, double cd, double dl) {
-  Member m;
-  m.name = name;
-  m.end_a = a;
-  m.end_b = b;
-  m.stations = {0.0, 1.0};
-  m.diameters = {d, d};
-  m.added_mass = {ca, ca};
-  m.drag = {cd, cd};
-  m.end_added_mass = {0.0, 0.0};
-  m.end_drag = {0.0, 0.0};
-  m.max_strip_length = dl;
-  return m;
-}
+using testing::cylinder;
 
 std::shared_ptr<SeaState> sea(double depth, double rho, double height, double period, bool stretching) {
   WaveSettings s;

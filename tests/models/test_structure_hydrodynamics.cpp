@@ -33,13 +33,7 @@ BeamStructure three_elements(BeamMassModel mass) {
 }
 
 LineType coefficients(double D, double Ca, double Cd, double CaAx, double CdAx) {
-  LineType c;
-  c.diameter = D;
-  c.added_mass_normal = Ca;
-  c.added_mass_tangential = CaAx;
-  c.drag_normal = Cd;
-  c.drag_tangential = CdAx;
-  return c;
+  return testing::element_coefficients(D, Ca, Cd, CaAx, CdAx);
 }
 
 StructureHydrodynamics submerged_tube(const BeamStructure& s) {

@@ -13,6 +13,7 @@
 #include "models/hydro/member_loads.hpp"
 #include "models/structure/structure_hydrodynamics.hpp"
 #include "models/structure/surface_piercing_element.hpp"
+#include "tests/support/cylinder_member.hpp"
 #include "tests/support/sea_states.hpp"
 #include "tests/support/structure_loads_jacobian.hpp"
 
@@ -22,13 +23,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 LineType coefficients(double D, double Ca, double Cd, double CaAx, double CdAx) {
-  LineType c;
-  c.diameter = D;
-  c.added_mass_normal = Ca;
-  c.added_mass_tangential = CaAx;
-  c.drag_normal = Cd;
-  c.drag_tangential = CdAx;
-  return c;
+  return testing::element_coefficients(D, Ca, Cd, CaAx, CdAx);
 }
 
 // An inclined column of three elements through the surface, bent at its nodes: (0, 0, -12) -> (1, 0.5, -5) ->
@@ -75,18 +70,7 @@ TEST(SurfacePiercingElement, LoadsAreTheStripTheorysOnTheSameCylinder) {
   const auto sea = std::make_shared<SeaState>(testing::waves_and_current());
   const Vector3 a(1.0, 0.5, -6.0), b(2.0, 0.2, 4.0);
   const double D = 2.0, Ca = 0.9, Cd = 1.1, L = (b - a).norm();
-  Member m;
-  m.name = "column";
-  m.end_a = a;
-  m.end_b = b;
-  m.stations = {0.0, 1.0};
-  m.diameters = {D, D};
-  m.added_mass = {Ca, Ca};
-  m.drag = {Cd, Cd};
-  m.end_added_mass = {0.0, 0.0};
-  m.end_drag = {0.0, 0.0};
-  m.max_strip_length = 2.0 * L;  // one strip
-  const MemberLoads strip(sea, {m});
+  const MemberLoads strip(sea, {testing::cylinder("column", a, b, D, Ca, Cd, 2.0 * L)});  // one strip
   ASSERT_EQ(strip.strips().size(), 1u);
   int cut = 0;
   for (const double heave : {-8.0, -1.0, 0.0, 1.5, 9.0})  // dry, cut, cut, cut, wet

@@ -1,5 +1,6 @@
-// The Jacobian of a structure's hydrodynamic loads (models/structure/structure_hydrodynamics.hpp) against central
-// differences, at a deformed moving state: the check the submerged and the surface-piercing elements share.
+// Shared by the structure's hydrodynamic-load tests: the elements' coefficients, and the Jacobian of the loads
+// (models/structure/structure_hydrodynamics.hpp) against central differences at a deformed moving state, for the
+// submerged and the surface-piercing elements alike.
 #pragma once
 
 #include <cmath>
@@ -10,6 +11,17 @@
 #include "models/structure/structure_hydrodynamics.hpp"
 
 namespace floatdyn::testing {
+
+// The Morison coefficients of a structure element: diameter D (m), normal Ca, Cd and axial CaAx, CdAx.
+inline LineType element_coefficients(double D, double Ca, double Cd, double CaAx, double CdAx) {
+  LineType c;
+  c.diameter = D;
+  c.added_mass_normal = Ca;
+  c.added_mass_tangential = CaAx;
+  c.drag_normal = Cd;
+  c.drag_tangential = CdAx;
+  return c;
+}
 
 // The reference coordinates moved by 0.05 sin(1.3 i), velocities 0.4 cos(0.7 i), accelerations 0.2 sin(0.4 i + 1).
 struct MovingState {
