@@ -1019,10 +1019,10 @@ ModelDescription read_model(YamlReader& reader) {
     model.linear_stiffness = matrix6(*linear, "stiffness");
     linear->reject_unknown_keys();
   }
-  if (model.members.empty() && !(model.linear_stiffness(2, 2) > 0.0) &&
-      !(model.potential_flow.enabled && model.potential_flow.hydrostatics == "wamit"))
-    platform.fail("members", "expected at least one member: without members nothing floats the platform (no "
-                             "buoyancy and no heave restoring; platform.linear.stiffness could give the latter)");
+  // Without members something else must float the platform: a linear heave stiffness, WAMIT's hydrostatics, or a
+  // structure's hydrodynamic elements (a platform formed by beams), which are read below.
+  const bool floated_otherwise = model.linear_stiffness(2, 2) > 0.0 ||
+                                 (model.potential_flow.enabled && model.potential_flow.hydrostatics == "wamit");
   platform.reject_unknown_keys();
   const std::size_t turbine_masses_from = model.masses.size();
   if (const auto turbine = root.optional_child("turbine")) {
@@ -1032,6 +1032,13 @@ ModelDescription read_model(YamlReader& reader) {
   if (const auto mooring = root.optional_child("mooring")) model.mooring = read_mooring(*mooring, model);
   if (trim) trim_variable_ballast(*trim, turbine_masses_from, model);
   if (const auto structure = root.optional_child("structure")) model.structure = read_structure(*structure);
+  const bool structure_floats =
+      std::any_of(model.structure.elements.begin(), model.structure.elements.end(),
+                  [](const StructureElementDescription& e) { return e.submerged; });
+  if (model.members.empty() && !floated_otherwise && !structure_floats)
+    platform.fail("members", "expected at least one member: without members nothing floats the platform (no "
+                             "buoyancy and no heave restoring; platform.linear.stiffness, or a structure's "
+                             "elements with Cd or Ca, could give them)");
   model.simulation = read_simulation(root.child("simulation"));
   check_structure_settings(model);
   if (model.simulation.prescribed.type != "none" && model.mooring.lines.empty())

@@ -363,6 +363,32 @@ TEST(StructureCoupled, ASurfacePiercingLegsClampCarriesItsWeightLessItsWettedBuo
   EXPECT_NEAR(check.structure_displaced_volume, std::numbers::pi * 10.0, 1e-12 * 10.0);
 }
 
+// A platform formed by beams (validation/cases/floating-column.yaml): a column of ten surface-piercing elements
+// clamped to a 1 t hub, no rigid member. Without axial added mass or drag its heave is a free-floating cylinder's,
+// T = 2 pi sqrt(d / g) with the draft d = m / (rho pi D^2 / 4) of the whole mass m, the same in `check`'s heave mode
+// and in a heave decay, undamped; a pitch decay swings at `check`'s coupled pitch mode (the linearisation of the
+// same model: a consistency check of the time domain).
+TEST(StructureCoupled, APlatformFormedByAColumnOfBeamsHeavesAtTheClosedForm) {
+  const ModelDescription deck = validation_deck("floating-column.yaml", {"structure.elements[0].Cd=0"});
+  const ModelCheck c = check_model(deck);
+  const double m = c.mass + c.structure_mass, area = std::numbers::pi * 100.0 / 4.0;  // kg, m^2 (D 10 m)
+  const double draft = m / (deck.environment.rho * area), g = deck.environment.g;
+  const double expected = 2.0 * std::numbers::pi * std::sqrt(draft / g);
+  EXPECT_EQ(c.structure_piercing_elements, 10);
+  // 1e-4: the elements' volumes are taken at their reference length, and the ballast stretches the column by up to
+  // F / EA ~ 8e-5 (1.1e-5 observed in the period).
+  EXPECT_NEAR(c.coupled_modes[2].period, expected, 1e-4 * expected);
+  const std::vector<DecayResult> heave = run_decays(deck, {{2, 0.5, 6.0 * expected}}, 1);
+  const std::vector<DecayResult> pitch = run_decays(deck, {{4, 0.5 * std::numbers::pi / 180.0, 60.0}}, 1);
+  std::printf("[ structure ] floating column: draft %.4f m, heave %.4f s (closed form %.4f s, check %.4f s), damping "
+              "%.2e; pitch decay %.4f s, check's mode %.4f s\n", draft, heave[0].analysis.period, expected,
+              c.coupled_modes[2].period, heave[0].analysis.damping_ratio, pitch[0].analysis.period,
+              c.coupled_modes[4].period);
+  EXPECT_NEAR(heave[0].analysis.period, expected, 2e-3 * expected);
+  EXPECT_LT(std::abs(heave[0].analysis.damping_ratio), 1e-4);
+  EXPECT_NEAR(pitch[0].analysis.period, c.coupled_modes[4].period, 1e-2 * c.coupled_modes[4].period);
+}
+
 // The tower deck with its base joined to the platform by a 6-DOF spring instead of the clamp (issue 13: the paper's
 // spring elements): the clamp holds a node `platform_top` at the tower base's position, and the spring joins it to
 // `tower_base`. `stiffness` and `damping` as the model file gives them.
