@@ -6,7 +6,8 @@ aside), the command run (the shown one unless the doc gives options elsewhere, e
 must then appear in the doc too), and the numbers the doc quotes from its output: each must appear in the
 doc and be printed by the command, to the digits the doc gives (4.958 matches a printed 4.9578; `percent`
 numbers are printed as fractions, 4.29 matches 0.04294; `scaled` numbers are quoted in other units, each with its
-factor: 5.6 mm, factor 1000, matches a printed heave of 0.0056 m). Then every command in the docs (inline code and
+factor: 5.6 mm, factor 1000, matches a printed heave of 0.0056 m; `reciprocal` ones are 1 / a printed number, a
+frequency of a period). Then every command in the docs (inline code and
 indented blocks that start with `floatdyn` or `build/floatdyn`) must be a claim's shown command or a synopsis
 (placeholders such as MODEL.yaml, [options], ...): a new command in the docs without a claim fails.
 
@@ -34,6 +35,7 @@ class Claim:
     numbers: list = field(default_factory=list)    # quoted as printed
     percent: list = field(default_factory=list)    # quoted in %, printed as fractions
     scaled: list = field(default_factory=list)     # (value as quoted, factor from the printed unit to the quoted)
+    reciprocal: list = field(default_factory=list)  # quoted as 1 / a printed number (a frequency in Hz of a period)
     heavy: bool = False
 
 
@@ -307,6 +309,11 @@ CLAIMS = [
                                      "--json " + EA,
           fragments=["(`" + EA + "`, which"], context=EA_TABLE,
           scaled=[("0.0181", 1.0 / RHO_G_A), ("0.0542", 1.0 / RHO_G_A)], heavy=True),
+    # The sway mode's roll, and case 4's coupled pitch mode in Hz, from check.
+    Claim(VALIDATION, "floatdyn check", run="floatdyn check validation/cases/case2-2-radiation.yaml",
+          context=["the sway mode carries 0.33 rad of roll per m"], numbers=["0.33"]),
+    Claim(VALIDATION, "floatdyn check", run="floatdyn check validation/cases/case4-jonswap.yaml",
+          context=["(the coupled pitch mode of `check` is at 0.259 Hz)"], reciprocal=["0.259"]),
     # Case 1: T1 by model and EA (fairlead, anchor, on the floor).
     Claim(VALIDATION, CASE1, run=CASE1 + " --json", context=["| dynamic, 50 elements (the deck) | 1.0e4 N (the deck) | none | 4.958 | 3.212 | 4.96 |"], numbers=["4.958", "3.212", "4.96"]),
     Claim(VALIDATION, CASE1, run=CASE1 + " --json --mooring quasi-static", fragments=["`--mooring quasi-static`"],
@@ -531,6 +538,9 @@ def run_claim(claim, binary, scratch):
     for value, factor in claim.scaled:
         if not printed(value, numbers, factor):
             problems.append(f"{value} is not printed (as {value} / {factor:g})")
+    for value in claim.reciprocal:
+        if not printed(value, [1.0 / x for x in numbers if x != 0.0], 1.0):
+            problems.append(f"{value} is not printed (as its reciprocal)")
     return problems
 
 
@@ -558,7 +568,7 @@ def main(argv):
             if normalise(text) not in flat[c.doc]:
                 failures.append(f"{c.doc}: `{text}` (claim `{c.shown}`) is not in the doc")
         where = [normalise(t) for t in c.context] or [flat[c.doc]]
-        for value in c.numbers + c.percent + [v for v, _ in c.scaled]:
+        for value in c.numbers + c.percent + [v for v, _ in c.scaled] + c.reciprocal:
             token = re.compile(r"(?<![\d.])" + re.escape(value) + r"(?![\d])")
             if not any(token.search(w) for w in where):
                 failures.append(f"{c.doc}: {value} (claim `{c.shown}`) is not in its context in the doc")
