@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "models/hydro/member.hpp"
+#include "models/hydro/quadratic_drag.hpp"
 #include "models/hydro/surface_crossing.hpp"
 #include "models/structure/body_load.hpp"
 #include "models/waves/sea_state.hpp"
@@ -248,15 +249,6 @@ class MemberLoads : public BodyLoadFor<MemberLoads> {
   double submerged_volume(double t, const BodyMotion<double>& m) const;
 
  private:
-  // |w| w, with the derivative's limit 0 at w = 0 (sqrt would give 0/0 there).
-  template <class T>
-  static Vec3<T> signed_square(const Vec3<T>& w) {
-    using std::sqrt;
-    const T n2 = w.squaredNorm();
-    if (!(value_of(n2) > 0.0)) return Vec3<T>::Zero();
-    return sqrt(n2) * w;
-  }
-
   std::shared_ptr<const SeaState> sea_;
   MemberLoadTerms terms_ = MemberLoadTerms::strip_theory;
   double slope_bound_ = 0.0;      // max |grad eta| <= sum_j k_j a_j

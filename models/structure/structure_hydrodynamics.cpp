@@ -1,13 +1,13 @@
 #include "models/structure/structure_hydrodynamics.hpp"
 
-#include "models/structure/rotation_vector.hpp"
-#include "models/structure/surface_piercing_element.hpp"
-
 #include <algorithm>
 #include <array>
 #include <stdexcept>
-#include <utility>
 #include <string>
+#include <utility>
+
+#include "models/structure/rotation_vector.hpp"
+#include "models/structure/surface_piercing_element.hpp"
 
 namespace floatdyn {
 

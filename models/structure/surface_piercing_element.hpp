@@ -28,6 +28,7 @@
 #include <numbers>
 
 #include "models/common/vec.hpp"
+#include "models/hydro/quadratic_drag.hpp"
 #include "models/hydro/surface_crossing.hpp"
 #include "models/mooring/line_type.hpp"
 #include "models/waves/sea_state.hpp"
@@ -40,19 +41,6 @@ struct PiercingElementLoad {
   Vec3<T> moment_a = Vec3<T>::Zero(), moment_b = Vec3<T>::Zero();  // N m, world, on nodes A and B (waterplane)
   T wetted_fraction = T(0.0);                                     // f
 };
-
-namespace piercing_detail {
-
-// |y| y, and 0 with derivative 0 at y = 0 (the norm's derivative is 0/0 there).
-template <class T>
-Vec3<T> signed_square(const Vec3<T>& y) {
-  using std::sqrt;
-  const T n = sqrt(y.dot(y));
-  if (value_of(n) == 0.0) return Vec3<T>::Zero();
-  return y * n;
-}
-
-}  // namespace piercing_detail
 
 // The loads above on an element with coefficients c (diameter D, added_mass_normal Ca, added_mass_tangential CaAx,
 // drag_normal Cd, drag_tangential CdAx), reference length L (m), in the sea at time t (s).
@@ -91,8 +79,8 @@ PiercingElementLoad<T> surface_piercing_element_load(const LineType& c, double L
   const Vec3<T> w_t = axial(w), w_n = w - w_t;
   const double drag_normal = 0.5 * rho * c.drag_normal * c.diameter * L;                       // kg/m
   const double drag_axial = 0.5 * rho * c.drag_tangential * std::numbers::pi * c.diameter * L;  // kg/m
-  force += (drag_normal * f) * piercing_detail::signed_square(w_n);
-  force += (drag_axial * f) * piercing_detail::signed_square(w_t);
+  force += (drag_normal * f) * signed_square(w_n);
+  force += (drag_axial * f) * signed_square(w_t);
   force.z() += rho * sea.g() * volume;
   out.force_a = force * (T(1.0) - sc);
   out.force_b = force * sc;
