@@ -36,13 +36,7 @@ constexpr double g = 9.80665;
 using testing::oc4_anchor;
 using testing::oc4_fairlead;
 
-LineType oc4_type() {
-  LineType t;
-  t.diameter = 0.0766;
-  t.mass_per_length = 113.35;
-  t.axial_stiffness = 7.536e8;
-  return t;
-}
+using testing::oc4_type;
 
 // With the line hydrodynamics of MODEL §4 / Table 4 (C_M = 2, i.e. Can = 1; Cdn = 1.2).
 LineType oc4_wet_type() {

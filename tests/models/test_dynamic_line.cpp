@@ -32,15 +32,9 @@ constexpr double pi = std::numbers::pi;
 constexpr double rho = 1025.0;
 constexpr double g = 9.80665;
 
-// OC4 DeepCwind chain (MODEL §6), with hydrodynamic coefficients chosen so that every term is active.
-LineType oc4_type() {
-  LineType t;
-  t.diameter = 0.0766;
-  t.mass_per_length = 113.35;
-  t.axial_stiffness = 7.536e8;
-  return t;
-}
+using testing::oc4_type;
 
+// The OC4 DeepCwind chain (MODEL §6), with hydrodynamic coefficients chosen so that every term is active.
 LineType busy_type() {
   LineType t = oc4_type();
   t.axial_damping = axial_damping_for_ratio(0.8, 100.0, t);  // MoorDyn's BA = -0.8 on 100 m elements: 2.3e7 N s
